@@ -1,0 +1,61 @@
+#include "pipeline/participant.h"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastrtps/types/TypesBase.h>
+
+#include "pipeline/errors.h"
+
+namespace vpf {
+
+namespace dds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+namespace {
+
+// Profiles are parsed once per process; loading the same file again is harmless
+// but a different file in the same process would mix definitions.
+void load_profiles_once(const std::string& file) {
+  static std::mutex mutex;
+  static std::string loaded;
+  std::lock_guard lock(mutex);
+  if (loaded == file) return;
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
+    throw InputError("DDS profile file '" + file + "' could not be parsed");
+  loaded = file;
+}
+
+}  // namespace
+
+Participant::Participant(const DdsOptions& options) : options_(options) {
+  load_profiles_once(options_.profiles_file);
+  auto* factory = dds::DomainParticipantFactory::get_instance();
+  dds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options_.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
+    throw InputError("DDS participant profile '" + options_.participant_profile + "' is not defined in '" +
+                     options_.profiles_file + "' (try vpf_local or vpf_network)");
+  qos.name(options_.participant_name);
+  participant_ = factory->create_participant(options_.domain_id, qos);
+  if (!participant_)
+    throw InputError("could not create a DDS participant on domain " + std::to_string(options_.domain_id) +
+                     " with profile '" + options_.participant_profile + "'");
+  publisher_ = participant_->create_publisher(dds::PUBLISHER_QOS_DEFAULT);
+  subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+  if (!publisher_ || !subscriber_) throw InputError("could not create a DDS publisher/subscriber");
+}
+
+Participant::~Participant() {
+  if (!participant_) return;
+  participant_->delete_contained_entities();
+  dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
+}
+
+dds::Topic* Participant::create_topic(const std::string& name, dds::TypeSupport type) {
+  if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
+    throw InputError("could not register DDS type " + type.get_type_name());
+  dds::Topic* topic = participant_->create_topic(name, type.get_type_name(), dds::TOPIC_QOS_DEFAULT);
+  if (!topic) throw InputError("could not create DDS topic " + name);
+  topics_[name] = topic;
+  return topic;
+}
+
+}  // namespace vpf

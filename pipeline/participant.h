@@ -1,0 +1,63 @@
+#pragma once
+// One DDS participant per process, built from the vpf profile file.
+// Construction order follows Fast DDS: participant -> publisher/subscriber -> types
+// and topics (created on first use) -> writers/readers (pipeline/writer.h, reader.h).
+// Writers and readers must be destroyed before their Participant.
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include "pipeline/dds_options.h"
+#include "pipeline/topics.h"
+
+namespace vpf {
+
+class Participant {
+ public:
+  explicit Participant(const DdsOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  template <class T>
+  eprosima::fastdds::dds::Topic* topic() {
+    using Traits = TopicTraits<T>;
+    return topic_for(std::string(Traits::name), [] {
+      return eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSubType());
+    });
+  }
+
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  const DdsOptions& options() const { return options_; }
+
+ private:
+  template <class MakeType>
+  eprosima::fastdds::dds::Topic* topic_for(const std::string& name, MakeType make_type);
+  eprosima::fastdds::dds::Topic* create_topic(const std::string& name,
+                                              eprosima::fastdds::dds::TypeSupport type);
+
+  DdsOptions options_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  std::mutex topics_mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+};
+
+template <class MakeType>
+eprosima::fastdds::dds::Topic* Participant::topic_for(const std::string& name, MakeType make_type) {
+  std::lock_guard lock(topics_mutex_);
+  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
+  return create_topic(name, make_type());
+}
+
+}  // namespace vpf

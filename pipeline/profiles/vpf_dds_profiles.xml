@@ -1,0 +1,175 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  vpf DDS profiles: the one place where transports and QoS are set. Code selects
+  profiles by name (pipeline/topics.h maps each topic to a traffic class).
+
+  Participants
+    vpf_local    (default) shared memory only: no byte leaves this host, and no
+                 discovery goes out of the network interface.
+    vpf_network  opt-in (VPF_DDS_PROFILE=vpf_network or dds-profile vpf_network): UDPv4 on
+                 every interface plus shared memory, for a robot PC and training
+                 hosts on one network.
+
+  Traffic classes (writer / reader profile pairs)
+    stream   observations, actions, step results, robot states: training data,
+             RELIABLE + KEEP_ALL, lossless. Tuned after FACTS.md's probe: a 64 MB
+             segment and a 1024-deep port queue, heartbeats every 10 ms and no NACK
+             delays (without these, lossless delivery ran at 3-9 k obs/s, not 40 k+).
+             Data-sharing is OFF: with a VOLATILE writer it reuses a slot the reader
+             has acknowledged but not finished reading, which lost samples under load.
+    event    episode begin/end, trainer status: RELIABLE, TRANSIENT_LOCAL, so a
+             late joiner (monitor, recorder) still gets the recent history.
+    command  env commands: RELIABLE, KEEP_ALL.
+    monitor  readers only: BEST_EFFORT, so watching never throttles training.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>vpf_shm</transport_id>
+        <type>SHM</type>
+        <segment_size>67108864</segment_size>
+        <port_queue_capacity>1024</port_queue_capacity>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>vpf_udp</transport_id>
+        <type>UDPv4</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="vpf_local" is_default_profile="true">
+      <rtps>
+        <name>vpf</name>
+        <userTransports>
+          <transport_id>vpf_shm</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <participant profile_name="vpf_network">
+      <rtps>
+        <name>vpf</name>
+        <userTransports>
+          <transport_id>vpf_shm</transport_id>
+          <transport_id>vpf_udp</transport_id>
+        </userTransports>
+        <useBuiltinTransports>false</useBuiltinTransports>
+      </rtps>
+    </participant>
+
+    <data_writer profile_name="vpf_stream_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <allocated_samples>256</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
+    <data_reader profile_name="vpf_stream_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <allocated_samples>256</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <initialAcknackDelay><sec>0</sec><nanosec>0</nanosec></initialAcknackDelay>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <data_writer profile_name="vpf_event_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="vpf_event_reader">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>100</depth></historyQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>TRANSIENT_LOCAL</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <data_writer profile_name="vpf_command_writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_writer>
+
+    <data_reader profile_name="vpf_command_reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <data_reader profile_name="vpf_monitor_reader">
+      <topic><historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos></topic>
+      <qos>
+        <reliability><kind>BEST_EFFORT</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+    </data_reader>
+
+    <!-- Out-of-the-box Fast DDS QoS for a reliable stream, kept as the benchmark's baseline. -->
+    <data_writer profile_name="vpf_baseline_writer">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+    </data_writer>
+    <data_reader profile_name="vpf_baseline_reader">
+      <topic><historyQos><kind>KEEP_ALL</kind></historyQos></topic>
+      <qos><reliability><kind>RELIABLE</kind></reliability></qos>
+    </data_reader>
+  </profiles>
+</dds>

@@ -1,0 +1,23 @@
+#include "pipeline/topics.h"
+
+namespace vpf {
+
+std::string_view writer_profile(TrafficClass traffic) {
+  switch (traffic) {
+    case TrafficClass::stream: return "vpf_stream_writer";
+    case TrafficClass::event: return "vpf_event_writer";
+    case TrafficClass::command: return "vpf_command_writer";
+  }
+  return "vpf_stream_writer";
+}
+
+std::string_view reader_profile(TrafficClass traffic) {
+  switch (traffic) {
+    case TrafficClass::stream: return "vpf_stream_reader";
+    case TrafficClass::event: return "vpf_event_reader";
+    case TrafficClass::command: return "vpf_command_reader";
+  }
+  return "vpf_stream_reader";
+}
+
+}  // namespace vpf

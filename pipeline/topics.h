@@ -1,0 +1,44 @@
+#pragma once
+// Every vpf topic in one place: its name, its generated type and its traffic class
+// (which selects the QoS profiles of vpf_dds_profiles.xml). Code never hard-codes QoS.
+
+#include <string_view>
+
+#include "idl/vpf_topics.h"
+#include "idl/vpf_topicsPubSubTypes.h"
+
+namespace vpf {
+
+enum class TrafficClass {
+  stream,   // training data: reliable, lossless
+  event,    // episode markers, status: reliable, transient-local
+  command,  // env commands: reliable
+};
+
+template <class T>
+struct TopicTraits;  // specialised below, one per topic
+
+#define VPF_TOPIC(Type, topic_name, traffic_class)               \
+  template <>                                                    \
+  struct TopicTraits<msg::Type> {                                \
+    using PubSubType = msg::Type##PubSubType;                    \
+    static constexpr std::string_view name = topic_name;         \
+    static constexpr std::string_view type_name = "vpf::msg::" #Type; \
+    static constexpr TrafficClass traffic = traffic_class;       \
+  };
+
+VPF_TOPIC(Observation, "vpf/observation", TrafficClass::stream)
+VPF_TOPIC(Action, "vpf/action", TrafficClass::stream)
+VPF_TOPIC(StepResult, "vpf/step_result", TrafficClass::stream)
+VPF_TOPIC(RobotState, "vpf/robot_state", TrafficClass::stream)
+VPF_TOPIC(Episode, "vpf/episode", TrafficClass::event)
+VPF_TOPIC(EnvCommand, "vpf/env_command", TrafficClass::command)
+VPF_TOPIC(TrainerStatus, "vpf/trainer_status", TrafficClass::event)
+
+#undef VPF_TOPIC
+
+std::string_view writer_profile(TrafficClass traffic);
+std::string_view reader_profile(TrafficClass traffic);
+constexpr std::string_view kMonitorReaderProfile = "vpf_monitor_reader";
+
+}  // namespace vpf

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian package vpf needs (this issue and the next ones).
+# Does nothing when they are all present. Safe to run repeatedly.
+set -euo pipefail
+
+PACKAGES=(
+  build-essential cmake pkg-config git
+  libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools   # DDS + IDL code generator
+  libeigen3-dev libopencv-dev libbullet-dev liburdfdom-dev  # maths, images, physics, URDF
+  libsuitesparse-dev                                        # CHOLMOD path smoothing
+  libtorch-dev libopenblas0-openmp                          # networks; OpenBLAS, not reference BLAS
+  libzstd-dev liblz4-dev                                    # MCAP chunk compression
+  libgtest-dev libgmock-dev                                 # tests
+  nodejs npm                                                # @mcap/core reader in tests
+  openssl iproute2                                          # DDS Security CA, netns tests
+)
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  # nodejs may come from another origin (nodesource) and provide npm itself.
+  if [ "$p" = npm ] && command -v npm >/dev/null 2>&1; then continue; fi
+  if [ "$p" = nodejs ] && command -v node >/dev/null 2>&1; then continue; fi
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+echo "vpf setup: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "vpf setup: done" >&2

@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test file: tests/unit/<lib>_<what>_test.cc -> vpf_<lib>_<what>_test,
+# linked against vpf_<lib> (robot, path, camera, pipeline, sim, monitor ...).
+# Adding a test is adding a file.
+file(GLOB VPF_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
+foreach(test_source ${VPF_UNIT_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  string(REGEX MATCH "^[a-z]+" test_lib ${test_name})
+  if(NOT TARGET vpf_${test_lib})
+    continue()   # its library is not part of this build (VPF_SIM_LIBS_ONLY)
+  endif()
+  add_executable(vpf_${test_name} ${test_source})
+  target_link_libraries(vpf_${test_name} PRIVATE vpf_${test_lib} vpf_root_includes vpf_warnings GTest::gtest_main)
+  target_compile_definitions(vpf_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(vpf_${test_name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+if(NOT VPF_SIM_LIBS_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()
