@@ -1,0 +1,7 @@
+# Benchmarks: each prints its figure beside a baseline measured in the same run.
+# Run them all: scripts/bench.sh
+add_executable(vpf_bench_observation_delivery observation_delivery.cc)
+target_link_libraries(vpf_bench_observation_delivery PRIVATE vpf_pipeline vpf_warnings)
+
+add_executable(vpf_bench_sim_steps sim_steps.cc)
+target_link_libraries(vpf_bench_sim_steps PRIVATE vpf_sim vpf_warnings)

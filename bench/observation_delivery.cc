@@ -1,0 +1,188 @@
+// Observation delivery between two processes over DDS: samples/s with zero loss under
+// RELIABLE, and one-way latency, for vpf's stream QoS beside Fast DDS's out-of-the-box
+// reliable QoS and a plain memcpy of the same bytes.
+//
+//   vpf_bench_observation_delivery [--count N] [--domain D]       (runs everything)
+//   ... --role writer|reader --profile stream|baseline            (one side, used internally)
+//
+// The reader checks every sample: sequence numbers contiguous from 1, step == index,
+// and every pixel byte against the pattern the writer drew. Any loss, duplicate or
+// corruption makes the run exit 1 (the integration test relies on this).
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "pipeline/cli_args.h"
+#include "pipeline/clock.h"
+#include "pipeline/command_main.h"
+#include "pipeline/reader.h"
+#include "pipeline/writer.h"
+
+namespace {
+
+using namespace vpf;
+
+uint8_t pattern_byte(uint32_t index, size_t byte) { return static_cast<uint8_t>(index * 131u + byte * 7u); }
+
+void draw_pattern(msg::Observation& obs, uint32_t index) {
+  auto& pixels = obs.pixels();
+  for (size_t b = 0; b < pixels.size(); ++b) pixels[b] = pattern_byte(index, b);
+}
+
+bool pattern_ok(const msg::Observation& obs, uint32_t index) {
+  const auto& pixels = obs.pixels();
+  for (size_t b = 0; b < pixels.size(); ++b)
+    if (pixels[b] != pattern_byte(index, b)) return false;
+  return true;
+}
+
+DdsOptions bench_dds(uint32_t domain) {
+  DdsOptions options;
+  options.domain_id = domain;
+  options.profiles_file = default_profiles_file();
+  options.participant_name = "vpf bench";
+  return options;
+}
+
+std::string writer_profile_for(const std::string& p) { return p == "baseline" ? "vpf_baseline_writer" : "vpf_stream_writer"; }
+std::string reader_profile_for(const std::string& p) { return p == "baseline" ? "vpf_baseline_reader" : "vpf_stream_reader"; }
+
+int run_writer(uint32_t domain, const std::string& profile, uint32_t count, double rate_hz) {
+  Participant participant(bench_dds(domain));
+  Writer<msg::Observation> writer(participant, writer_profile_for(profile));
+  if (!writer.wait_for_readers(1, std::chrono::seconds(30))) return 1;
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // let the reader match us too
+  msg::Observation obs;
+  const int64_t start_ns = steady_clock_ns();
+  for (uint32_t i = 0; i < count; ++i) {
+    obs.key().step(i);
+    draw_pattern(obs, i);
+    if (rate_hz > 0) {
+      const int64_t due_ns = start_ns + static_cast<int64_t>(i * 1e9 / rate_hz);
+      while (steady_clock_ns() < due_ns) {}
+    }
+    if (!writer.write(obs)) return 1;
+  }
+  writer.wait_acknowledged(std::chrono::seconds(30));
+  return 0;
+}
+
+struct ReadResult {
+  uint32_t received = 0, bad = 0;
+  double seconds = 0;
+  std::vector<double> latency_us;
+};
+
+ReadResult read_all(Reader<msg::Observation>& reader, uint32_t count) {
+  ReadResult result;
+  result.latency_us.reserve(count);
+  int64_t first_ns = 0, last_ns = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (result.received < count && std::chrono::steady_clock::now() < deadline) {
+    reader.take_each(
+        [&](const Sample<msg::Observation>& s) {
+          const uint32_t index = result.received;
+          if (s.id.sequence_number != index + 1u || s.data.key().step() != index || !pattern_ok(s.data, index))
+            ++result.bad;
+          if (index == 0) first_ns = steady_clock_ns();
+          last_ns = steady_clock_ns();
+          result.latency_us.push_back((s.id.reception_stamp_ns - s.id.source_stamp_ns) * 1e-3);
+          ++result.received;
+        },
+        std::chrono::milliseconds(100));
+  }
+  result.seconds = (last_ns - first_ns) * 1e-9;
+  return result;
+}
+
+double percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[std::min(values.size() - 1, static_cast<size_t>(q * values.size()))];
+}
+
+// Runs the writer as a child process (this executable, --role writer) and reads here.
+ReadResult run_pair(const std::string& self, uint32_t domain, const std::string& profile, uint32_t count,
+                    double rate_hz) {
+  Participant participant(bench_dds(domain));
+  Reader<msg::Observation> reader(participant, reader_profile_for(profile));
+  const std::string count_text = std::to_string(count), domain_text = std::to_string(domain),
+                    rate_text = std::to_string(rate_hz);
+  pid_t child = fork();
+  if (child == 0) {
+    execl(self.c_str(), self.c_str(), "--role", "writer", "--profile", profile.c_str(), "--count", count_text.c_str(),
+          "--domain", domain_text.c_str(), "--rate-hz", rate_text.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  ReadResult result = read_all(reader, count);
+  int status = 0;
+  waitpid(child, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++result.bad;
+  return result;
+}
+
+double memcpy_rate(uint32_t count) {
+  msg::Observation source, target;
+  draw_pattern(source, 1);
+  const int64_t start_ns = steady_clock_ns();
+  for (uint32_t i = 0; i < count; ++i) {
+    source.key().step(i);
+    std::memcpy(&target, &source, sizeof target);
+    asm volatile("" : : "r"(&target) : "memory");  // keep the copy
+  }
+  return count / ((steady_clock_ns() - start_ns) * 1e-9);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_command("vpf_bench_observation_delivery", [&] {
+    CliArgs args("vpf_bench_observation_delivery", "Observation delivery between two processes over DDS.");
+    args.add_option("count", "N", "observations per run", "50000");
+    args.add_option("domain", "D", "DDS domain id", "200");
+    args.add_option("role", "all|pair|writer", "all: every measurement; pair: one profile", "all");
+    args.add_option("profile", "stream|baseline", "QoS of a pair/writer run", "stream");
+    args.add_option("rate-hz", "R", "writer pacing (0: unthrottled)", "0");
+    if (!args.parse(argc, argv)) return kExitOk;
+    const uint32_t count = static_cast<uint32_t>(args.get_uint("count"));
+    const uint32_t domain = static_cast<uint32_t>(args.get_uint("domain"));
+    const std::string role = args.get("role"), profile = args.get("profile");
+    const double rate_hz = args.get_double("rate-hz");
+    if (role == "writer") return run_writer(domain, profile, count, rate_hz);
+
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    auto report = [](const char* name, const ReadResult& r, uint32_t n) {
+      std::printf("%-34s %9.0f obs/s %8.1f MB/s  received %u/%u  bad %u  latency p50 %.0f us p99 %.0f us\n", name,
+                  r.seconds > 0 ? (r.received - 1) / r.seconds : 0.0,
+                  r.seconds > 0 ? (r.received - 1) * sizeof(msg::Observation) / r.seconds / 1e6 : 0.0, r.received, n,
+                  r.bad, percentile(r.latency_us, 0.5), percentile(r.latency_us, 0.99));
+    };
+    if (role == "pair") {
+      ReadResult r = run_pair(self, domain, profile, count, rate_hz);
+      report(profile.c_str(), r, count);
+      return r.received == count && r.bad == 0 ? kExitOk : kExitError;
+    }
+    std::printf("Observation (%zu bytes) between two processes, %u samples per run\n", sizeof(msg::Observation), count);
+    const double copy = memcpy_rate(count * 10);
+    std::printf("%-34s %9.0f obs/s %8.1f MB/s\n", "memcpy of the same bytes", copy, copy * sizeof(msg::Observation) / 1e6);
+    ReadResult base = run_pair(self, domain, "baseline", count, 0);
+    report("out-of-the-box reliable QoS", base, count);
+    ReadResult tuned = run_pair(self, domain, "stream", count, 0);
+    report("vpf stream QoS", tuned, count);
+    ReadResult paced = run_pair(self, domain, "stream", std::min<uint32_t>(count, 20000), 2000);
+    report("vpf stream QoS, paced 2 kHz", paced, std::min<uint32_t>(count, 20000));
+    const double ratio = base.seconds > 0 && tuned.seconds > 0 ? base.seconds / tuned.seconds : 0;
+    std::printf("vpf stream / out-of-the-box throughput: %.2fx; vpf stream / memcpy: %.4f\n", ratio,
+                tuned.seconds > 0 ? (tuned.received - 1) / tuned.seconds / copy : 0.0);
+    const bool lossless = base.bad == 0 && tuned.bad == 0 && paced.bad == 0 && tuned.received == count;
+    return lossless ? kExitOk : kExitError;
+  });
+}

@@ -1,0 +1,121 @@
+#include "sim_publisher/env/sim_cli.h"
+
+#include <cmath>
+#include <filesystem>
+
+#include "pipeline/errors.h"
+
+namespace vpf::sim {
+namespace {
+
+double positive(const CliArgs& args, const std::string& name) {
+  const double value = args.get_double(name);
+  if (!(value > 0)) throw UsageError("option '--" + name + "' must be > 0, got '" + args.get(name) + "'");
+  return value;
+}
+
+double non_negative(const CliArgs& args, const std::string& name) {
+  const double value = args.get_double(name);
+  if (value < 0) throw UsageError("option '--" + name + "' must be >= 0, got '" + args.get(name) + "'");
+  return value;
+}
+
+template <class T>
+T one_of(const CliArgs& args, const std::string& name, std::initializer_list<std::pair<const char*, T>> choices) {
+  const std::string value = args.get(name);
+  std::string valid;
+  for (const auto& [text, choice] : choices) {
+    if (value == text) return choice;
+    valid += std::string(valid.empty() ? "" : ", ") + text;
+  }
+  throw UsageError("option '--" + name + "' must be one of " + valid + "; got '" + value + "'");
+}
+
+std::optional<WorkbenchImage> workbench_image_from(const CliArgs& args) {
+  if (!args.has("workbench-image")) return std::nullopt;
+  WorkbenchImage image;
+  image.file = args.get("workbench-image");
+  image.pixels_per_m = positive(args, "workbench-scale");
+  const std::string origin = args.get("workbench-origin");
+  if (std::sscanf(origin.c_str(), "%lf,%lf", &image.origin_col_px, &image.origin_row_px) != 2)
+    throw UsageError("option '--workbench-origin' expects COL,ROW in pixels, got '" + origin + "'");
+  return image;
+}
+
+}  // namespace
+
+void add_sim_options(CliArgs& a) {
+  const SimConfig d;
+  a.add_option("mode", "expert|env", "expert: publish demonstrations; env: lock-step RL environment", "expert");
+  a.add_option("env-id", "K", "id of this environment (several sims can share a domain)", "0");
+  a.add_option("robot", "irb4600|kr6r900", "robot model (its URDF ships in sim_publisher/robots)", d.robot);
+  a.add_option("urdf", "FILE", "use this URDF instead of the shipped one");
+  a.add_option("path", "train|test|FILE.csv", "path to follow (CSV: header x_m,y_m, metres)", d.path);
+  a.add_option("resample", "M", "resample the path to this spacing (m)", "0");
+  a.add_option("smooth", "W", "smooth the path (least squares via CHOLMOD, weight W)", "0");
+  a.add_option("direction", "+x|-x|both", "travel direction; both alternates per episode (expert)", "+x");
+  a.add_option("episodes", "N", "expert mode: episodes to publish", "1");
+  a.add_option("seed", "N", "seed of the first episode (randomisation, noise)", "1");
+  a.add_option("control-step", "S", "control step in seconds (paper: 32 ms)", "0.032");
+  a.add_option("substeps", "N", "physics sub-steps per control step", std::to_string(d.physics_substeps));
+  a.add_option("max-speed", "M/S", "TCP speed limit", "1.0");
+  a.add_option("heading", "fixed|follow|action", "who turns the camera about z", "fixed");
+  a.add_option("action-frame", "workbench|camera", "frame of expert actions (applied actions carry their own)",
+               "workbench");
+  a.add_option("off-track", "M", "end the episode beyond this distance to the path", "0.1");
+  a.add_option("max-steps", "N", "step limit per episode (0: 3 x waypoints)", "0");
+  a.add_option("camera-footprint", "M", "side of the square the camera sees (m)", "0.096");
+  a.add_option("brightness", "GAIN", "camera brightness gain", "1.0");
+  a.add_option("noise", "SD", "camera noise standard deviation (0-255 units)", "0");
+  a.add_option("line-width", "M", "drawn line width (m)", "0.008");
+  a.add_switch("randomise", "randomise workbench colours, line width, texture, lighting per episode");
+  a.add_option("workbench-image", "FILE", "use a photo as the workbench texture");
+  a.add_option("workbench-scale", "PX/M", "scale of --workbench-image", "1000");
+  a.add_option("workbench-origin", "COL,ROW", "pixel of the workbench centre in --workbench-image", "0,0");
+  a.add_option("rate-hz", "R", "expert mode: steps per second (0: as fast as possible)", "0");
+  a.add_option("wait-subscribers", "N", "expert mode: wait for N observation subscribers first", "1");
+  a.add_option("wait-timeout", "S", "how long to wait for them", "30");
+  a.add_option("render-to", "DIR", "also write every camera frame as PNG into DIR");
+  a.add_switch("autostart", "env mode: start an episode without waiting for a reset");
+  a.add_switch("quiet", "no progress lines");
+}
+
+SimConfig sim_config_from(const CliArgs& a) {
+  SimConfig c;
+  c.mode = one_of<SimMode>(a, "mode", {{"expert", SimMode::expert}, {"env", SimMode::env}});
+  c.env_id = static_cast<uint32_t>(a.get_uint("env-id"));
+  c.robot = one_of<std::string>(a, "robot", {{"irb4600", "irb4600"}, {"kr6r900", "kr6r900"}});
+  c.urdf_file = a.get("urdf");
+  c.path = a.get("path");
+  c.resample_spacing_m = non_negative(a, "resample");
+  c.smoothing_weight = non_negative(a, "smooth");
+  const std::string direction = a.get("direction");
+  c.alternate_directions = direction == "both";
+  c.direction = one_of<int>(a, "direction", {{"+x", +1}, {"x", +1}, {"-x", -1}, {"both", +1}});
+  c.episodes = static_cast<uint32_t>(a.get_uint("episodes"));
+  c.seed = a.get_uint("seed");
+  c.control_step_s = positive(a, "control-step");
+  c.physics_substeps = static_cast<int>(a.get_uint("substeps"));
+  if (c.physics_substeps < 1) throw UsageError("option '--substeps' must be >= 1");
+  c.max_speed_m_s = positive(a, "max-speed");
+  c.heading = one_of<HeadingMode>(a, "heading", {{"fixed", HeadingMode::fixed}, {"follow", HeadingMode::follow},
+                                                  {"action", HeadingMode::action}});
+  c.camera_frame_actions = one_of<bool>(a, "action-frame", {{"workbench", false}, {"camera", true}});
+  c.off_track_m = positive(a, "off-track");
+  c.max_steps = static_cast<uint32_t>(a.get_uint("max-steps"));
+  c.camera.footprint_m = positive(a, "camera-footprint");
+  c.camera.brightness_gain = positive(a, "brightness");
+  c.camera.noise_sd = non_negative(a, "noise");
+  c.workbench.line_width_m = positive(a, "line-width");
+  c.randomisation.enabled = a.get_switch("randomise");
+  c.workbench_image = workbench_image_from(a);
+  c.rate_hz = non_negative(a, "rate-hz");
+  c.wait_subscribers = static_cast<uint32_t>(a.get_uint("wait-subscribers"));
+  c.wait_timeout_s = non_negative(a, "wait-timeout");
+  c.render_to_dir = a.get("render-to");
+  c.autostart = a.get_switch("autostart");
+  c.quiet = a.get_switch("quiet");
+  return c;
+}
+
+}  // namespace vpf::sim

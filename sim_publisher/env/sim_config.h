@@ -1,0 +1,71 @@
+#pragma once
+// Everything that defines a simulated world and how it is driven. Plain struct with
+// defaults (the paper's where it gives one, cited; [ours] where it does not).
+// Filled from flags by sim_cli.cc; printed at start.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "sim_publisher/camera/camera_config.h"
+#include "sim_publisher/camera/workbench.h"
+#include "sim_publisher/camera/workbench_randomisation.h"
+
+namespace vpf::sim {
+
+enum class SimMode { expert, env };
+
+// Who turns the camera about z (SPEC §1 "Which way is forward?").
+enum class HeadingMode {
+  fixed,   // yaw stays at its start value: the paper-style fixed orientation
+  follow,  // the sim turns the camera to face each step's direction of travel
+  action,  // the policy turns it: Action.dyaw_rad
+};
+
+struct WorkbenchImage {  // a photo used as the workbench texture
+  std::string file;
+  double pixels_per_m = 1000.0;
+  double origin_col_px = 0.0, origin_row_px = 0.0;
+};
+
+struct SimConfig {
+  SimMode mode = SimMode::expert;
+  uint32_t env_id = 0;
+  std::string robot = "irb4600";   // SPEC §2: the paper's simulated robot is the ABB IRB4600-40
+  std::string urdf_file;           // empty: the shipped URDF of `robot`
+  std::string path = "train";      // "train", "test" or a CSV file
+  double resample_spacing_m = 0;   // > 0: resample the path to this spacing
+  double smoothing_weight = 0;     // > 0: CHOLMOD least-squares smoothing of the path
+  int direction = +1;              // +1: waypoints in file order ("+x"), -1: reversed ("-x")
+  bool alternate_directions = false;  // expert mode: +x, -x, +x, ... per episode
+  uint32_t episodes = 1;           // expert mode
+  uint64_t seed = 1;
+
+  double control_step_s = 0.032;   // SPEC §2: basic time step 32 ms
+  int physics_substeps = 8;        // 8 x 4 ms Bullet steps per control step [ours]
+  double max_speed_m_s = 1.0;      // TCP speed limit [ours]; expert steps need <= 0.63 m/s
+  double max_turn_rad_s = 12.0;    // camera yaw rate limit [ours]: turns a 5 cm radius at 0.5 m/s
+  HeadingMode heading = HeadingMode::fixed;
+  bool camera_frame_actions = false;  // expert labels and applied actions in the camera frame
+
+  double off_track_m = 0.1;        // episode ends beyond this distance (Eq. 9's last band) [ours]
+  uint32_t max_steps = 0;          // 0: 3 x the path's waypoint count [ours]
+  double completion_tolerance_m = 0.01;  // within this arc length of the end = complete [ours]
+
+  CameraConfig camera;
+  WorkbenchStyle workbench;
+  WorkbenchRandomisation randomisation;
+  std::optional<WorkbenchImage> workbench_image;
+
+  double rate_hz = 0;              // expert mode pacing; 0 = as fast as readers take it
+  uint32_t wait_subscribers = 1;   // expert mode: wait for this many observation readers
+  double wait_timeout_s = 30;
+  std::string render_to_dir;       // non-empty: also write every frame as PNG there
+  bool autostart = false;          // env mode: begin an episode without waiting for a reset
+  bool quiet = false;
+};
+
+uint32_t effective_max_steps(const SimConfig& config, size_t waypoint_count);
+std::string describe(const SimConfig& config);  // one line per group, for the start banner
+
+}  // namespace vpf::sim

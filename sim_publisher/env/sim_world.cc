@@ -1,0 +1,168 @@
+#include "sim_publisher/env/sim_world.h"
+
+#include <cmath>
+
+#include "pipeline/errors.h"
+#include "sim_publisher/camera/tcp_camera.h"
+#include "sim_publisher/camera/workbench.h"
+#include "sim_publisher/camera/workbench_randomisation.h"
+#include "sim_publisher/path/builtin_paths.h"
+#include "sim_publisher/path/path_io.h"
+#include "sim_publisher/path/path_smoothing.h"
+#include "sim_publisher/robot/kinematics.h"
+
+namespace vpf::sim {
+namespace {
+
+constexpr double kPaperYaw_rad = M_PI / 2;  // image up = workbench +y: the paper's fixed view
+
+bool is_builtin(const std::string& spec) {
+  for (const auto& name : builtin_path_names())
+    if (spec == name) return true;
+  return false;
+}
+
+double heading_of_first_segment(const Path& path) {
+  const Eigen::Vector2d d = path.waypoints_m[1] - path.waypoints_m[0];
+  return std::atan2(d.y(), d.x());
+}
+
+}  // namespace
+
+SimWorld::SimWorld(const SimConfig& config)
+    : config_(config),
+      model_(load_robot_model(config.urdf_file.empty() ? robot_urdf_path(config.robot) : config.urdf_file)),
+      placement_(default_placement(config.robot)),
+      bullet_(std::make_unique<BulletRobot>(model_, placement_,
+                                            PhysicsConfig{config.control_step_s, config.physics_substeps})),
+      q_command_(placement_.home_q),
+      noise_rng_(static_cast<std::mt19937::result_type>(config.seed)) {}
+
+SimWorld::~SimWorld() = default;
+
+bool SimWorld::reachable(const Eigen::Vector2d& point_m, double yaw_rad) const {
+  return vpf::sim::reachable(model_, placement_, point_m.x(), point_m.y(), yaw_rad,
+                             ik_seed_for(model_, placement_, point_m.x(), point_m.y(), yaw_rad));
+}
+
+Path SimWorld::load_path(const std::string& spec) const {
+  PathLimits limits;
+  // Reach is checked with the paper's camera orientation; other yaws only turn the wrist.
+  limits.reachable = [this](const Eigen::Vector2d& p) { return reachable(p, kPaperYaw_rad); };
+  Path path;
+  if (is_builtin(spec)) {
+    path = builtin_path(spec);
+    if (config_.resample_spacing_m > 0) path = resample_path(path, config_.resample_spacing_m);
+  } else {
+    path = config_.resample_spacing_m > 0 ? load_path_csv(spec, limits, config_.resample_spacing_m)
+                                          : load_path_csv(spec, limits);
+  }
+  if (config_.smoothing_weight > 0) {
+    path = smooth_path(path, config_.smoothing_weight);
+    validate_path(path, limits, spec + " (smoothed)");
+  }
+  return path;
+}
+
+void SimWorld::rebuild_workbench(uint64_t seed) {
+  if (config_.workbench_image) {
+    if (texture_) return;  // a photo does not change between episodes
+    const WorkbenchImage& image = *config_.workbench_image;
+    texture_ = std::make_unique<WorkbenchTexture>(load_workbench_image(
+        image.file, image.pixels_per_m, Eigen::Vector2d(image.origin_col_px, image.origin_row_px)));
+  } else if (config_.randomisation.enabled) {
+    std::mt19937 rng(static_cast<std::mt19937::result_type>(seed));
+    texture_ = std::make_unique<WorkbenchTexture>(
+        randomised_workbench(path_file_order_, config_.workbench, config_.randomisation, rng));
+  } else {
+    texture_ = std::make_unique<WorkbenchTexture>(draw_workbench(path_file_order_, config_.workbench));
+  }
+  camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
+}
+
+void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64_t seed, uint32_t max_steps) {
+  const bool new_path = path_spec != loaded_path_spec_;
+  if (new_path) {
+    path_file_order_ = load_path(path_spec);
+    loaded_path_spec_ = path_spec;
+  }
+  direction_ = direction < 0 ? -1 : +1;
+  path_ = direction_ > 0 ? path_file_order_ : reversed(path_file_order_);
+  if (new_path || config_.randomisation.enabled || !camera_) {
+    if (new_path && !config_.workbench_image) texture_.reset();
+    rebuild_workbench(seed);
+  }
+  noise_rng_.seed(static_cast<std::mt19937::result_type>(seed));
+
+  const Eigen::Vector2d start = path_.waypoints_m.front();
+  const double yaw = config_.heading == HeadingMode::fixed ? kPaperYaw_rad : heading_of_first_segment(path_);
+  commanded_tcp_ = {start.x(), start.y(), yaw};
+  move_robot_to(commanded_tcp_);
+  next_waypoint_ = 1;
+
+  EpisodeRules rules;
+  rules.off_track_m = config_.off_track_m;
+  rules.max_steps = max_steps ? max_steps : effective_max_steps(config_, path_.waypoints_m.size());
+  rules.completion_tolerance_m = config_.completion_tolerance_m;
+  tracker_.begin(path_, rules, start);
+}
+
+void SimWorld::move_robot_to(const PlanarPose& pose) {
+  const IkResult ik = solve_tool_down(model_, placement_, pose.x_m, pose.y_m, pose.yaw_rad,
+                                      ik_seed_for(model_, placement_, pose.x_m, pose.y_m, pose.yaw_rad));
+  if (!ik.converged)
+    throw InputError("robot " + model_.name + " cannot reach the path start (" + std::to_string(pose.x_m) + ", " +
+                     std::to_string(pose.y_m) + ") m");
+  q_command_ = ik.q;
+  bullet_->reset(q_command_);
+  axes_ = AxisState{q_command_, JointVector::Zero(), JointVector::Zero(), JointVector::Zero()};
+  measured_tcp_ = pose;
+}
+
+void SimWorld::observe(uint8_t* rgb_out) {
+  camera_->render(measured_tcp_.x_m, measured_tcp_.y_m, measured_tcp_.yaw_rad, rgb_out,
+                  config_.camera.noise_sd > 0 ? &noise_rng_ : nullptr);
+}
+
+StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
+  const Eigen::Vector2d step_workbench = camera_frame ? camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
+  const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
+  const IkResult ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_command_);
+  // Out of reach: the robot stays at its last reachable set-point (the episode rules
+  // then end it off track or at the step limit).
+  if (ik.converged) {
+    commanded_tcp_ = wanted;
+    q_command_ = ik.q;
+  }
+  bullet_->step(q_command_);
+
+  const JointState joints = bullet_->state();
+  axes_.position_rad = joints.position_rad;
+  axes_.velocity_rad_s = joints.velocity_rad_s;
+  axes_.torque_nm = joints.torque_nm;
+  axes_.power_w = joints.mechanical_power_w();
+  const Eigen::Isometry3d tcp = tcp_in_workbench(model_, placement_, joints.position_rad);
+  measured_tcp_ = {tcp.translation().x(), tcp.translation().y(),
+                   nearest_equivalent_angle(tool_yaw_rad(tcp), commanded_tcp_.yaw_rad)};
+  if (next_waypoint_ < path_.waypoints_m.size()) ++next_waypoint_;
+  return tracker_.on_step(measured_tcp_.position_m(), config_.control_step_s,
+                          axes_.power_w.sum() * config_.control_step_s);
+}
+
+void SimWorld::stop_episode() { tracker_.stop(); }
+
+Eigen::Vector2d SimWorld::expert_step(bool camera_frame) const {
+  const size_t target = std::min(next_waypoint_, path_.waypoints_m.size() - 1);
+  const Eigen::Vector2d step = path_.waypoints_m[target] - commanded_tcp_.position_m();
+  return camera_frame ? workbench_to_camera(step, commanded_tcp_.yaw_rad) : step;
+}
+
+bool SimWorld::expert_done() const { return next_waypoint_ >= path_.waypoints_m.size(); }
+
+double SimWorld::tcp_height_m() const { return placement_.tool_height_m; }
+
+int64_t SimWorld::sim_time_ns() const {
+  return static_cast<int64_t>(tracker_.steps()) * std::llround(config_.control_step_s * 1e9);
+}
+
+}  // namespace vpf::sim

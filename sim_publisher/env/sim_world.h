@@ -1,0 +1,85 @@
+#pragma once
+// The simulated world of one environment: the robot in Bullet, the path and its
+// workbench texture, the tool camera, and the episode rules. No DDS here: sim_node
+// publishes what this computes, so the world is unit-testable on its own.
+//
+// Contract: call begin_episode() before anything else; observe() renders the camera
+// at the current TCP; apply() moves the TCP by one control step and reports the
+// reward (Eq. 9), the distance to the path (Eq. 10) and whether the episode ended.
+
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "sim_publisher/env/episode_tracker.h"
+#include "sim_publisher/env/sim_config.h"
+#include "sim_publisher/env/tcp_motion.h"
+#include "sim_publisher/path/path.h"
+#include "sim_publisher/robot/bullet_robot.h"
+#include "sim_publisher/robot/placement.h"
+#include "sim_publisher/robot/robot_model.h"
+
+namespace vpf::sim {
+
+class TcpCamera;
+struct WorkbenchTexture;
+
+struct AxisState {  // one control step's joint readings, from Bullet
+  JointVector position_rad, velocity_rad_s, torque_nm, power_w;
+};
+
+class SimWorld {
+ public:
+  explicit SimWorld(const SimConfig& config);  // loads the robot; throws on a bad URDF
+  ~SimWorld();
+
+  // Loads (or reuses) the path, redraws the workbench when it changed or is
+  // randomised, and puts the TCP at the path's first waypoint, facing along it.
+  // max_steps: 0 = the config's limit.
+  void begin_episode(const std::string& path_spec, int direction, uint64_t seed, uint32_t max_steps = 0);
+
+  void observe(uint8_t* rgb_out);  // 64 x 64 x 3 RGB at the current TCP pose
+  StepOutcome apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
+  void stop_episode();  // ends a running episode as END_STOPPED (reset / shutdown)
+
+  // The expert's label for the current state: the step to the next waypoint.
+  Eigen::Vector2d expert_step(bool camera_frame) const;
+  bool expert_done() const;  // the TCP has passed the last waypoint
+
+  PlanarPose tcp() const { return measured_tcp_; }  // from Bullet's joints (forward kinematics)
+  double tcp_height_m() const;
+  const AxisState& axes() const { return axes_; }
+  const EpisodeTracker& episode() const { return tracker_; }
+  const Path& path() const { return path_; }
+  int direction() const { return direction_; }
+  int64_t sim_time_ns() const;
+  const SimConfig& config() const { return config_; }
+  // Checks that the robot reaches every waypoint at the tool height (any yaw used).
+  bool reachable(const Eigen::Vector2d& point_m, double yaw_rad) const;
+
+ private:
+  Path load_path(const std::string& path_spec) const;
+  void rebuild_workbench(uint64_t seed);
+  void move_robot_to(const PlanarPose& pose);
+
+  SimConfig config_;
+  RobotModel model_;
+  RobotPlacement placement_;
+  std::unique_ptr<BulletRobot> bullet_;
+  JointVector q_command_;
+  std::string loaded_path_spec_;
+  Path path_file_order_, path_;
+  int direction_ = +1;
+  std::unique_ptr<WorkbenchTexture> texture_;
+  std::unique_ptr<TcpCamera> camera_;
+  std::mt19937 noise_rng_;
+  PlanarPose commanded_tcp_, measured_tcp_;
+  size_t next_waypoint_ = 1;
+  AxisState axes_;
+  EpisodeTracker tracker_;
+};
+
+}  // namespace vpf::sim

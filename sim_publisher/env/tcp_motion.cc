@@ -1,0 +1,48 @@
+#include "sim_publisher/env/tcp_motion.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim_publisher/camera/camera_config.h"
+
+namespace vpf::sim {
+
+Eigen::Vector2d camera_to_workbench(const Eigen::Vector2d& step_camera_m, double yaw_rad) {
+  return step_camera_m.x() * image_right(yaw_rad) + step_camera_m.y() * image_up(yaw_rad);
+}
+
+Eigen::Vector2d workbench_to_camera(const Eigen::Vector2d& step_workbench_m, double yaw_rad) {
+  return {step_workbench_m.dot(image_right(yaw_rad)), step_workbench_m.dot(image_up(yaw_rad))};
+}
+
+Eigen::Vector2d limit_step(const Eigen::Vector2d& step_m, double max_step_m) {
+  const double length_m = step_m.norm();
+  if (!(length_m > max_step_m)) return step_m;
+  return step_m * (max_step_m / length_m);
+}
+
+double wrap_angle_rad(double angle_rad) {
+  double wrapped = std::remainder(angle_rad, 2.0 * M_PI);
+  return wrapped <= -M_PI ? wrapped + 2.0 * M_PI : wrapped;
+}
+
+MotionLimits motion_limits(const SimConfig& config) {
+  return {config.max_speed_m_s * config.control_step_s, config.max_turn_rad_s * config.control_step_s};
+}
+
+PlanarPose advance(const PlanarPose& pose, const Eigen::Vector2d& step_workbench_m, double dyaw_rad,
+                   HeadingMode heading, const MotionLimits& limits) {
+  const Eigen::Vector2d step = limit_step(step_workbench_m, limits.max_step_m);
+  PlanarPose next{pose.x_m + step.x(), pose.y_m + step.y(), pose.yaw_rad};
+  double turn_rad = 0;
+  if (heading == HeadingMode::follow && step.norm() > 1e-6) {
+    turn_rad = wrap_angle_rad(std::atan2(step.y(), step.x()) - pose.yaw_rad);
+  } else if (heading == HeadingMode::action) {
+    turn_rad = dyaw_rad;
+  }
+  // Yaw is kept continuous (not wrapped) so the wrist never flips between +pi and -pi.
+  next.yaw_rad += std::clamp(turn_rad, -limits.max_turn_rad, limits.max_turn_rad);
+  return next;
+}
+
+}  // namespace vpf::sim

@@ -1,0 +1,38 @@
+#pragma once
+// How an action moves the TCP on the workbench plane: frame conversion, the speed
+// limit and the camera heading. Pure functions, no robot: the robot then follows
+// the resulting pose through inverse kinematics.
+
+#include <Eigen/Core>
+
+#include "sim_publisher/env/sim_config.h"
+
+namespace vpf::sim {
+
+struct PlanarPose {  // TCP on the workbench; yaw = heading of the camera's image-up axis
+  double x_m = 0, y_m = 0, yaw_rad = 0;
+  Eigen::Vector2d position_m() const { return {x_m, y_m}; }
+};
+
+// Camera frame: x along image right, y along image up (see camera_config.h).
+Eigen::Vector2d camera_to_workbench(const Eigen::Vector2d& step_camera_m, double yaw_rad);
+Eigen::Vector2d workbench_to_camera(const Eigen::Vector2d& step_workbench_m, double yaw_rad);
+
+// Shortens a step longer than max_step_m, keeping its direction.
+Eigen::Vector2d limit_step(const Eigen::Vector2d& step_m, double max_step_m);
+
+// Wraps an angle difference to (-pi, pi].
+double wrap_angle_rad(double angle_rad);
+
+struct MotionLimits {
+  double max_step_m;      // speed limit x control step
+  double max_turn_rad;    // yaw rate limit x control step
+};
+MotionLimits motion_limits(const SimConfig& config);
+
+// The pose after a (workbench-frame) step. follow: yaw turns toward the step's
+// direction; action: yaw turns by dyaw_rad; fixed: yaw unchanged. Turns are limited.
+PlanarPose advance(const PlanarPose& pose, const Eigen::Vector2d& step_workbench_m, double dyaw_rad,
+                   HeadingMode heading, const MotionLimits& limits);
+
+}  // namespace vpf::sim

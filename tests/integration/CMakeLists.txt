@@ -1,0 +1,16 @@
+# Integration tests: real vpf processes talking over real DDS. Each test file
+# uses its own DDS domain ids (noted at its top) so that ctest -j never mixes them.
+add_library(vpf_test_process STATIC child_process.cc)
+target_link_libraries(vpf_test_process PUBLIC vpf_root_includes)
+target_compile_definitions(vpf_test_process PUBLIC VPF_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+
+file(GLOB VPF_INTEGRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(test_source ${VPF_INTEGRATION_TESTS})
+  get_filename_component(test_name ${test_source} NAME_WE)
+  add_executable(vpf_it_${test_name} ${test_source})
+  target_link_libraries(vpf_it_${test_name} PRIVATE vpf_sim vpf_test_process vpf_warnings GTest::gtest_main)
+  target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  # The processes under test must be built first.
+  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-monitor vpf_bench_observation_delivery)
+  gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+endforeach()

@@ -1,0 +1,106 @@
+#include "tests/integration/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+extern char** environ;
+
+namespace vpf::testing {
+namespace {
+
+std::string read_file(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string temp_name(const std::string& program, const char* stream) {
+  static std::atomic<int> counter{0};
+  const std::string base = program.substr(program.find_last_of('/') + 1);
+  return "/tmp/vpf_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++) + "_" + base + "." + stream;
+}
+
+}  // namespace
+
+ChildProcess::ChildProcess(const std::string& program, const std::vector<std::string>& args) {
+  const std::string path = program.front() == '/' ? program : std::string(VPF_BIN_DIR) + "/" + program;
+  stdout_file_ = temp_name(program, "out");
+  stderr_file_ = temp_name(program, "err");
+  std::vector<std::string> all{path};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int error = posix_spawn(&pid_, path.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) throw std::runtime_error("could not start " + path);
+}
+
+ChildProcess::~ChildProcess() {
+  if (running()) {
+    kill(pid_, SIGKILL);
+    wait(std::chrono::seconds(5));
+  }
+  unlink(stdout_file_.c_str());
+  unlink(stderr_file_.c_str());
+}
+
+bool ChildProcess::running() {
+  if (finished_ || pid_ <= 0) return false;
+  int status = 0;
+  if (waitpid(pid_, &status, WNOHANG) == pid_) {
+    finished_ = true;
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return false;
+  }
+  return true;
+}
+
+int ChildProcess::wait(std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (running()) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid_, SIGKILL);
+      int status = 0;
+      waitpid(pid_, &status, 0);
+      finished_ = true;
+      exit_code_ = -1;
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return exit_code_;
+}
+
+void ChildProcess::signal(int signal_number) {
+  if (running()) kill(pid_, signal_number);
+}
+
+std::string ChildProcess::stdout_text() const { return read_file(stdout_file_); }
+std::string ChildProcess::stderr_text() const { return read_file(stderr_file_); }
+
+int run_to_end(const std::string& program, const std::vector<std::string>& args, std::string* stderr_text,
+               std::string* stdout_text, std::chrono::milliseconds timeout) {
+  ChildProcess child(program, args);
+  const int code = child.wait(timeout);
+  if (stderr_text) *stderr_text = child.stderr_text();
+  if (stdout_text) *stdout_text = child.stdout_text();
+  return code;
+}
+
+}  // namespace vpf::testing

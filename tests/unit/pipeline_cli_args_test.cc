@@ -1,0 +1,67 @@
+// The shared command-line parser: strict about what it does not know.
+#include "pipeline/cli_args.h"
+
+#include <gtest/gtest.h>
+
+#include "pipeline/dds_options.h"
+#include "pipeline/errors.h"
+
+namespace vpf {
+namespace {
+
+CliArgs make_args() {
+  CliArgs args("vpf test", "a test command");
+  args.add_option("rate", "HZ", "rate", "10");
+  args.add_switch("json", "json");
+  return args;
+}
+
+bool parse(CliArgs& args, std::vector<const char*> argv) {
+  argv.insert(argv.begin(), "vpf-test");
+  return args.parse(static_cast<int>(argv.size()), argv.data());
+}
+
+TEST(CliArgs, DefaultsAndGivenValues) {
+  CliArgs args = make_args();
+  ASSERT_TRUE(parse(args, {"--json"}));
+  EXPECT_DOUBLE_EQ(args.get_double("rate"), 10.0);
+  EXPECT_TRUE(args.get_switch("json"));
+  CliArgs again = make_args();
+  ASSERT_TRUE(parse(again, {"--rate", "2.5"}));
+  EXPECT_DOUBLE_EQ(again.get_double("rate"), 2.5);
+  CliArgs inline_value = make_args();
+  ASSERT_TRUE(parse(inline_value, {"--rate=7"}));
+  EXPECT_EQ(inline_value.get_int("rate"), 7);
+}
+
+TEST(CliArgs, UnknownOptionMissingValueAndStrayArgumentAreUsageErrors) {
+  CliArgs a = make_args();
+  EXPECT_THROW(parse(a, {"--bogus"}), UsageError);
+  CliArgs b = make_args();
+  EXPECT_THROW(parse(b, {"--rate"}), UsageError);
+  CliArgs c = make_args();
+  EXPECT_THROW(parse(c, {"stray"}), UsageError);
+  CliArgs d = make_args();
+  ASSERT_TRUE(parse(d, {"--rate", "fast"}));
+  EXPECT_THROW(d.get_double("rate"), UsageError);
+}
+
+TEST(CliArgs, HelpStopsParsing) {
+  CliArgs args = make_args();
+  testing::internal::CaptureStdout();
+  EXPECT_FALSE(parse(args, {"--help"}));
+  const std::string help = testing::internal::GetCapturedStdout();
+  EXPECT_NE(help.find("--rate <HZ>"), std::string::npos);
+  EXPECT_NE(help.find("[default: 10]"), std::string::npos);
+}
+
+TEST(DdsOptions, DomainIdRange) {
+  EXPECT_EQ(parse_domain_id("0", "test"), 0u);
+  EXPECT_EQ(parse_domain_id("232", "test"), 232u);
+  EXPECT_THROW(parse_domain_id("233", "test"), UsageError);
+  EXPECT_THROW(parse_domain_id("-1", "test"), UsageError);
+  EXPECT_THROW(parse_domain_id("seven", "test"), UsageError);
+}
+
+}  // namespace
+}  // namespace vpf
