@@ -135,7 +135,7 @@ double memcpy_rate(uint32_t count) {
   const int64_t start_ns = steady_clock_ns();
   for (uint32_t i = 0; i < count; ++i) {
     source.key().step(i);
-    std::memcpy(&target, &source, sizeof target);
+    std::memcpy(target.pixels().data(), source.pixels().data(), target.pixels().size());
     asm volatile("" : : "r"(&target) : "memory");  // keep the copy
   }
   return count / ((steady_clock_ns() - start_ns) * 1e-9);

@@ -59,9 +59,11 @@ void add_sim_options(CliArgs& a) {
   a.add_option("control-step", "S", "control step in seconds (paper: 32 ms)", "0.032");
   a.add_option("substeps", "N", "physics sub-steps per control step", std::to_string(d.physics_substeps));
   a.add_option("max-speed", "M/S", "TCP speed limit", "1.0");
-  a.add_option("heading", "fixed|follow|action", "who turns the camera about z", "fixed");
-  a.add_option("action-frame", "workbench|camera", "frame of expert actions (applied actions carry their own)",
-               "workbench");
+  a.add_option("max-turn", "RAD/S", "camera yaw rate limit", "4.0");
+  a.add_option("heading", "follow|fixed|action",
+               "who turns the camera about z: follow = faces the travel direction; fixed = paper-style", "follow");
+  a.add_option("action-frame", "camera|workbench", "frame of expert actions (applied actions carry their own)",
+               "camera");
   a.add_option("off-track", "M", "end the episode beyond this distance to the path", "0.1");
   a.add_option("max-steps", "N", "step limit per episode (0: 3 x waypoints)", "0");
   a.add_option("camera-footprint", "M", "side of the square the camera sees (m)", "0.096");
@@ -98,6 +100,7 @@ SimConfig sim_config_from(const CliArgs& a) {
   c.physics_substeps = static_cast<int>(a.get_uint("substeps"));
   if (c.physics_substeps < 1) throw UsageError("option '--substeps' must be >= 1");
   c.max_speed_m_s = positive(a, "max-speed");
+  c.max_turn_rad_s = positive(a, "max-turn");
   c.heading = one_of<HeadingMode>(a, "heading", {{"fixed", HeadingMode::fixed}, {"follow", HeadingMode::follow},
                                                   {"action", HeadingMode::action}});
   c.camera_frame_actions = one_of<bool>(a, "action-frame", {{"workbench", false}, {"camera", true}});

@@ -44,9 +44,16 @@ struct SimConfig {
   double control_step_s = 0.032;   // SPEC §2: basic time step 32 ms
   int physics_substeps = 8;        // 8 x 4 ms Bullet steps per control step [ours]
   double max_speed_m_s = 1.0;      // TCP speed limit [ours]; expert steps need <= 0.63 m/s
-  double max_turn_rad_s = 12.0;    // camera yaw rate limit [ours]: turns a 5 cm radius at 0.5 m/s
-  HeadingMode heading = HeadingMode::fixed;
-  bool camera_frame_actions = false;  // expert labels and applied actions in the camera frame
+  // Camera yaw rate limit [ours]: below the wrist's A6 speed (IRB4600 360 deg/s, KR6 615 deg/s),
+  // so turning never saturates the axis and drags the TCP off its line; on tighter curves
+  // the heading lags the path a little, which camera-frame actions absorb.
+  double max_turn_rad_s = 4.0;
+  // [ours] SPEC §1 "Which way is forward?": by default the camera turns to face the
+  // direction of travel and actions are in the camera frame, so one image always says
+  // which way to go, on any path (U-turns, spirals, the back-and-forth training path).
+  // --heading fixed --action-frame workbench is the paper-style fixed orientation.
+  HeadingMode heading = HeadingMode::follow;
+  bool camera_frame_actions = true;   // expert labels in the camera frame
 
   double off_track_m = 0.1;        // episode ends beyond this distance (Eq. 9's last band) [ours]
   uint32_t max_steps = 0;          // 0: 3 x the path's waypoint count [ours]

@@ -27,10 +27,10 @@ struct SimWriters {
   // Before a writer is destroyed, every reliable reader must have every sample.
   void flush() const {
     const auto timeout = std::chrono::seconds(10);
-    observation.wait_acknowledged(timeout);
-    step_result.wait_acknowledged(timeout);
-    robot_state.wait_acknowledged(timeout);
-    episode.wait_acknowledged(timeout);
+    const bool all = observation.wait_acknowledged(timeout) & step_result.wait_acknowledged(timeout) &
+                     robot_state.wait_acknowledged(timeout) & episode.wait_acknowledged(timeout);
+    if (!all && !stop_requested())
+      std::fprintf(stderr, "vpf sim: warning: a reliable reader did not acknowledge every sample within 10 s\n");
   }
 };
 

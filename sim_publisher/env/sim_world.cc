@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <opencv2/core.hpp>
+
 #include "pipeline/errors.h"
 #include "sim_publisher/camera/tcp_camera.h"
 #include "sim_publisher/camera/workbench.h"
@@ -36,7 +38,13 @@ SimWorld::SimWorld(const SimConfig& config)
       bullet_(std::make_unique<BulletRobot>(model_, placement_,
                                             PhysicsConfig{config.control_step_s, config.physics_substeps})),
       q_command_(placement_.home_q),
-      noise_rng_(static_cast<std::mt19937::result_type>(config.seed)) {}
+      noise_rng_(static_cast<std::mt19937::result_type>(config.seed)) {
+  // One simulation is one core: parallel rollouts come from several sims (--env-id).
+  cv::setNumThreads(1);
+  // Load (and so validate) the configured path now: bad input fails before any DDS wait.
+  path_file_order_ = load_path(config_.path);
+  loaded_path_spec_ = config_.path;
+}
 
 SimWorld::~SimWorld() = default;
 
@@ -53,6 +61,7 @@ Path SimWorld::load_path(const std::string& spec) const {
   if (is_builtin(spec)) {
     path = builtin_path(spec);
     if (config_.resample_spacing_m > 0) path = resample_path(path, config_.resample_spacing_m);
+    validate_path(path, limits, "built-in path '" + spec + "' for robot " + config_.robot);
   } else {
     path = config_.resample_spacing_m > 0 ? load_path_csv(spec, limits, config_.resample_spacing_m)
                                           : load_path_csv(spec, limits);
@@ -81,8 +90,8 @@ void SimWorld::rebuild_workbench(uint64_t seed) {
 }
 
 void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64_t seed, uint32_t max_steps) {
-  const bool new_path = path_spec != loaded_path_spec_;
-  if (new_path) {
+  const bool new_path = path_spec != loaded_path_spec_ || !camera_;
+  if (path_spec != loaded_path_spec_) {
     path_file_order_ = load_path(path_spec);
     loaded_path_spec_ = path_spec;
   }

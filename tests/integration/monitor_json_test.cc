@@ -3,6 +3,7 @@
 // DDS domains: 115.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>

@@ -1,0 +1,107 @@
+// SimWorld without DDS: the robot follows the path under the expert, the camera
+// sees the line, bad paths are refused at construction.
+#include "sim_publisher/env/sim_world.h"
+
+#include <gtest/gtest.h>
+
+#include "sim_publisher/path/builtin_paths.h"
+#include "sim_publisher/path/path_io.h"
+
+namespace vpf::sim {
+namespace {
+
+struct WorldCase {
+  const char* robot;
+  HeadingMode heading;
+  bool camera_frame;
+};
+
+class SimWorldExpert : public ::testing::TestWithParam<WorldCase> {};
+
+// The test path is 760 mm wide; the KR6's reachable area is 1.0 x 0.44 m
+// (sim_publisher/robot/placement.cc), so it follows the same path squeezed in y.
+std::string path_for(const std::string& robot) {
+  if (robot != "kr6r900") return "test";
+  const std::string file = ::testing::TempDir() + "/vpf_kr6_test_path.csv";
+  Path squeezed = builtin_test_path();
+  for (auto& p : squeezed.waypoints_m) p.y() *= 0.5;
+  save_path_csv(squeezed, file);
+  return file;
+}
+
+TEST_P(SimWorldExpert, FollowsTheTestPathWithinAMillimetre) {
+  SimConfig config;
+  config.robot = GetParam().robot;
+  config.heading = GetParam().heading;
+  config.camera_frame_actions = GetParam().camera_frame;
+  config.path = path_for(config.robot);
+  SimWorld world(config);
+  for (int direction : {+1, -1}) {
+    world.begin_episode(config.path, direction, 1);
+    double worst_m = 0;
+    StepOutcome outcome;
+    while (!world.expert_done()) {
+      outcome = world.apply(world.expert_step(config.camera_frame_actions), config.camera_frame_actions, 0.0);
+      worst_m = std::max(worst_m, outcome.distance_m);
+    }
+    EXPECT_EQ(outcome.reason, msg::END_PATH_COMPLETE);
+    EXPECT_EQ(world.episode().steps(), builtin_test_path().waypoints_m.size() - 1);
+    EXPECT_LT(world.episode().mean_distance_m(), 0.5e-3) << "direction " << direction;
+    EXPECT_LT(worst_m, 2e-3) << "direction " << direction;
+    EXPECT_GT(world.episode().energy_j(), 0.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, SimWorldExpert,
+                         ::testing::Values(WorldCase{"irb4600", HeadingMode::follow, true},
+                                           WorldCase{"irb4600", HeadingMode::fixed, false},
+                                           WorldCase{"kr6r900", HeadingMode::follow, true}),
+                         [](const ::testing::TestParamInfo<WorldCase>& info) {
+                           return std::string(info.param.robot) +
+                                  (info.param.heading == HeadingMode::fixed ? "_fixed_heading" : "_follow_heading");
+                         });
+
+TEST(SimWorld, ClosedLoopFromMeasuredPoseStaysOnThePath) {
+  // What a policy does: act on where the camera is (measured pose), not the set-point.
+  SimConfig config;
+  SimWorld world(config);
+  world.begin_episode("test", +1, 1);
+  const Path path = builtin_test_path();
+  double worst_m = 0;
+  for (size_t i = 1; i < path.waypoints_m.size(); ++i) {
+    const Eigen::Vector2d step = path.waypoints_m[i] - world.tcp().position_m();
+    worst_m = std::max(worst_m, world.apply(step, false, 0.0).distance_m);
+  }
+  EXPECT_LT(worst_m, 2e-3);
+  EXPECT_LT(world.episode().mean_distance_m(), 0.5e-3);
+}
+
+TEST(SimWorld, CameraSeesTheLineUnderTheTcp) {
+  SimConfig config;
+  SimWorld world(config);
+  world.begin_episode("test", +1, 1);
+  uint8_t rgb[12288];
+  world.observe(rgb);
+  const uint8_t* centre = rgb + (32 * 64 + 32) * 3;
+  EXPECT_NEAR(centre[0], 0x78, 12);  // the SPEC line colour #782829
+  EXPECT_NEAR(centre[1], 0x28, 12);
+  const uint8_t* corner = rgb;
+  EXPECT_NEAR(corner[0], 0x8C, 12);  // background #8C99AA
+  EXPECT_NEAR(corner[2], 0xAA, 12);
+}
+
+TEST(SimWorld, UnknownRobotAndBadPathAreRefused) {
+  SimConfig config;
+  config.urdf_file = "/nonexistent.urdf";
+  EXPECT_THROW(SimWorld{config}, std::exception);
+  SimConfig bad_path;
+  bad_path.path = "/nonexistent/path.csv";
+  EXPECT_THROW(SimWorld{bad_path}, std::exception);
+  SimConfig too_wide;  // the KR6 does not reach the full test path
+  too_wide.robot = "kr6r900";
+  too_wide.path = "test";
+  EXPECT_THROW(SimWorld{too_wide}, PathError);
+}
+
+}  // namespace
+}  // namespace vpf::sim
