@@ -1,5 +1,6 @@
 // Observation delivery between two processes over DDS: samples/s with zero loss under
-// RELIABLE, and one-way latency, for vpf's stream QoS beside Fast DDS's out-of-the-box
+// RELIABLE, and one-way latency: vpf's image_stream QoS (data-sharing, what vpf/observation
+// uses) and its stream QoS (shared-memory transport) beside Fast DDS's out-of-the-box
 // reliable QoS and a plain memcpy of the same bytes.
 //
 //   vpf_bench_observation_delivery [--count N] [--domain D]       (runs everything)
@@ -52,8 +53,9 @@ DdsOptions bench_dds(uint32_t domain) {
   return options;
 }
 
-std::string writer_profile_for(const std::string& p) { return p == "baseline" ? "vpf_baseline_writer" : "vpf_stream_writer"; }
-std::string reader_profile_for(const std::string& p) { return p == "baseline" ? "vpf_baseline_reader" : "vpf_stream_reader"; }
+// Profile names in vpf_dds_profiles.xml: stream, baseline, stream_datasharing.
+std::string writer_profile_for(const std::string& p) { return "vpf_" + p + "_writer"; }
+std::string reader_profile_for(const std::string& p) { return "vpf_" + p + "_reader"; }
 
 int run_writer(uint32_t domain, const std::string& profile, uint32_t count, double rate_hz) {
   Participant participant(bench_dds(domain));
@@ -65,18 +67,22 @@ int run_writer(uint32_t domain, const std::string& profile, uint32_t count, doub
   for (uint32_t i = 0; i < count; ++i) {
     obs.key().step(i);
     draw_pattern(obs, i);
-    if (rate_hz > 0) {
+    if (rate_hz > 0) {  // sleep, not spin: on 2 cores a spinning writer starves the reader
       const int64_t due_ns = start_ns + static_cast<int64_t>(i * 1e9 / rate_hz);
-      while (steady_clock_ns() < due_ns) {}
+      std::this_thread::sleep_for(std::chrono::nanoseconds(due_ns - steady_clock_ns()));
     }
     if (!writer.write(obs)) return 1;
   }
   writer.wait_acknowledged(std::chrono::seconds(30));
+  std::fprintf(stderr, "writer: %u samples, %llu writes found the history full\n", count,
+               static_cast<unsigned long long>(writer.blocked_writes()));
   return 0;
 }
 
 struct ReadResult {
-  uint32_t received = 0, bad = 0;
+  uint32_t received = 0;
+  uint32_t bad = 0;       // payload not what the writer drew for its step, or a duplicate / reordering
+  uint32_t lost = 0;      // sequence numbers never received
   double seconds = 0;
   std::vector<double> latency_us;
 };
@@ -86,16 +92,23 @@ ReadResult read_all(Reader<msg::Observation>& reader, uint32_t count) {
   result.latency_us.reserve(count);
   int64_t first_ns = 0, last_ns = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  while (result.received < count && std::chrono::steady_clock::now() < deadline) {
+  // A lossy baseline never reaches `count`: stop 3 s after the last sample.
+  auto idle_since = std::chrono::steady_clock::now();
+  while (result.received < count && std::chrono::steady_clock::now() < deadline &&
+         (result.received == 0 || std::chrono::steady_clock::now() - idle_since < std::chrono::seconds(3))) {
     reader.take_each(
         [&](const Sample<msg::Observation>& s) {
           const uint32_t index = result.received;
-          if (s.id.sequence_number != index + 1u || s.data.key().step() != index || !pattern_ok(s.data, index))
+          const uint64_t expected_sequence = index + result.lost + 1u;
+          if (s.id.sequence_number > expected_sequence) result.lost += s.id.sequence_number - expected_sequence;
+          if (s.id.sequence_number < expected_sequence || s.data.key().step() + 1u != s.id.sequence_number ||
+              !pattern_ok(s.data, s.data.key().step()))
             ++result.bad;
           if (index == 0) first_ns = steady_clock_ns();
           last_ns = steady_clock_ns();
           result.latency_us.push_back((s.id.reception_stamp_ns - s.id.source_stamp_ns) * 1e-3);
           ++result.received;
+          idle_since = std::chrono::steady_clock::now();
         },
         std::chrono::milliseconds(100));
   }
@@ -125,7 +138,10 @@ ReadResult run_pair(const std::string& self, uint32_t domain, const std::string&
   ReadResult result = read_all(reader, count);
   int status = 0;
   waitpid(child, &status, 0);
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ++result.bad;
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::fprintf(stderr, "the writer process failed\n");
+    ++result.bad;
+  }
   return result;
 }
 
@@ -149,7 +165,7 @@ int main(int argc, char** argv) {
     args.add_option("count", "N", "observations per run", "50000");
     args.add_option("domain", "D", "DDS domain id", "200");
     args.add_option("role", "all|pair|writer", "all: every measurement; pair: one profile", "all");
-    args.add_option("profile", "stream|baseline", "QoS of a pair/writer run", "stream");
+    args.add_option("profile", "image_stream|stream|baseline", "QoS of a pair/writer run", "image_stream");
     args.add_option("rate-hz", "R", "writer pacing (0: unthrottled)", "0");
     if (!args.parse(argc, argv)) return kExitOk;
     const uint32_t count = static_cast<uint32_t>(args.get_uint("count"));
@@ -160,29 +176,36 @@ int main(int argc, char** argv) {
 
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     auto report = [](const char* name, const ReadResult& r, uint32_t n) {
-      std::printf("%-34s %9.0f obs/s %8.1f MB/s  received %u/%u  bad %u  latency p50 %.0f us p99 %.0f us\n", name,
-                  r.seconds > 0 ? (r.received - 1) / r.seconds : 0.0,
+      std::printf("%-36s %7.0f obs/s %6.1f MB/s  received %u/%u lost %u bad %u  latency p50 %.0f us p99 %.0f us\n",
+                  name, r.seconds > 0 ? (r.received - 1) / r.seconds : 0.0,
                   r.seconds > 0 ? (r.received - 1) * sizeof(msg::Observation) / r.seconds / 1e6 : 0.0, r.received, n,
-                  r.bad, percentile(r.latency_us, 0.5), percentile(r.latency_us, 0.99));
+                  r.lost, r.bad, percentile(r.latency_us, 0.5), percentile(r.latency_us, 0.99));
     };
     if (role == "pair") {
       ReadResult r = run_pair(self, domain, profile, count, rate_hz);
       report(profile.c_str(), r, count);
-      return r.received == count && r.bad == 0 ? kExitOk : kExitError;
+      return r.received == count && r.bad == 0 && r.lost == 0 ? kExitOk : kExitError;
     }
     std::printf("Observation (%zu bytes) between two processes, %u samples per run\n", sizeof(msg::Observation), count);
     const double copy = memcpy_rate(count * 10);
-    std::printf("%-34s %9.0f obs/s %8.1f MB/s\n", "memcpy of the same bytes", copy, copy * sizeof(msg::Observation) / 1e6);
+    std::printf("%-36s %7.0f obs/s %6.1f MB/s\n", "memcpy of the same bytes", copy, copy * sizeof(msg::Observation) / 1e6);
     ReadResult base = run_pair(self, domain, "baseline", count, 0);
     report("out-of-the-box reliable QoS", base, count);
-    ReadResult tuned = run_pair(self, domain, "stream", count, 0);
-    report("vpf stream QoS", tuned, count);
-    ReadResult paced = run_pair(self, domain, "stream", std::min<uint32_t>(count, 20000), 2000);
-    report("vpf stream QoS, paced 2 kHz", paced, std::min<uint32_t>(count, 20000));
-    const double ratio = base.seconds > 0 && tuned.seconds > 0 ? base.seconds / tuned.seconds : 0;
-    std::printf("vpf stream / out-of-the-box throughput: %.2fx; vpf stream / memcpy: %.4f\n", ratio,
-                tuned.seconds > 0 ? (tuned.received - 1) / tuned.seconds / copy : 0.0);
-    const bool lossless = base.bad == 0 && tuned.bad == 0 && paced.bad == 0 && tuned.received == count;
+    ReadResult stream = run_pair(self, domain, "stream", count, 0);
+    report("vpf stream QoS (SHM transport)", stream, count);
+    ReadResult tuned = run_pair(self, domain, "image_stream", count, 0);
+    report("vpf image_stream QoS (data-sharing)", tuned, count);
+    const uint32_t paced_count = std::min<uint32_t>(count, 10000);
+    ReadResult paced = run_pair(self, domain, "image_stream", paced_count, 1000);
+    report("vpf image_stream QoS, paced 1 kHz", paced, paced_count);
+    auto rate = [](const ReadResult& r) { return r.seconds > 0 ? (r.received - 1) / r.seconds : 0.0; };
+    const double ratio = rate(base) > 0 ? rate(tuned) / rate(base) : 0;
+    std::printf("vpf image_stream / out-of-the-box throughput: %.2fx; / memcpy: %.4f\n", ratio,
+                rate(tuned) / copy);
+    // The out-of-the-box QoS is only the baseline: its losses are reported, not failed on.
+    const bool lossless = stream.bad + stream.lost + tuned.bad + tuned.lost + paced.bad + paced.lost == 0 &&
+                          tuned.received == count &&
+                          stream.received == count && paced.received == paced_count;
     return lossless ? kExitOk : kExitError;
   });
 }

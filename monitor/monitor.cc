@@ -24,7 +24,8 @@ StepInfo step_info(const msg::TrainerStatus& m) { return {{}, {}, m.epoch(), {},
 
 Monitor::Monitor(Participant& participant, bool reliable_streams) {
   const std::string_view stream = reliable_streams ? reader_profile(TrafficClass::stream) : kMonitorReaderProfile;
-  watch<msg::Observation>(participant, stream);
+  watch<msg::Observation>(participant,
+                          reliable_streams ? reader_profile(TrafficClass::image_stream) : kMonitorReaderProfile);
   watch<msg::Action>(participant, stream);
   watch<msg::StepResult>(participant, stream);
   watch<msg::RobotState>(participant, stream);

@@ -10,6 +10,7 @@
 namespace vpf {
 
 enum class TrafficClass {
+  image_stream,  // camera frames: reliable, lossless, data-sharing
   stream,   // training data: reliable, lossless
   event,    // episode markers, status: reliable, transient-local
   command,  // env commands: reliable
@@ -27,7 +28,7 @@ struct TopicTraits;  // specialised below, one per topic
     static constexpr TrafficClass traffic = traffic_class;       \
   };
 
-VPF_TOPIC(Observation, "vpf/observation", TrafficClass::stream)
+VPF_TOPIC(Observation, "vpf/observation", TrafficClass::image_stream)
 VPF_TOPIC(Action, "vpf/action", TrafficClass::stream)
 VPF_TOPIC(StepResult, "vpf/step_result", TrafficClass::stream)
 VPF_TOPIC(RobotState, "vpf/robot_state", TrafficClass::stream)

@@ -29,6 +29,7 @@ bool WriterCore::write(void* sample) {
   const auto give_up = std::chrono::steady_clock::now() + kWriteGiveUp;
   // Fast DDS 2.9: DataWriter::write(void*) returns bool (true = written).
   while (!writer_->write(sample)) {
+    ++blocked_writes_;
     if (stop_requested()) return false;
     if (std::chrono::steady_clock::now() > give_up)
       throw InputError("DDS write on " + topic_name_ + " blocked for " +

@@ -29,9 +29,12 @@ class WriterCore {
   // Waits until every matched reliable reader acknowledged every sample.
   bool wait_acknowledged(std::chrono::milliseconds timeout) const;
   const std::string& topic_name() const { return topic_name_; }
+  // How often write() found the history full and had to wait: back-pressure from readers.
+  uint64_t blocked_writes() const { return blocked_writes_; }
 
  private:
   Participant& participant_;
+  uint64_t blocked_writes_ = 0;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
   std::string topic_name_;
 };
@@ -52,6 +55,7 @@ class Writer {
     return core_.wait_for_readers(count, timeout);
   }
   bool wait_acknowledged(std::chrono::milliseconds timeout) const { return core_.wait_acknowledged(timeout); }
+  uint64_t blocked_writes() const { return core_.blocked_writes(); }
 
  private:
   WriterCore core_;

@@ -11,7 +11,8 @@
                  hosts on one network.
 
   Traffic classes (writer / reader profile pairs)
-    stream   observations, actions, step results, robot states: training data,
+    image_stream  observations: as stream, delivered by data-sharing (see below).
+    stream   actions, step results, robot states: training data,
              RELIABLE + KEEP_ALL, lossless. Tuned after FACTS.md's probe: a 64 MB
              segment and a 1024-deep port queue, heartbeats every 10 ms and no NACK
              delays (without these, lossless delivery ran at 3-9 k obs/s, not 40 k+).
@@ -160,6 +161,53 @@
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+    </data_reader>
+
+    <!-- image_stream: observations (12 KB each, the heaviest topic). Data-sharing, after
+         FACTS.md's second probe: the reader reads the writer's shared-memory pool directly,
+         which halved the context switches here (2 vCPUs under a hypervisor) and cut latency
+         from milliseconds to ~0.2 ms. Lossless only because extra_samples >= max_samples + 1:
+         a slot that a reader acknowledged inside take() is not reused for another 65 writes,
+         long after the reader finished copying it. Readers without data-sharing (the
+         monitor) get the same samples through the shared-memory transport. -->
+    <data_writer profile_name="vpf_image_stream_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <allocated_samples>64</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+          <extra_samples>65</extra_samples>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="vpf_image_stream_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>64</max_samples>
+          <allocated_samples>64</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>64</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>AUTOMATIC</kind></data_sharing>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_reader>
 
     <!-- Out-of-the-box Fast DDS QoS for a reliable stream, kept as the benchmark's baseline. -->

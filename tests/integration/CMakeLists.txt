@@ -14,3 +14,13 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-monitor vpf_bench_observation_delivery)
   gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
 endforeach()
+
+# Zero loss is not negotiable for training data: 20 000 observations between two
+# processes, every sequence number counted and every payload byte checked, under the
+# QoS vpf/observation uses (image_stream) and the plain stream class.
+add_test(NAME ObservationDelivery.ImageStreamLosesNothing
+         COMMAND vpf_bench_observation_delivery --role pair --profile image_stream --count 20000 --domain 117)
+add_test(NAME ObservationDelivery.StreamLosesNothing
+         COMMAND vpf_bench_observation_delivery --role pair --profile stream --count 20000 --domain 118)
+set_tests_properties(ObservationDelivery.ImageStreamLosesNothing ObservationDelivery.StreamLosesNothing
+                     PROPERTIES LABELS integration TIMEOUT 180)
