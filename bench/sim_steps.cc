@@ -17,22 +17,23 @@ int main(int argc, char** argv) {
     CliArgs args("vpf_bench_sim_steps", "Simulation steps/s with rendering, one core.");
     args.add_option("steps", "N", "steps to time", "20000");
     args.add_option("robot", "NAME", "robot", "irb4600");
+    args.add_option("path", "train|test|FILE.csv", "path (the KR6 reaches only 1.0 x 0.44 m: give it a CSV)", "train");
     if (!args.parse(argc, argv)) return kExitOk;
     const uint64_t steps = args.get_uint("steps");
     sim::SimConfig config;
     config.robot = args.get("robot");
-    config.path = "train";
+    config.path = args.get("path");
     sim::SimWorld world(config);
     uint8_t rgb[12288];
 
     auto timed = [&](const char* name, bool render, bool physics) {
-      world.begin_episode("train", +1, 1);
+      world.begin_episode(config.path, +1, 1);
       uint64_t done = 0;
       const int64_t start_ns = steady_clock_ns();
       while (done < steps) {
         if (render) world.observe(rgb);
         if (physics) {
-          if (world.expert_done()) world.begin_episode("train", done % 2 ? -1 : +1, 1);
+          if (world.expert_done()) world.begin_episode(config.path, done % 2 ? -1 : +1, 1);
           world.apply(world.expert_step(false), false, 0.0);
         }
         ++done;

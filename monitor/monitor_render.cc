@@ -43,18 +43,20 @@ std::string end_reason_name(msg::EndReason reason) {
 
 }  // namespace
 
+// rate_hz: over the last refresh interval; mean_hz: between the first and last sample.
 std::string render_table(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes,
                          double elapsed_s) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "vpf monitor  %.1f s\n%-20s %10s %10s %8s %5s %6s %8s %8s %9s %11s\n",
-                elapsed_s, "topic", "rate_hz", "count", "lost", "wr", "env", "episode", "step", "reward",
+  std::snprintf(line, sizeof line, "vpf monitor  %.1f s\n%-20s %9s %9s %9s %8s %4s %5s %8s %7s %8s %11s\n",
+                elapsed_s, "topic", "rate_hz", "mean_hz", "count", "lost", "wr", "env", "episode", "step", "reward",
                 "distance_mm");
   out << line;
   for (const auto& topic : topics) {
     const auto& last = topic.stats.last();
-    std::snprintf(line, sizeof line, "%-20s %10s %10llu %8llu %5zu %6s %8s %8s %9s %11s\n", topic.name.c_str(),
-                  fixed(topic.interval_rate_hz, 1).c_str(), static_cast<unsigned long long>(topic.stats.count()),
+    std::snprintf(line, sizeof line, "%-20s %9s %9s %9llu %8llu %4zu %5s %8s %7s %8s %11s\n", topic.name.c_str(),
+                  fixed(topic.interval_rate_hz, 1).c_str(), fixed(topic.stats.mean_rate_hz(), 1).c_str(),
+                  static_cast<unsigned long long>(topic.stats.count()),
                   static_cast<unsigned long long>(topic.stats.lost()), topic.stats.writers(),
                   optional_uint(last.env_id).c_str(), optional_uint(last.episode).c_str(),
                   optional_uint(last.step).c_str(), last.reward ? fixed(*last.reward, 1).c_str() : "-",
