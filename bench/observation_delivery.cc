@@ -1,7 +1,8 @@
 // Observation delivery between two processes over DDS: samples/s with zero loss under
-// RELIABLE, and one-way latency: vpf's image_stream QoS (data-sharing, what vpf/observation
-// uses) and its stream QoS (shared-memory transport) beside Fast DDS's out-of-the-box
-// reliable QoS and a plain memcpy of the same bytes.
+// RELIABLE, and one-way latency: vpf's stream QoS (what vpf/observation uses; tuned
+// shared-memory transport), with and without reader batching, and the opt-in
+// data-sharing image_stream QoS, beside Fast DDS's out-of-the-box reliable QoS and a
+// plain memcpy of the same bytes.
 //
 //   vpf_bench_observation_delivery [--count N] [--domain D]       (runs everything)
 //   ... --role writer|reader --profile stream|baseline            (one side, used internally)
@@ -124,9 +125,10 @@ double percentile(std::vector<double> values, double q) {
 
 // Runs the writer as a child process (this executable, --role writer) and reads here.
 ReadResult run_pair(const std::string& self, uint32_t domain, const std::string& profile, uint32_t count,
-                    double rate_hz) {
+                    double rate_hz, int batch_us = 0) {
   Participant participant(bench_dds(domain));
   Reader<msg::Observation> reader(participant, reader_profile_for(profile));
+  reader.set_batch_wait(std::chrono::microseconds(batch_us));
   const std::string count_text = std::to_string(count), domain_text = std::to_string(domain),
                     rate_text = std::to_string(rate_hz);
   pid_t child = fork();
@@ -165,7 +167,8 @@ int main(int argc, char** argv) {
     args.add_option("count", "N", "observations per run", "50000");
     args.add_option("domain", "D", "DDS domain id", "200");
     args.add_option("role", "all|pair|writer", "all: every measurement; pair: one profile", "all");
-    args.add_option("profile", "image_stream|stream|baseline", "QoS of a pair/writer run", "image_stream");
+    args.add_option("profile", "stream|image_stream|baseline", "QoS of a pair/writer run", "stream");
+    args.add_option("batch-us", "US", "reader batch wait after each wake-up (pair runs)", "0");
     args.add_option("rate-hz", "R", "writer pacing (0: unthrottled)", "0");
     if (!args.parse(argc, argv)) return kExitOk;
     const uint32_t count = static_cast<uint32_t>(args.get_uint("count"));
@@ -182,7 +185,7 @@ int main(int argc, char** argv) {
                   r.lost, r.bad, percentile(r.latency_us, 0.5), percentile(r.latency_us, 0.99));
     };
     if (role == "pair") {
-      ReadResult r = run_pair(self, domain, profile, count, rate_hz);
+      ReadResult r = run_pair(self, domain, profile, count, rate_hz, static_cast<int>(args.get_uint("batch-us")));
       report(profile.c_str(), r, count);
       return r.received == count && r.bad == 0 && r.lost == 0 ? kExitOk : kExitError;
     }
@@ -193,19 +196,20 @@ int main(int argc, char** argv) {
     report("out-of-the-box reliable QoS", base, count);
     ReadResult stream = run_pair(self, domain, "stream", count, 0);
     report("vpf stream QoS (SHM transport)", stream, count);
-    ReadResult tuned = run_pair(self, domain, "image_stream", count, 0);
-    report("vpf image_stream QoS (data-sharing)", tuned, count);
+    ReadResult batched = run_pair(self, domain, "stream", count, 0, 200);
+    report("vpf stream QoS, reader batch 200 us", batched, count);
+    ReadResult sharing = run_pair(self, domain, "image_stream", count, 0);
+    report("opt-in image_stream (data-sharing)", sharing, count);
     const uint32_t paced_count = std::min<uint32_t>(count, 10000);
-    ReadResult paced = run_pair(self, domain, "image_stream", paced_count, 1000);
-    report("vpf image_stream QoS, paced 1 kHz", paced, paced_count);
+    ReadResult paced = run_pair(self, domain, "stream", paced_count, 1000);
+    report("vpf stream QoS, paced 1 kHz", paced, paced_count);
     auto rate = [](const ReadResult& r) { return r.seconds > 0 ? (r.received - 1) / r.seconds : 0.0; };
-    const double ratio = rate(base) > 0 ? rate(tuned) / rate(base) : 0;
-    std::printf("vpf image_stream / out-of-the-box throughput: %.2fx; / memcpy: %.4f\n", ratio,
-                rate(tuned) / copy);
+    std::printf("vpf stream / out-of-the-box: %.2fx (batched %.2fx); vpf stream / memcpy: %.4f\n",
+                rate(stream) / std::max(rate(base), 1.0), rate(batched) / std::max(rate(base), 1.0),
+                rate(stream) / copy);
     // The out-of-the-box QoS is only the baseline: its losses are reported, not failed on.
-    const bool lossless = stream.bad + stream.lost + tuned.bad + tuned.lost + paced.bad + paced.lost == 0 &&
-                          tuned.received == count &&
-                          stream.received == count && paced.received == paced_count;
+    const bool lossless = stream.bad + stream.lost + batched.bad + batched.lost + paced.bad + paced.lost == 0 &&
+                          stream.received == count && batched.received == count && paced.received == paced_count;
     return lossless ? kExitOk : kExitError;
   });
 }

@@ -19,19 +19,22 @@ StepInfo step_info(const msg::RobotState& m) {
 StepInfo step_info(const msg::Episode& m) { return {m.env_id(), m.episode(), m.steps(), {}, {}}; }
 StepInfo step_info(const msg::EnvCommand& m) { return {m.env_id(), {}, {}, {}, {}}; }
 StepInfo step_info(const msg::TrainerStatus& m) { return {{}, {}, m.epoch(), {}, {}}; }
+StepInfo step_info(const msg::RecorderControl&) { return {}; }
+StepInfo step_info(const msg::RecorderStatus&) { return {}; }
 
 }  // namespace
 
 Monitor::Monitor(Participant& participant, bool reliable_streams) {
   const std::string_view stream = reliable_streams ? reader_profile(TrafficClass::stream) : kMonitorReaderProfile;
-  watch<msg::Observation>(participant,
-                          reliable_streams ? reader_profile(TrafficClass::image_stream) : kMonitorReaderProfile);
+  watch<msg::Observation>(participant, stream);
   watch<msg::Action>(participant, stream);
   watch<msg::StepResult>(participant, stream);
   watch<msg::RobotState>(participant, stream);
   watch<msg::Episode>(participant, reader_profile(TrafficClass::event));
   watch<msg::EnvCommand>(participant, reader_profile(TrafficClass::command));
   watch<msg::TrainerStatus>(participant, reader_profile(TrafficClass::event));
+  watch<msg::RecorderControl>(participant, reader_profile(TrafficClass::command));
+  watch<msg::RecorderStatus>(participant, reader_profile(TrafficClass::event));
 }
 
 Monitor::~Monitor() { stop(); }

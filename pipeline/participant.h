@@ -35,6 +35,12 @@ class Participant {
     });
   }
 
+  // A topic with a type support of the caller's (the recorder's raw types). The first
+  // call for a name decides its type; later calls return the same topic.
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type) {
+    return topic_for(name, [&] { return type; });
+  }
+
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
   const DdsOptions& options() const { return options_; }

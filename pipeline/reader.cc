@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <thread>
+#include <thread>
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/BaseStatus.hpp>
@@ -40,7 +41,10 @@ bool ReaderCore::wait_for_data(std::chrono::nanoseconds timeout) {
     if (left <= std::chrono::nanoseconds::zero()) return false;
     const auto slice = std::min<std::chrono::nanoseconds>(left, kStopPollInterval);
     eprosima::fastrtps::Duration_t wait(0, static_cast<uint32_t>(slice.count()));
-    if (wait_set_.wait(active, wait) == ReturnCode_t::RETCODE_OK) return true;
+    if (wait_set_.wait(active, wait) == ReturnCode_t::RETCODE_OK) {
+      if (batch_wait_.count() > 0) std::this_thread::sleep_for(batch_wait_);
+      return true;
+    }
   }
   return false;
 }

@@ -29,6 +29,11 @@ class ReaderCore {
   size_t matched_writers() const;
   bool wait_for_writers(size_t count, std::chrono::milliseconds timeout) const;
   uint64_t lost_samples() const;  // as Fast DDS counts them (SampleLostStatus)
+  // After waking up for data, wait this long before taking, so one wake-up takes a batch.
+  // Each wake-up is a futex round trip through the hypervisor here; batching 200 us
+  // raised lossless throughput from ~13 k to ~20 k obs/s (bench/observation_delivery)
+  // at the cost of that much latency. Off (0) by default: lock-step RL wants latency.
+  void set_batch_wait(std::chrono::microseconds wait) { batch_wait_ = wait; }
   eprosima::fastdds::dds::DataReader* raw() { return reader_; }
   const std::string& topic_name() const { return topic_name_; }
 
@@ -37,6 +42,7 @@ class ReaderCore {
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
   eprosima::fastdds::dds::WaitSet wait_set_;
   std::string topic_name_;
+  std::chrono::microseconds batch_wait_{0};
 };
 
 template <class T>
@@ -70,6 +76,7 @@ class Reader {
     return core_.wait_for_writers(count, timeout);
   }
   uint64_t lost_samples() const { return core_.lost_samples(); }
+  void set_batch_wait(std::chrono::microseconds wait) { core_.set_batch_wait(wait); }
 
  private:
   // Takes what is there now. Returns true if anything was taken.

@@ -10,7 +10,7 @@
 namespace vpf {
 
 enum class TrafficClass {
-  image_stream,  // camera frames: reliable, lossless, data-sharing
+  image_stream,  // opt-in: stream over data-sharing (faster; lost wake-ups, see the profile file)
   stream,   // training data: reliable, lossless
   event,    // episode markers, status: reliable, transient-local
   command,  // env commands: reliable
@@ -28,13 +28,15 @@ struct TopicTraits;  // specialised below, one per topic
     static constexpr TrafficClass traffic = traffic_class;       \
   };
 
-VPF_TOPIC(Observation, "vpf/observation", TrafficClass::image_stream)
+VPF_TOPIC(Observation, "vpf/observation", TrafficClass::stream)
 VPF_TOPIC(Action, "vpf/action", TrafficClass::stream)
 VPF_TOPIC(StepResult, "vpf/step_result", TrafficClass::stream)
 VPF_TOPIC(RobotState, "vpf/robot_state", TrafficClass::stream)
 VPF_TOPIC(Episode, "vpf/episode", TrafficClass::event)
 VPF_TOPIC(EnvCommand, "vpf/env_command", TrafficClass::command)
 VPF_TOPIC(TrainerStatus, "vpf/trainer_status", TrafficClass::event)
+VPF_TOPIC(RecorderControl, "vpf/recorder_control", TrafficClass::command)
+VPF_TOPIC(RecorderStatus, "vpf/recorder_status", TrafficClass::event)
 
 #undef VPF_TOPIC
 

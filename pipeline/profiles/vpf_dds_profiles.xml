@@ -11,13 +11,13 @@
                  hosts on one network.
 
   Traffic classes (writer / reader profile pairs)
-    image_stream  observations: as stream, delivered by data-sharing (see below).
-    stream   actions, step results, robot states: training data,
+    stream   observations, actions, step results, robot states: training data,
              RELIABLE + KEEP_ALL, lossless. Tuned after FACTS.md's probe: a 64 MB
              segment and a 1024-deep port queue, heartbeats every 10 ms and no NACK
              delays (without these, lossless delivery ran at 3-9 k obs/s, not 40 k+).
-             Data-sharing is OFF: with a VOLATILE writer it reuses a slot the reader
-             has acknowledged but not finished reading, which lost samples under load.
+             Data-sharing is OFF: out of the box (AUTOMATIC) it lost samples under load,
+             and even the fixed variant below lost wake-ups with several readers.
+    image_stream  opt-in data-sharing variant of stream (see below).
     event    episode begin/end, trainer status: RELIABLE, TRANSIENT_LOCAL, so a
              late joiner (monitor, recorder) still gets the recent history.
     command  env commands: RELIABLE, KEEP_ALL.
@@ -163,13 +163,15 @@
       </qos>
     </data_reader>
 
-    <!-- image_stream: observations (12 KB each, the heaviest topic). Data-sharing, after
-         FACTS.md's second probe: the reader reads the writer's shared-memory pool directly,
-         which halved the context switches here (2 vCPUs under a hypervisor) and cut latency
-         from milliseconds to ~0.2 ms. Lossless only because extra_samples >= max_samples + 1:
-         a slot that a reader acknowledged inside take() is not reused for another 65 writes,
-         long after the reader finished copying it. Readers without data-sharing (the
-         monitor) get the same samples through the shared-memory transport. -->
+    <!-- image_stream: data-sharing variant of the stream class, OPT-IN (not used by any
+         topic). After FACTS.md's second probe: extra_samples >= max_samples + 1 keeps a slot
+         a reader acknowledged inside take() from being reused while it copies. It doubles
+         throughput here (27 k vs 13 k obs/s, latency 0.2 ms instead of ms) and passed 20 000-
+         sample runs with one reader, BUT with two data-sharing readers in one process (two
+         domains) the last 1-9 samples of an episode were never delivered in 4 of 6 runs
+         (the writer then timed out waiting for acknowledgements, heartbeat 10 ms or not):
+         Fast DDS 2.9's data-sharing notification loses a wake-up. Zero loss comes first, so
+         vpf/observation uses the stream class; bench/observation_delivery measures both. -->
     <data_writer profile_name="vpf_image_stream_writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
@@ -190,6 +192,11 @@
         <publishMode><kind>SYNCHRONOUS</kind></publishMode>
         <data_sharing><kind>AUTOMATIC</kind></data_sharing>
       </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
       <historyMemoryPolicy>PREALLOCATED</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="vpf_image_stream_reader">

@@ -1,4 +1,5 @@
 // `vpf sim --mode env`: the simulation as a lock-step RL environment on DDS.
+#include <cmath>
 #include <cstdio>
 
 #include "pipeline/clock.h"
@@ -58,8 +59,14 @@ class EnvSession {
             return;
           }
           if (running_) end_episode(true);
-          begin({s.data.path().empty() ? current_path_ : s.data.path(), s.data.direction() < 0 ? -1 : +1,
-                 s.data.seed(), s.data.mode(), s.data.max_steps()});
+          try {
+            begin({s.data.path().empty() ? current_path_ : s.data.path(), s.data.direction() < 0 ? -1 : +1,
+                   s.data.seed(), s.data.mode(), s.data.max_steps()});
+          } catch (const std::exception& e) {
+            // A bad reset (unknown path file, unreachable path) must not end the environment.
+            ++summary_.rejected_resets;
+            std::fprintf(stderr, "vpf sim [env %u]: reset refused: %s\n", config_.env_id, e.what());
+          }
         },
         timeout);
   }
@@ -71,6 +78,12 @@ class EnvSession {
           if (!running_ || !for_me(a.key().env_id())) return;
           if (a.key().episode() != episode_ || a.key().step() != step_) {
             ++summary_.stale_actions;  // an answer to an older observation: ignore it
+            return;
+          }
+          if (!std::isfinite(a.dx_m()) || !std::isfinite(a.dy_m()) || !std::isfinite(a.dyaw_rad())) {
+            if (summary_.invalid_actions++ == 0)
+              std::fprintf(stderr, "vpf sim [env %u]: ignoring an action with non-finite values (episode %u step %u)\n",
+                           config_.env_id, episode_, step_);
             return;
           }
           apply(a);

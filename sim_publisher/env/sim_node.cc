@@ -160,11 +160,14 @@ std::string describe(const RunSummary& s) {
   char text[384];
   std::snprintf(text, sizeof text,
                 "episodes %u (completed %u), steps %llu, mean distance to path %.3f mm, axis energy %.1f J, "
-                "wall %.2f s (%.0f steps/s)%s",
+                "wall %.2f s (%.0f steps/s)",
                 s.episodes, s.completed, static_cast<unsigned long long>(s.steps), s.mean_distance_m * 1e3, s.energy_j,
-                s.wall_s, s.wall_s > 0 ? s.steps / s.wall_s : 0.0,
-                s.stale_actions ? (", stale actions ignored " + std::to_string(s.stale_actions)).c_str() : "");
-  return text;
+                s.wall_s, s.wall_s > 0 ? s.steps / s.wall_s : 0.0);
+  std::string line = text;
+  if (s.stale_actions) line += ", stale actions ignored " + std::to_string(s.stale_actions);
+  if (s.invalid_actions) line += ", non-finite actions ignored " + std::to_string(s.invalid_actions);
+  if (s.rejected_resets) line += ", resets refused " + std::to_string(s.rejected_resets);
+  return line;
 }
 
 }  // namespace vpf::sim

@@ -24,6 +24,8 @@ struct RunSummary {
   double energy_j = 0;
   double wall_s = 0;
   uint64_t stale_actions = 0;   // env mode: actions for a step that was not current
+  uint64_t invalid_actions = 0; // env mode: actions with NaN / infinite values, ignored
+  uint64_t rejected_resets = 0; // env mode: resets naming a path that could not be loaded
   void add_episode(const EpisodeTracker& episode);
 };
 

@@ -17,10 +17,10 @@ endforeach()
 
 # Zero loss is not negotiable for training data: 20 000 observations between two
 # processes, every sequence number counted and every payload byte checked, under the
-# QoS vpf/observation uses (image_stream) and the plain stream class.
-add_test(NAME ObservationDelivery.ImageStreamLosesNothing
-         COMMAND vpf_bench_observation_delivery --role pair --profile image_stream --count 20000 --domain 117)
+# QoS vpf/observation uses (stream), with and without reader batching.
 add_test(NAME ObservationDelivery.StreamLosesNothing
-         COMMAND vpf_bench_observation_delivery --role pair --profile stream --count 20000 --domain 118)
-set_tests_properties(ObservationDelivery.ImageStreamLosesNothing ObservationDelivery.StreamLosesNothing
+         COMMAND vpf_bench_observation_delivery --role pair --profile stream --count 20000 --domain 117)
+add_test(NAME ObservationDelivery.BatchedStreamLosesNothing
+         COMMAND vpf_bench_observation_delivery --role pair --profile stream --batch-us 200 --count 20000 --domain 118)
+set_tests_properties(ObservationDelivery.StreamLosesNothing ObservationDelivery.BatchedStreamLosesNothing
                      PROPERTIES LABELS integration TIMEOUT 180)

@@ -4,6 +4,7 @@
 // DDS domains: 111.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 
 #include "pipeline/writer.h"
@@ -56,6 +57,12 @@ TEST(SimEnvLockstep, DrivenStepByStepToThePathEnd) {
   ASSERT_TRUE(actions.wait_for_readers(2, std::chrono::seconds(20)));
   ASSERT_TRUE(observations.wait_for_writers(2, std::chrono::seconds(20)));
 
+  msg::EnvCommand bad_reset;  // names a file that does not exist: refused, env 2 keeps running
+  bad_reset.env_id(2);
+  bad_reset.kind(msg::COMMAND_RESET);
+  bad_reset.path("/nonexistent/path.csv");
+  ASSERT_TRUE(commands.write(bad_reset));
+
   msg::EnvCommand reset;
   reset.env_id(2);
   reset.kind(msg::COMMAND_RESET);
@@ -72,8 +79,9 @@ TEST(SimEnvLockstep, DrivenStepByStepToThePathEnd) {
     auto obs = next_for_env(observations, 2, other_envs);
     ASSERT_TRUE(obs) << "no observation for step " << steps << "\n" << env2.stderr_text();
     ASSERT_EQ(obs->key().step(), steps);
-    if (steps == 3) {  // an answer to an old step must be ignored
+    if (steps == 3) {  // an answer to an old step, and a non-finite action, must be ignored
       ASSERT_TRUE(actions.write(action_for(sim::step_key(2, obs->key().episode(), 1), {0.05, 0.05})));
+      ASSERT_TRUE(actions.write(action_for(obs->key(), {NAN, 0.0})));
     }
     // Act as the expert from what the observation says of the TCP.
     const size_t target = std::min<size_t>(steps + 1, path.waypoints_m.size() - 1);
@@ -105,6 +113,9 @@ TEST(SimEnvLockstep, DrivenStepByStepToThePathEnd) {
   EXPECT_EQ(env1.wait(std::chrono::seconds(20)), 0) << env1.stderr_text();
   EXPECT_EQ(env2.wait(std::chrono::seconds(20)), 0) << env2.stderr_text();
   EXPECT_NE(env2.stdout_text().find("stale actions ignored 1"), std::string::npos) << env2.stdout_text();
+  EXPECT_NE(env2.stdout_text().find("non-finite actions ignored 1"), std::string::npos) << env2.stdout_text();
+  EXPECT_NE(env2.stdout_text().find("resets refused 1"), std::string::npos) << env2.stdout_text();
+  EXPECT_NE(env2.stderr_text().find("/nonexistent/path.csv"), std::string::npos) << env2.stderr_text();
 }
 
 }  // namespace
