@@ -26,6 +26,13 @@ target_compile_options(vpf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unus
 add_library(vpf_root_includes INTERFACE)
 target_include_directories(vpf_root_includes INTERFACE ${CMAKE_SOURCE_DIR})
 
+# Stamped into recordings' metadata.
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE VPF_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VPF_GIT_REVISION)
+  set(VPF_GIT_REVISION "unknown")
+endif()
+
 find_package(Threads REQUIRED)
 find_package(fastcdr REQUIRED)
 find_package(fastrtps 2.9 REQUIRED)
@@ -59,6 +66,7 @@ else()
   add_subdirectory(pipeline)
   add_subdirectory(sim_publisher)
   add_subdirectory(monitor)
+  add_subdirectory(recorder)
   add_subdirectory(cli)
 endif()
 

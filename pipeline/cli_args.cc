@@ -28,8 +28,14 @@ void CliArgs::add_switch(const std::string& name, const std::string& help) {
 bool CliArgs::parse(int argc, const char* const* argv) {
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
-    if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "'");
-    std::string name = arg.substr(2);
+    // "-o FILE": single-letter options may take one dash.
+    const bool short_form = arg.size() == 2 && arg[0] == '-' && arg[1] != '-';
+    if (arg.rfind("--", 0) != 0 && !short_form) {
+      if (positionals_.size() >= max_positionals_) throw UsageError("unexpected argument '" + arg + "'");
+      positionals_.push_back(arg);
+      continue;
+    }
+    std::string name = arg.substr(short_form ? 1 : 2);
     std::optional<std::string> inline_value;
     if (auto eq = name.find('='); eq != std::string::npos) {
       inline_value = name.substr(eq + 1);
@@ -52,7 +58,14 @@ bool CliArgs::parse(int argc, const char* const* argv) {
     std::fputs(help_text().c_str(), stdout);
     return false;
   }
+  if (positionals_.size() < min_positionals_) throw UsageError("missing argument: " + positional_usage_);
   return true;
+}
+
+void CliArgs::allow_positionals(const std::string& usage, size_t min_count, size_t max_count) {
+  positional_usage_ = usage;
+  min_positionals_ = min_count;
+  max_positionals_ = max_count;
 }
 
 const CliArgs::Option& CliArgs::option(const std::string& name) const {
@@ -98,10 +111,11 @@ bool CliArgs::get_switch(const std::string& name) const { return has(name); }
 
 std::string CliArgs::help_text() const {
   std::ostringstream out;
-  out << "usage: " << command_ << " [options]\n" << summary_ << "\n\noptions:\n";
+  out << "usage: " << command_ << (positional_usage_.empty() ? "" : " " + positional_usage_) << " [options]\n"
+      << summary_ << "\n\noptions:\n";
   for (const auto& name : order_) {
     const Option& opt = options_.at(name);
-    std::string left = "  --" + name + (opt.value_name.empty() ? "" : " <" + opt.value_name + ">");
+    std::string left = (name.size() == 1 ? "  -" : "  --") + name + (opt.value_name.empty() ? "" : " <" + opt.value_name + ">");
     out << left;
     out << std::string(left.size() < 32 ? 32 - left.size() : 1, ' ') << opt.help;
     if (!opt.default_value.empty()) out << " [default: " << opt.default_value << "]";

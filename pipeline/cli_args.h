@@ -19,6 +19,9 @@ class CliArgs {
   void add_option(const std::string& name, const std::string& value_name,
                   const std::string& help, const std::string& default_value = "");
   void add_switch(const std::string& name, const std::string& help);
+  // Arguments without dashes (e.g. "vpf replay RUN.mcap"): between min and max of them.
+  void allow_positionals(const std::string& usage, size_t min_count, size_t max_count);
+  const std::vector<std::string>& positionals() const { return positionals_; }
 
   // Returns false when --help was given (help is printed to stdout).
   // Throws UsageError for unknown options, missing values, stray arguments.
@@ -47,6 +50,9 @@ class CliArgs {
   std::string summary_;
   std::vector<std::string> order_;
   std::map<std::string, Option> options_;
+  std::string positional_usage_;
+  size_t min_positionals_ = 0, max_positionals_ = 0;
+  std::vector<std::string> positionals_;
 };
 
 }  // namespace vpf

@@ -49,6 +49,10 @@ Participant::~Participant() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+void Participant::throw_type_support_clash(const std::string& name) {
+  throw InputError("DDS topic " + name + " is already used with another type support in this participant");
+}
+
 dds::Topic* Participant::create_topic(const std::string& name, dds::TypeSupport type) {
   if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK)
     throw InputError("could not register DDS type " + type.get_type_name());

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <typeinfo>
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
@@ -50,6 +51,7 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic_for(const std::string& name, MakeType make_type);
   eprosima::fastdds::dds::Topic* create_topic(const std::string& name,
                                               eprosima::fastdds::dds::TypeSupport type);
+  [[noreturn]] static void throw_type_support_clash(const std::string& name);
 
   DdsOptions options_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
@@ -57,13 +59,22 @@ class Participant {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex topics_mutex_;
   std::map<std::string, eprosima::fastdds::dds::Topic*> topics_;
+  std::map<std::string, std::string> topic_support_;  // C++ type of each topic's TypeSupport
 };
 
 template <class MakeType>
 eprosima::fastdds::dds::Topic* Participant::topic_for(const std::string& name, MakeType make_type) {
   std::lock_guard lock(topics_mutex_);
-  if (auto it = topics_.find(name); it != topics_.end()) return it->second;
-  return create_topic(name, make_type());
+  eprosima::fastdds::dds::TypeSupport type = make_type();
+  const std::string support = typeid(*type.get()).name();
+  if (auto it = topics_.find(name); it != topics_.end()) {
+    // One participant holds one topic per name: a typed and a raw (recorder) view of the
+    // same topic would make one side serialize the other's samples.
+    if (topic_support_[name] != support) throw_type_support_clash(name);
+    return it->second;
+  }
+  topic_support_[name] = support;
+  return create_topic(name, type);
 }
 
 }  // namespace vpf

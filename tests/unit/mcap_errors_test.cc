@@ -85,7 +85,9 @@ TEST(McapErrors, TruncatedFileIsRefusedWithItsNameAtEveryLength) {
     testing::write_bytes(cut, bytes.data(), size);
     std::string error = read_error(cut);
     ASSERT_EQ(error.rfind(cut + ": ", 0), 0u) << "at " << size << " bytes: '" << error << "'";
-    if (size >= 40) EXPECT_NE(error.find("cut short"), std::string::npos) << error;
+    if (size >= 40) {
+      EXPECT_NE(error.find("cut short"), std::string::npos) << error;
+    }
   }
   testing::write_bytes(cut, bytes.data(), bytes.size() - 1);
   EXPECT_EQ(read_error(cut), cut + ": incomplete: no closing magic at offset " +

@@ -65,3 +65,27 @@ TEST(DdsOptions, DomainIdRange) {
 
 }  // namespace
 }  // namespace vpf
+
+namespace vpf {
+namespace {
+
+TEST(CliArgs, PositionalsAndShortOptions) {
+  CliArgs args("vpf test", "positional test");
+  args.add_option("o", "FILE", "output");
+  args.allow_positionals("IN [OUT]", 1, 2);
+  std::vector<const char*> argv{"vpf-test", "in.mcap", "-o", "x.mcap", "out.mcap"};
+  ASSERT_TRUE(args.parse(static_cast<int>(argv.size()), argv.data()));
+  EXPECT_EQ(args.positionals(), (std::vector<std::string>{"in.mcap", "out.mcap"}));
+  EXPECT_EQ(args.get("o"), "x.mcap");
+  CliArgs none("vpf test", "positional test");
+  none.allow_positionals("IN", 1, 1);
+  std::vector<const char*> empty{"vpf-test"};
+  EXPECT_THROW(none.parse(1, empty.data()), UsageError);
+  CliArgs too_many("vpf test", "positional test");
+  too_many.allow_positionals("IN", 1, 1);
+  std::vector<const char*> three{"vpf-test", "a", "b"};
+  EXPECT_THROW(too_many.parse(3, three.data()), UsageError);
+}
+
+}  // namespace
+}  // namespace vpf

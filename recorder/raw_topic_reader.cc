@@ -1,0 +1,58 @@
+#include "recorder/raw_topic_reader.h"
+
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+
+#include "pipeline/stop.h"
+#include "recorder/raw_type.h"
+
+namespace vpf::recorder {
+
+eprosima::fastdds::dds::Topic* raw_topic(Participant& participant, const TopicInfo& topic) {
+  return participant.topic(topic.topic, eprosima::fastdds::dds::TypeSupport(
+                                            new RawPubSubType(topic.type_name, topic.max_serialized_bytes)));
+}
+
+RawTopicReader::RawTopicReader(Participant& participant, const TopicInfo& topic, size_t topic_index,
+                               MessageQueue& queue)
+    : core_(participant, raw_topic(participant, topic), topic.reader_profile),
+      topic_index_(topic_index),
+      queue_(queue),
+      thread_([this] { run(); }) {}
+
+RawTopicReader::~RawTopicReader() { stop(); }
+
+void RawTopicReader::stop() {
+  stopping_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void RawTopicReader::run() {
+  RawSample sample;
+  eprosima::fastdds::dds::SampleInfo info;
+  auto take_all = [&] {
+    bool took = false;
+    while (core_.raw()->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      took = true;
+      if (!info.valid_data) continue;
+      const SampleIdentity id = identity_of(info);
+      RecordedMessage message;
+      message.topic_index = topic_index_;
+      message.sequence = id.sequence_number;
+      message.log_time_ns = static_cast<uint64_t>(id.reception_stamp_ns);
+      message.publish_time_ns = static_cast<uint64_t>(id.source_stamp_ns);
+      message.cdr = std::move(sample.cdr);
+      queue_.push(std::move(message));
+      ++received_;
+    }
+    return took;
+  };
+  while (!stopping_) {
+    if (take_all()) continue;
+    // After SIGINT wait_for_data returns at once; the owner stops us after draining.
+    if (!core_.wait_for_data(std::chrono::milliseconds(50)) && stop_requested())
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  take_all();  // what arrived while stopping
+  finished_ = true;
+}
+}  // namespace vpf::recorder

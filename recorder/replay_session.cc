@@ -1,0 +1,135 @@
+#include "recorder/replay_session.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <thread>
+
+#include "pipeline/clock.h"
+#include "pipeline/errors.h"
+#include "pipeline/stop.h"
+#include "pipeline/writer.h"
+#include "recorder/control.h"
+#include "recorder/mcap/mcap_reader.h"
+#include "recorder/raw_topic_reader.h"
+#include "recorder/raw_type.h"
+#include "recorder/topic_catalog.h"
+
+namespace vpf::recorder {
+namespace {
+
+struct StopReplay {};  // thrown out of the reader's callback to end playback
+
+// A channel of the file, and the raw writer that plays it.
+struct PlayedChannel {
+  const TopicInfo* topic = nullptr;
+  std::unique_ptr<WriterCore> writer;
+  uint64_t messages = 0;
+};
+
+std::map<uint16_t, PlayedChannel> open_channels(const ReplayOptions& options, mcap::McapReader& reader,
+                                                Participant& participant) {
+  std::map<uint16_t, PlayedChannel> played;
+  for (const auto& wanted : options.topics) {
+    bool found = false;
+    for (const auto& [id, channel] : reader.channels()) found |= channel.topic == wanted;
+    if (!found) throw InputError(options.file + ": no channel for topic '" + wanted + "' in this recording");
+  }
+  for (const auto& [id, channel] : reader.channels()) {
+    if (!options.topics.empty() &&
+        std::find(options.topics.begin(), options.topics.end(), channel.topic) == options.topics.end())
+      continue;
+    const TopicInfo* topic = find_topic(channel.topic);
+    if (!topic) {
+      std::fprintf(stderr, "vpf replay: skipping channel '%s': not a vpf topic\n", channel.topic.c_str());
+      continue;
+    }
+    PlayedChannel entry;
+    entry.topic = topic;
+    entry.writer = std::make_unique<WriterCore>(participant, raw_topic(participant, *topic), topic->writer_profile);
+    played.emplace(id, std::move(entry));
+  }
+  if (played.empty()) throw InputError(options.file + ": nothing to replay");
+  return played;
+}
+
+void wait_for_subscribers(const ReplayOptions& options, std::map<uint16_t, PlayedChannel>& played) {
+  if (options.wait_subscribers == 0) return;
+  // Training reads observations; any channel will do for other selections.
+  WriterCore* gate = played.begin()->second.writer.get();
+  for (auto& [id, channel] : played)
+    if (channel.topic->topic == "vpf/observation") gate = channel.writer.get();
+  if (!options.quiet)
+    std::fprintf(stderr, "vpf replay: waiting for %u subscriber(s) of %s (--wait-subscribers 0 to skip)\n",
+                 options.wait_subscribers, gate->topic_name().c_str());
+  const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(options.wait_timeout_s * 1e3));
+  if (!gate->wait_for_readers(options.wait_subscribers, timeout) && !stop_requested())
+    std::fprintf(stderr, "vpf replay: warning: no subscriber after %.0f s, publishing anyway\n", options.wait_timeout_s);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the other topics' readers match too
+}
+
+}  // namespace
+
+ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
+  mcap::McapReader reader(options.file);
+  auto played = open_channels(options, reader, participant);
+  ControlChannel control(participant.options(), "replay", options.file);
+  wait_for_subscribers(options, played);
+
+  const mcap::Statistics stats = reader.statistics();
+  mcap::ReadFilter filter;
+  for (const auto& [id, channel] : played) filter.channel_ids.insert(id);
+  filter.start_ns = stats.start_ns + static_cast<uint64_t>(options.start_s * 1e9);
+  if (options.end_s >= 0) filter.end_ns = stats.start_ns + static_cast<uint64_t>(options.end_s * 1e9);
+  const double selection_s = ((options.end_s >= 0 ? filter.end_ns : stats.end_ns) - filter.start_ns) * 1e-9;
+
+  ReplaySummary summary;
+  const int64_t start_ns = steady_clock_ns();
+  RawSample sample;
+  try {
+    do {
+      int64_t wall_origin_ns = steady_clock_ns();
+      int64_t last_poll_ns = 0;
+      std::optional<uint64_t> first_log_ns;
+      reader.for_each_message(
+          [&](const mcap::Message& m) {
+            PlayedChannel& channel = played.at(m.channel_id);
+            sample.cdr.assign(m.data, m.data + m.size);
+            if (options.episode && channel.topic->episode_of(sample.cdr) != options.episode) return;
+            if (!first_log_ns) first_log_ns = m.log_time_ns;
+            const double position_s = (m.log_time_ns - *first_log_ns) * 1e-9;
+            // Controls are polled at most every 20 ms: a poll is a DDS take.
+            for (int64_t now = steady_clock_ns(); now - last_poll_ns > 20'000'000; now = steady_clock_ns()) {
+              last_poll_ns = now;
+              if (stop_requested() || control.stop_requested()) throw StopReplay{};
+              if (!control.paused()) break;
+              const int64_t paused_at = now;
+              control.publish_status("paused", summary.messages, 0, position_s, selection_s);
+              std::this_thread::sleep_for(std::chrono::milliseconds(20));
+              wall_origin_ns += steady_clock_ns() - paused_at;  // the recording's clock stood still
+            }
+            if (!options.max_speed) {
+              const int64_t due_ns = wall_origin_ns + static_cast<int64_t>(position_s * 1e9 / options.rate);
+              const int64_t wait_ns = due_ns - steady_clock_ns();
+              if (wait_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
+            }
+            if (!channel.writer->write(&sample)) throw StopReplay{};
+            ++channel.messages;
+            ++summary.messages;
+            control.publish_status("running", summary.messages, 0, position_s, selection_s);
+          },
+          filter);
+      ++summary.loops;
+    } while (options.loop && !stop_requested());
+  } catch (const StopReplay&) {
+  }
+  for (auto& [id, channel] : played) {
+    channel.writer->wait_acknowledged(std::chrono::seconds(10));
+    summary.messages_per_topic[channel.topic->topic] += channel.messages;
+  }
+  summary.wall_s = (steady_clock_ns() - start_ns) * 1e-9;
+  control.publish_status("finished", summary.messages, 0, selection_s, selection_s, true);
+  return summary;
+}
+
+}  // namespace vpf::recorder
