@@ -1,4 +1,5 @@
 // vpf record: subscribe to vpf topics and write every sample to MCAP (record_session.h).
+#include <csignal>
 #include <cstdio>
 
 #include "pipeline/cli_args.h"
@@ -48,6 +49,8 @@ int main(int argc, char** argv) {
     options.quiet = args.get_switch("quiet");
 
     install_stop_signals();
+    // A file-size limit (ulimit -f) should end the recording with an error, not a signal.
+    std::signal(SIGXFSZ, SIG_IGN);
     Participant participant(dds_options_from(args, "vpf record"));
     options.metadata = {{"vpf_version", recorder::vpf_version()},
                         {"git_revision", recorder::vpf_git_revision()},

@@ -88,6 +88,12 @@ RecordSummary record(const RecordOptions& options, Participant& participant) {
   std::vector<std::unique_ptr<RawTopicReader>> readers;
   for (size_t i = 0; i < options.topics.size(); ++i)
     readers.push_back(std::make_unique<RawTopicReader>(participant, *options.topics[i], i, queue));
+  // On any exit (an exception from a full disk included) the queue is closed before the
+  // readers are joined, so a reader blocked on a full queue can finish.
+  struct QueueCloser {
+    MessageQueue& queue;
+    ~QueueCloser() { queue.close(); }
+  } closer{queue};
   ControlChannel control(participant.options(), "record", options.output_file);
 
   const int64_t start_ns = steady_clock_ns();

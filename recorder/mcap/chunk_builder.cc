@@ -9,8 +9,10 @@
 namespace vpf::mcap {
 
 ChunkBuilder::ChunkBuilder(size_t expected_size_bytes) : crc_state_(kCrc32Init) {
-  // Room for one more message past the threshold, which is when the chunk is closed.
-  records_.reserve(expected_size_bytes + expected_size_bytes / 4 + 4096);
+  // Room for one more message past the threshold, which is when the chunk is closed;
+  // larger chunks grow on demand rather than reserving gigabytes up front.
+  const size_t cap = size_t{64} << 20;
+  records_.reserve(std::min(expected_size_bytes, cap) + std::min(expected_size_bytes, cap) / 4 + 4096);
 }
 
 void ChunkBuilder::add_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,

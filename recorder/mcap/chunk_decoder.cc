@@ -31,10 +31,6 @@ DecodedChunk ChunkDecoder::decode(const std::string& file, uint64_t offset,
     }
     chunk.records = h.records;
   } else {
-    if (h.uncompressed_size > (uint64_t{1} << 40)) {
-      throw McapError(file, "malformed " + where + ": implausible uncompressed_size " +
-                                std::to_string(h.uncompressed_size));
-    }
     std::string problem = decompressor_.decompress(h.compression, h.records, h.records_size,
                                                    h.uncompressed_size, buffer);
     if (!problem.empty()) throw McapError(file, "cannot decompress " + where + ": " + problem);

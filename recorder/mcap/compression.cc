@@ -8,6 +8,30 @@
 #include <stdexcept>
 
 namespace vpf::mcap {
+namespace {
+
+// What the zstd frames in [data, data + size) decompress to, from their headers; UNKNOWN
+// when a frame does not say, ERROR when the bytes are not zstd frames.
+unsigned long long zstd_content_size(const uint8_t* data, size_t size) {
+  unsigned long long total = 0;
+  bool unknown = false;
+  while (size > 0) {
+    unsigned long long frame = ZSTD_getFrameContentSize(data, size);
+    if (frame == ZSTD_CONTENTSIZE_ERROR) return ZSTD_CONTENTSIZE_ERROR;
+    if (frame == ZSTD_CONTENTSIZE_UNKNOWN) {
+      unknown = true;
+    } else {
+      total += frame;
+    }
+    size_t used = ZSTD_findFrameCompressedSize(data, size);
+    if (ZSTD_isError(used) || used == 0) return ZSTD_CONTENTSIZE_ERROR;
+    data += used;
+    size -= used;
+  }
+  return unknown ? ZSTD_CONTENTSIZE_UNKNOWN : total;
+}
+
+}  // namespace
 
 std::string_view compression_name(Compression compression) {
   switch (compression) {
@@ -90,13 +114,25 @@ ChunkDecompressor::~ChunkDecompressor() {
 std::string ChunkDecompressor::decompress(std::string_view compression, const uint8_t* data,
                                           size_t size, uint64_t uncompressed_size,
                                           ByteBuffer& out) {
-  out.resize(uncompressed_size);
+  // Sizes are checked against what the compressed bytes can hold before anything is
+  // allocated, so a corrupt size field is an error message, not a huge allocation.
   if (compression.empty()) {
     if (size != uncompressed_size) return "stored size differs from the uncompressed size";
+    out.resize(size);
     std::memcpy(out.data(), data, size);
     return {};
   }
   if (compression == "zstd") {
+    unsigned long long frames = zstd_content_size(data, size);
+    if (frames == ZSTD_CONTENTSIZE_ERROR) return "zstd: not a sequence of zstd frames";
+    if (frames != ZSTD_CONTENTSIZE_UNKNOWN && frames != uncompressed_size) {
+      return "zstd frames hold " + std::to_string(frames) + " bytes, not " +
+             std::to_string(uncompressed_size);
+    }
+    if (frames == ZSTD_CONTENTSIZE_UNKNOWN && uncompressed_size > (uint64_t{1} << 32)) {
+      return "implausible uncompressed size " + std::to_string(uncompressed_size);
+    }
+    out.resize(uncompressed_size);
     if (zstd_ == nullptr) zstd_ = ZSTD_createDCtx();
     size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(zstd_), out.data(), out.size(), data,
                                    size);
@@ -105,6 +141,12 @@ std::string ChunkDecompressor::decompress(std::string_view compression, const ui
     return {};
   }
   if (compression == "lz4") {
+    // LZ4 cannot compress better than 255:1 (plus a little frame overhead).
+    if (uncompressed_size > 256 * static_cast<uint64_t>(size) + 65536) {
+      return "implausible uncompressed size " + std::to_string(uncompressed_size) + " for " +
+             std::to_string(size) + " bytes of lz4";
+    }
+    out.resize(uncompressed_size);
     if (lz4_ == nullptr) {
       LZ4F_dctx* dctx = nullptr;
       if (LZ4F_isError(LZ4F_createDecompressionContext(&dctx, LZ4F_VERSION))) {

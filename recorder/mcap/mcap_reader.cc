@@ -19,11 +19,12 @@ McapReader::McapReader(const std::string& file) : source_(file) {
   if (size == 0) throw McapError(file, "empty file (0 bytes), not an MCAP file");
   uint8_t magic[kMagicSize];
   size_t got = source_.read_some(0, kMagicSize, magic);
-  if (std::memcmp(magic, kMagic, got) != 0 || (got < kMagicSize && got < 5)) {
+  // A few bytes that begin like the magic are a cut-short MCAP file; anything else is not one.
+  if (got < 5 || std::memcmp(magic, kMagic, got) != 0) {
     throw McapError(file, "not an MCAP file (bad magic at offset 0)");
   }
   if (got < kMagicSize) {
-    throw McapError(file, "truncated" + at_offset(got) + " inside the leading magic");
+    throw McapError(file, "truncated" + at_offset(got) + " inside the leading magic" + kCutShort);
   }
 
   RecordScanner scanner(source_, kMagicSize, size);
@@ -100,7 +101,8 @@ void McapReader::read_summary(const Footer& footer, uint64_t footer_offset) {
       case Op::channel: register_channel(parse_channel(in)); break;
       case Op::chunk_index: {
         ChunkInfo chunk = parse_chunk_index(in);
-        if (chunk.offset < data_start_ || chunk.length > footer.summary_start - chunk.offset) {
+        if (chunk.offset < data_start_ || chunk.offset > footer.summary_start ||
+            chunk.length > footer.summary_start - chunk.offset) {
           throw McapError(file, "malformed ChunkIndex record" + at_offset(offset) +
                                     ": chunk lies outside the data section");
         }
@@ -132,6 +134,10 @@ std::vector<Metadata> McapReader::metadata() {
   std::vector<Metadata> result;
   ByteBuffer record;
   for (const MetadataIndex& index : metadata_indexes_) {
+    if (index.offset > source_.size() || index.length > source_.size() - index.offset) {
+      throw McapError(source_.path(), "MetadataIndex points past the end of the file" +
+                                          at_offset(index.offset));
+    }
     record.resize(static_cast<size_t>(index.length));
     source_.read(index.offset, record.size(), record.data(), "Metadata record");
     if (index.length < kRecordPrefixSize || record.data()[0] != static_cast<uint8_t>(Op::metadata) ||

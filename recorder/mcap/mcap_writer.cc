@@ -19,8 +19,8 @@ McapWriter::McapWriter(const std::string& file, const WriterOptions& options)
 McapWriter::~McapWriter() {
   try {
     close();
-  } catch (const McapError&) {
-    // Reported by close() to whoever called it; a destructor must not throw.
+  } catch (...) {
+    // close() reports errors to whoever calls it; a destructor must not throw.
   }
 }
 
@@ -30,8 +30,11 @@ void McapWriter::check_writable() const {
 }
 
 void McapWriter::write_record_buffer() {
+  struct ClearAfter {
+    ByteBuffer& buffer;
+    ~ClearAfter() { buffer.clear(); }
+  } clear_after{scratch_};  // also when the write throws: the next record starts clean
   sink_.write(scratch_.data(), scratch_.size());
-  scratch_.clear();
 }
 
 uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding,

@@ -8,10 +8,11 @@ file(GLOB VPF_INTEGRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_
 foreach(test_source ${VPF_INTEGRATION_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(vpf_it_${test_name} ${test_source})
-  target_link_libraries(vpf_it_${test_name} PRIVATE vpf_sim vpf_test_process vpf_warnings GTest::gtest_main)
+  target_link_libraries(vpf_it_${test_name} PRIVATE vpf_sim vpf_recorder vpf_test_process vpf_warnings GTest::gtest_main)
   target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   # The processes under test must be built first.
-  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-monitor vpf_bench_observation_delivery)
+  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-monitor vpf-record vpf-replay vpf-bag
+                   vpf_bench_observation_delivery)
   gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
 endforeach()
 

@@ -128,6 +128,40 @@ TEST(McapErrors, SummaryCrcMismatchIsDetected) {
   EXPECT_NE(read_error(bad).find(bad + ": summary CRC mismatch"), std::string::npos) << read_error(bad);
 }
 
+TEST(McapErrors, RandomCorruptionIsAnErrorNeverACrash) {
+  testing::ScratchDir dir("fuzz");
+  std::mt19937_64 rng(20261214);
+  for (Compression c : {Compression::none, Compression::zstd, Compression::lz4}) {
+    const std::vector<uint8_t> good =
+        testing::read_bytes(small_recording(dir.file("good.mcap"), c));
+    const std::string bad = dir.file("bad.mcap");
+    for (int trial = 0; trial < 150; ++trial) {
+      std::vector<uint8_t> bytes = good;
+      // Flip a few bytes anywhere, or only in the summary and footer.
+      size_t from = trial % 3 == 0 ? bytes.size() - 400 : 0;
+      for (int flips = 1 + static_cast<int>(rng() % 6); flips > 0; --flips) {
+        bytes[from + rng() % (bytes.size() - from)] ^= static_cast<uint8_t>(1 + rng() % 255);
+      }
+      testing::write_bytes(bad, bytes);
+      try {
+        McapReader reader(bad);
+        reader.for_each_message([](const Message&) {});
+        reader.metadata();
+        reader.statistics();
+      } catch (const McapError& e) {
+        ASSERT_EQ(std::string(e.what()).rfind(bad + ": ", 0), 0u) << e.what();
+      }
+      try {
+        recover(bad, dir.file("fixed.mcap"));
+      } catch (const McapError& e) {
+        ASSERT_EQ(std::string(e.what()).rfind(bad + ": ", 0), 0u) << e.what();
+        continue;
+      }
+      EXPECT_NO_THROW(testing::read_all(dir.file("fixed.mcap"))) << "trial " << trial;
+    }
+  }
+}
+
 TEST(McapErrors, FullDiskThrowsNamingTheFileAndNeverTwice) {
   // Writes to /dev/full fail with ENOSPC, as on a full disk.
   WriterOptions options;

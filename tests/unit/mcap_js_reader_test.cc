@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "recorder/mcap/mcap_recover.h"
 #include "recorder/mcap/mcap_writer.h"
 #include "recorder/mcap/testing/mcap_test_files.h"
 
@@ -94,7 +95,8 @@ std::string prepare_checker() {
 }
 
 // A recording like vpf's: image-like observations plus small actions, two schemas,
-// several chunks, metadata, a few out-of-order log times.
+// several chunks, metadata, and out-of-order log times (unsorted message indexes,
+// overlapping chunks), which the checker must still return in log-time order.
 void write_recording(const std::string& file, Compression compression) {
   WriterOptions options;
   options.compression = compression;
@@ -109,7 +111,8 @@ void write_recording(const std::string& file, Compression compression) {
   for (uint32_t i = 0; i < 300; ++i) {
     std::vector<uint8_t> image = testing::image_like_payload(i);
     uint64_t t = 1'700'000'000'000'000'000ull + 32'000'000ull * i;
-    writer.write_message(obs, i, t, t - 1000, image.data(), image.size());
+    uint64_t late = i % 7 == 6 ? 40'000'000 : 0;  // logged before the previous frame
+    writer.write_message(obs, i, t - late, t - late - 1000, image.data(), image.size());
     std::vector<uint8_t> action = testing::payload(i, 40);
     writer.write_message(act, i, t + (i % 10 == 3 ? 0 : 500), t, action.data(), action.size());
     if (i % 50 == 0) writer.write_message(status, i / 50, t - 5, t, nullptr, 0);
@@ -152,6 +155,23 @@ TEST(McapJsReader, CheckerRejectsWrongCountsAndCorruptChunks) {
   Shell bad = run("node '" + checker + "' '" + corrupt + "'");
   EXPECT_NE(bad.exit_code, 0) << bad.output;
   EXPECT_NE(bad.output.find("CRC"), std::string::npos) << bad.output;
+}
+
+TEST(McapJsReader, RecoveredFileIsValidForTheReferenceReader) {
+  const std::string checker = prepare_checker();
+  ASSERT_FALSE(checker.empty());
+  testing::ScratchDir dir("js_recover");
+  const std::string file = dir.file("run.mcap");
+  write_recording(file, Compression::zstd);
+  std::vector<uint8_t> bytes = testing::read_bytes(file);
+  const std::string cut = dir.file("cut.mcap");
+  testing::write_bytes(cut, bytes.data(), bytes.size() * 3 / 5);  // killed mid-recording
+  const std::string fixed = dir.file("fixed.mcap");
+  RecoverResult result = recover(cut, fixed);
+  ASSERT_GT(result.messages, 100u);
+  Shell check = run("node '" + checker + "' '" + fixed + "' --expect-messages " +
+                    std::to_string(result.messages) + " --expect-channels 3 --expect-schemas 2");
+  EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
 }  // namespace

@@ -3,13 +3,26 @@
 // asserts only correctness: timings on a shared machine or under sanitizers vary too much.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <new>
 #include <string>
 
 #include "recorder/mcap/mcap_reader.h"
 #include "recorder/mcap/mcap_writer.h"
 #include "recorder/mcap/testing/mcap_test_files.h"
+
+// Counts heap allocations, to show that writing a message allocates nothing.
+static std::atomic<uint64_t> g_allocations{0};
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace vpf::mcap {
 namespace {
@@ -87,6 +100,26 @@ TEST(McapThroughput, TwelveKilobyteObservations) {
       EXPECT_GT(f.ratio, 1.5);
     }
   }
+}
+
+TEST(McapThroughput, WritingAMessageAllocatesNothing) {
+  testing::ScratchDir dir("alloc");
+  McapWriter writer(dir.file("alloc.mcap"), {});
+  uint16_t a = writer.add_channel(0, "a", "cdr");
+  uint16_t b = writer.add_channel(0, "b", "cdr");
+  std::vector<uint8_t> frame = testing::image_like_payload(1);
+  auto write_some = [&](uint32_t n) {
+    for (uint32_t i = 0; i < n; ++i) {
+      writer.write_message(i % 2 ? a : b, i, i, i, frame.data(), frame.size());
+    }
+  };
+  write_some(300);  // the first chunk sizes every buffer
+  writer.flush();
+  const uint64_t before = g_allocations.load();
+  write_some(300);  // ~3.7 MB: stays in one (4 MB) chunk
+  EXPECT_EQ(g_allocations.load() - before, 0u);
+  writer.flush();
+  writer.close();
 }
 
 // Rendered frames carry little noise (+-1 level here): the case of `vpf sim` without --noise.
