@@ -5,3 +5,7 @@ target_link_libraries(vpf_bench_observation_delivery PRIVATE vpf_pipeline vpf_wa
 
 add_executable(vpf_bench_sim_steps sim_steps.cc)
 target_link_libraries(vpf_bench_sim_steps PRIVATE vpf_sim vpf_warnings)
+
+add_executable(vpf_bench_recorder_throughput recorder_throughput.cc)
+target_link_libraries(vpf_bench_recorder_throughput PRIVATE vpf_sim vpf_recorder vpf_warnings)
+add_dependencies(vpf_bench_recorder_throughput vpf-record vpf-replay)

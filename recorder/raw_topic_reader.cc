@@ -1,7 +1,10 @@
 #include "recorder/raw_topic_reader.h"
 
+#include <algorithm>
+
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 
+#include "pipeline/clock.h"
 #include "pipeline/stop.h"
 #include "recorder/raw_type.h"
 
@@ -38,7 +41,11 @@ void RawTopicReader::run() {
       RecordedMessage message;
       message.topic_index = topic_index_;
       message.sequence = id.sequence_number;
-      message.log_time_ns = static_cast<uint64_t>(id.reception_stamp_ns);
+      // Log time = when the recorder took it, never before the previous one: DDS's own
+      // reception stamp is earlier for a sample that overtook a retransmitted one, and
+      // readers sort by log time, which would undo the writer's order.
+      last_log_time_ns_ = std::max<uint64_t>(last_log_time_ns_ + 1, static_cast<uint64_t>(wall_clock_ns()));
+      message.log_time_ns = last_log_time_ns_;
       message.publish_time_ns = static_cast<uint64_t>(id.source_stamp_ns);
       message.cdr = std::move(sample.cdr);
       queue_.push(std::move(message));

@@ -33,6 +33,7 @@ class RawTopicReader {
   std::atomic<bool> stopping_{false};
   std::atomic<bool> finished_{false};
   std::atomic<uint64_t> received_{0};
+  uint64_t last_log_time_ns_ = 0;
   std::thread thread_;
 };
 

@@ -1,8 +1,9 @@
 #pragma once
 // `vpf record`: subscribes to vpf topics and writes every sample, as the raw CDR bytes
 // it received, into MCAP files (channel schema: the topic type's IDL text, "omgidl";
-// messages "cdr"; log time = reception, publish time = source timestamp, sequence =
-// the DDS writer's sequence number). Chunks are flushed at least every flush interval,
+// messages "cdr"; log time = when the recorder took the sample (strictly increasing per
+// topic, so log-time order is the writer's order), publish time = the DDS source
+// timestamp, sequence = the DDS writer's sequence number). Chunks are flushed at least every flush interval,
 // so a killed recorder loses at most that much. Pause/resume/stop arrive on
 // vpf/recorder_control; progress goes out on vpf/recorder_status.
 

@@ -1,0 +1,187 @@
+// Recorder and replay throughput for camera frames, with zero loss, beside a raw write
+// of the same bytes to the same disk in the same run (the physical limit here).
+//
+//   vpf_bench_recorder_throughput [--count N] [--dir DIR] [--domain D]
+//
+// 1. raw write: fwrite of N observation-sized blocks into DIR, then fflush + close.
+// 2. vpf record (another process) of N observations published here as fast as the
+//    recorder takes them (reliable: it back-pressures), for none / lz4 / zstd; every
+//    file is read back and must hold N messages with sequence 1..N.
+// 3. vpf replay --max-speed of the uncompressed file into a reader here.
+// Frames are real renders of the training path, so compression ratios mean something.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "pipeline/cli_args.h"
+#include "pipeline/clock.h"
+#include "pipeline/command_main.h"
+#include "pipeline/errors.h"
+#include "pipeline/reader.h"
+#include "pipeline/writer.h"
+#include "recorder/mcap/mcap_info.h"
+#include "recorder/mcap/mcap_reader.h"
+#include "sim_publisher/env/sim_world.h"
+
+namespace {
+
+using namespace vpf;
+
+std::vector<msg::Observation> render_frames(size_t count) {
+  sim::SimConfig config;
+  sim::SimWorld world(config);
+  std::vector<msg::Observation> frames(count);
+  world.begin_episode("train", +1, 1);
+  for (size_t i = 0; i < count; ++i) {
+    if (world.expert_done()) world.begin_episode("train", i % 2 ? -1 : +1, 1);
+    world.observe(frames[i].pixels().data());
+    world.apply(world.expert_step(true), true, 0.0);
+  }
+  return frames;
+}
+
+double raw_write_mb_s(const std::string& file, const std::vector<msg::Observation>& frames, uint32_t count) {
+  const int64_t start_ns = steady_clock_ns();
+  std::FILE* out = std::fopen(file.c_str(), "wb");
+  if (!out) throw InputError("cannot write " + file);
+  for (uint32_t i = 0; i < count; ++i) std::fwrite(&frames[i % frames.size()], sizeof(msg::Observation), 1, out);
+  std::fflush(out);
+  std::fclose(out);
+  const double seconds = (steady_clock_ns() - start_ns) * 1e-9;
+  std::filesystem::remove(file);
+  return count * sizeof(msg::Observation) / seconds / 1e6;
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+struct RecordRun {
+  double obs_per_s = 0, mb_per_s = 0, ratio = 1;
+  bool lossless = false;
+};
+
+RecordRun record_run(const std::string& bin, const std::string& file, const std::string& compression,
+                     const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
+  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench"});
+  Writer<msg::Observation> writer(participant);
+  const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
+                                compression, "--domain", std::to_string(domain), "--quiet"});
+  if (!writer.wait_for_readers(1, std::chrono::seconds(30))) throw InputError("the recorder did not subscribe");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  msg::Observation obs;
+  const int64_t start_ns = steady_clock_ns();
+  for (uint32_t i = 0; i < count; ++i) {
+    obs = frames[i % frames.size()];
+    obs.key().step(i);
+    writer.write(obs);
+  }
+  writer.wait_acknowledged(std::chrono::seconds(60));  // the recorder has taken every sample
+  const double seconds = (steady_clock_ns() - start_ns) * 1e-9;
+  kill(recorder, SIGINT);
+  wait_exit(recorder);
+
+  RecordRun run;
+  run.obs_per_s = count / seconds;
+  run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
+  uint32_t expected = 1;
+  bool in_order = true;
+  mcap::McapReader reader(file);
+  reader.for_each_message([&](const mcap::Message& m) {
+    if (m.sequence != expected && in_order)
+      std::fprintf(stderr, "%s: message %u has sequence %u\n", file.c_str(), expected, m.sequence);
+    in_order &= m.sequence == expected++;
+  });
+  run.lossless = in_order && expected == count + 1;
+  if (expected != count + 1) std::fprintf(stderr, "%s: %u of %u messages\n", file.c_str(), expected - 1, count);
+  const mcap::McapInfo info = mcap::info(file);
+  if (info.chunk_compressed_bytes) run.ratio = double(info.chunk_uncompressed_bytes) / info.chunk_compressed_bytes;
+  return run;
+}
+
+RecordRun replay_run(const std::string& bin, const std::string& file, uint32_t count, uint32_t domain) {
+  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench"});
+  Reader<msg::Observation> reader(participant);
+  const pid_t player = spawn({bin + "/vpf-replay", file, "--max-speed", "--domain", std::to_string(domain), "--quiet"});
+  uint32_t received = 0, expected_step = 0;
+  bool in_order = true;
+  int64_t first_ns = 0, last_ns = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (received < count && std::chrono::steady_clock::now() < deadline) {
+    reader.take_each(
+        [&](const Sample<msg::Observation>& s) {
+          if (received == 0) first_ns = steady_clock_ns();
+          last_ns = steady_clock_ns();
+          in_order &= s.data.key().step() == expected_step++;
+          ++received;
+        },
+        std::chrono::milliseconds(100));
+  }
+  wait_exit(player);
+  if (received != count || !in_order) std::fprintf(stderr, "replay: received %u of %u, in order %d\n", received, count, in_order);
+  RecordRun run;
+  run.obs_per_s = (received - 1) / ((last_ns - first_ns) * 1e-9);
+  run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
+  run.lossless = in_order && received == count;
+  return run;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return run_command("vpf_bench_recorder_throughput", [&] {
+    CliArgs args("vpf_bench_recorder_throughput", "Recorder / replay throughput of camera frames, zero loss.");
+    args.add_option("count", "N", "observations per run", "20000");
+    args.add_option("dir", "DIR", "where the files go (the disk under test)", "/tmp");
+    args.add_option("domain", "D", "first DDS domain id (uses D..D+3)", "210");
+    if (!args.parse(argc, argv)) return kExitOk;
+    const uint32_t count = static_cast<uint32_t>(args.get_uint("count"));
+    const std::string dir = args.get("dir");
+    const uint32_t domain = static_cast<uint32_t>(args.get_uint("domain"));
+    const std::string bin = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+    const auto frames = render_frames(600);
+    const std::string base = dir + "/vpf_bench_" + std::to_string(getpid());
+
+    std::printf("%u observations of %zu bytes (rendered camera frames), files in %s\n", count,
+                sizeof(msg::Observation), dir.c_str());
+    const double raw = raw_write_mb_s(base + "_raw.bin", frames, count);
+    std::printf("%-32s %8.0f obs/s %7.1f MB/s\n", "raw fwrite of the same bytes", raw * 1e6 / sizeof(msg::Observation),
+                raw);
+    bool all_lossless = true;
+    for (const std::string compression : {"none", "lz4", "zstd"}) {
+      const std::string file = base + "_" + compression + ".mcap";
+      const RecordRun r = record_run(bin, file, compression, frames, count, domain);
+      std::printf("%-32s %8.0f obs/s %7.1f MB/s  %3.0f%% of raw  ratio %.2f  %s\n",
+                  ("vpf record, " + compression).c_str(), r.obs_per_s, r.mb_per_s, 100 * r.mb_per_s / raw, r.ratio,
+                  r.lossless ? "lossless" : "LOST MESSAGES");
+      all_lossless &= r.lossless;
+      if (compression == "none") {
+        const RecordRun p = replay_run(bin, file, count, domain + 1);
+        std::printf("%-32s %8.0f obs/s %7.1f MB/s  %s\n", "vpf replay --max-speed, none", p.obs_per_s, p.mb_per_s,
+                    p.lossless ? "lossless" : "LOST MESSAGES");
+        all_lossless &= p.lossless;
+      }
+      std::filesystem::remove(file);
+    }
+    return all_lossless ? kExitOk : kExitError;
+  });
+}
