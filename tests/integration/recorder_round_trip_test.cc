@@ -7,6 +7,7 @@
 #include <functional>
 #include <thread>
 
+#include "recorder/mcap/testing/mcap_js_checker.h"
 #include "tests/integration/child_process.h"
 #include "tests/integration/recording_test_support.h"
 
@@ -63,6 +64,15 @@ TEST(RecorderRoundTrip, RecordReplayRecordIsByteIdentical) {
   EXPECT_NE(out.find("\"compression\":{\"zstd\":"), std::string::npos) << out;
   EXPECT_NE(out.find("\"path\":\"test\",\"direction\":\"-x\""), std::string::npos) << out;
   EXPECT_NE(out.find("\"git_revision\""), std::string::npos) << out;
+
+  // A reader nobody on this project wrote: @mcap/core (indexed reader, CRCs checked).
+  const std::string checker = mcap::prepare_checker();
+  ASSERT_FALSE(checker.empty());
+  const size_t channels = 7, messages = a.size();
+  const mcap::Shell check = mcap::run("node '" + checker + "' '" + first + "' --expect-messages " +
+                                      std::to_string(messages) + " --expect-channels " + std::to_string(channels) +
+                                      " --expect-schemas " + std::to_string(channels));
+  EXPECT_EQ(check.exit_code, 0) << check.output;
   std::filesystem::remove(first);
   std::filesystem::remove(second);
 }

@@ -16,83 +16,13 @@
 
 #include "recorder/mcap/mcap_recover.h"
 #include "recorder/mcap/mcap_writer.h"
+#include "recorder/mcap/testing/mcap_js_checker.h"
 #include "recorder/mcap/testing/mcap_test_files.h"
 
 namespace vpf::mcap {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Shell {
-  int exit_code;
-  std::string output;
-};
-
-Shell run(const std::string& command) {
-  Shell r{-1, {}};
-  std::FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return r;
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0) r.output.append(buffer, n);
-  int status = ::pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// <build>/mcap_js: beside bin/, where CMake puts the test executables.
-fs::path js_dir() {
-  fs::path exe_dir = fs::read_symlink("/proc/self/exe").parent_path();
-  fs::path build = exe_dir.filename() == "bin" ? exe_dir.parent_path() : exe_dir;
-  return build / "mcap_js";
-}
-
-// Copies tests/mcap_js into the build tree and runs `npm install` there, once: a lock file
-// serialises parallel test processes, a marker holding the lock file's text skips reinstalls.
-std::string prepare_checker() {
-  const fs::path source = fs::path(VPF_SOURCE_DIR) / "tests" / "mcap_js";
-  const fs::path dir = js_dir();
-  fs::create_directories(dir);
-  Shell node = run("node --version");
-  Shell npm = run("npm --version");
-  if (node.exit_code != 0 || npm.exit_code != 0) {
-    ADD_FAILURE() << "node and npm are needed for the independent MCAP check (Debian: "
-                     "apt-get install nodejs npm); node said: "
-                  << node.output << " npm said: " << npm.output;
-    return {};
-  }
-  int lock = ::open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
-  EXPECT_GE(lock, 0);
-  ::flock(lock, LOCK_EX);
-  for (const char* name : {"package.json", "package-lock.json", "check_mcap.mjs"}) {
-    fs::copy_file(source / name, dir / name, fs::copy_options::overwrite_existing);
-  }
-  const std::string wanted = slurp(source / "package-lock.json");
-  const fs::path marker = dir / "installed.marker";
-  std::string failure;
-  if (!fs::exists(dir / "node_modules") || slurp(marker) != wanted) {
-    Shell install = run("npm install --prefix '" + dir.string() + "' --no-audit --no-fund");
-    if (install.exit_code == 0) {
-      std::ofstream(marker, std::ios::binary) << wanted;
-    } else {
-      failure = "npm install in " + dir.string() + " failed:\n" + install.output;
-    }
-  }
-  ::flock(lock, LOCK_UN);
-  ::close(lock);
-  if (!failure.empty()) {
-    ADD_FAILURE() << failure;
-    return {};
-  }
-  return (dir / "check_mcap.mjs").string();
-}
 
 // A recording like vpf's: image-like observations plus small actions, two schemas,
 // several chunks, metadata, and out-of-order log times (unsorted message indexes,
