@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -32,18 +33,24 @@ namespace {
 
 using namespace vpf;
 
-uint8_t pattern_byte(uint32_t index, size_t byte) { return static_cast<uint8_t>(index * 131u + byte * 7u); }
+// Each sample's pixels are one of kPatterns precomputed frames, chosen by its index, so
+// drawing and checking cost a memcpy / memcmp and the benchmark measures DDS, not us.
+constexpr uint32_t kPatterns = 61;  // prime: neighbouring samples never share a frame
 
-void draw_pattern(msg::Observation& obs, uint32_t index) {
-  auto& pixels = obs.pixels();
-  for (size_t b = 0; b < pixels.size(); ++b) pixels[b] = pattern_byte(index, b);
+const std::vector<std::array<uint8_t, 12288>>& patterns() {
+  static const auto frames = [] {
+    std::vector<std::array<uint8_t, 12288>> f(kPatterns);
+    for (uint32_t p = 0; p < kPatterns; ++p)
+      for (size_t b = 0; b < f[p].size(); ++b) f[p][b] = static_cast<uint8_t>(p * 131u + b * 7u + (b >> 8));
+    return f;
+  }();
+  return frames;
 }
 
+void draw_pattern(msg::Observation& obs, uint32_t index) { obs.pixels() = patterns()[index % kPatterns]; }
+
 bool pattern_ok(const msg::Observation& obs, uint32_t index) {
-  const auto& pixels = obs.pixels();
-  for (size_t b = 0; b < pixels.size(); ++b)
-    if (pixels[b] != pattern_byte(index, b)) return false;
-  return true;
+  return obs.pixels() == patterns()[index % kPatterns];
 }
 
 DdsOptions bench_dds(uint32_t domain) {

@@ -20,7 +20,11 @@ RawTopicReader::RawTopicReader(Participant& participant, const TopicInfo& topic,
     : core_(participant, raw_topic(participant, topic), topic.reader_profile),
       topic_index_(topic_index),
       queue_(queue),
-      thread_([this] { run(); }) {}
+      thread_([this] {
+        // Latency does not matter to a recorder; fewer wake-ups raise its throughput.
+        core_.set_batch_wait(std::chrono::microseconds(200));
+        run();
+      }) {}
 
 RawTopicReader::~RawTopicReader() { stop(); }
 

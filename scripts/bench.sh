@@ -8,3 +8,6 @@ build/bin/vpf_bench_sim_steps --steps 20000
 echo
 echo "== Observation delivery between two processes"
 build/bin/vpf_bench_observation_delivery --count 30000 --domain 201 2> >(grep -v '^writer:' >&2)
+echo
+echo "== vpf record / vpf replay of camera frames"
+build/bin/vpf_bench_recorder_throughput --count 20000 --domain 210
