@@ -67,6 +67,7 @@ else()
   add_subdirectory(sim_publisher)
   add_subdirectory(monitor)
   add_subdirectory(recorder)
+  add_subdirectory(robot_gateway)
   add_subdirectory(cli)
 endif()
 

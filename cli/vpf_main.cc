@@ -31,6 +31,7 @@ constexpr KnownCommand kCommands[] = {
     {"train", "supervised, PPO and hybrid training from DDS streams"},
     {"eval", "evaluate a policy closed loop (Table IV statistics)"},
     {"gateway", "KUKA RSI <-> DDS bridge for the robot PC"},
+    {"export", "export a trajectory for the real robot (krl: a KRL program of LIN moves)"},
 };
 
 fs::path own_directory() {
