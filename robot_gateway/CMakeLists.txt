@@ -1,5 +1,7 @@
 # The robot side: KRL export now; the RSI gateway (rsi/) joins as it lands.
 # Builds and runs without libtorch: a robot PC gets small binaries.
+add_subdirectory(rsi)
+
 add_library(vpf_krl STATIC krl/krl_export.cc)
 target_link_libraries(vpf_krl PUBLIC vpf_path vpf_root_includes PRIVATE vpf_warnings)
 

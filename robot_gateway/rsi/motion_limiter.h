@@ -1,0 +1,72 @@
+#pragma once
+// The one place where the gateway's motion limits are enforced. An action ("move the TCP by
+// dx, dy metres from where it is now") becomes, cycle by cycle, an RKorr correction in
+// relative mode (mm per cycle) that obeys the speed limit, the acceleration limit, the
+// workspace box and the per-cycle clamp; z, A, B and C are never corrected (z is held).
+// Before the first action, after the watchdog expires and after begin_shutdown() the target
+// is dropped and the TCP decelerates to rest within the acceleration limit.
+
+#include <Eigen/Core>
+
+#include "robot_gateway/rsi/rsi_message.h"
+
+namespace vpf::gateway {
+
+// Where the TCP may go, robot base frame, mm (what RIst reports).
+struct WorkspaceBox {
+  double x_min_mm = -1000, x_max_mm = 1000;
+  double y_min_mm = -1000, y_max_mm = 1000;
+  double z_min_mm = 0, z_max_mm = 2000;
+};
+
+struct MotionLimits {
+  double max_speed_m_s = 0.25;   // default; at most 2 m/s (the paper's robot speed)
+  double max_accel_m_s2 = 2.0;
+  double cycle_s = 0.004;        // RSI IPO_FAST; 0.012 (IPO) is also valid
+  WorkspaceBox box;
+  double watchdog_s = 0.2;       // no action for this long -> come to rest
+};
+
+// Throws std::invalid_argument naming the bad field: speed in (0, 2], accel > 0, cycle in
+// [0.001, 0.1], box min < max on every axis, watchdog > 0, all finite.
+void validate(const MotionLimits& limits);
+
+class MotionLimiter {
+ public:
+  explicit MotionLimiter(const MotionLimits& limits);  // validates
+
+  // An action: move by (dx, dy) metres from the commanded TCP position. The goal is clamped
+  // into the workspace box. Returns false (and changes nothing) for non-finite input.
+  bool set_target(double dx_m, double dy_m, double now_s);
+
+  // One RSI cycle: the correction to send for `frame`. Allocation-free. Until the first
+  // frame nothing is known about the TCP, so the first call only records it and moves
+  // nothing unless a target is already pending.
+  Correction step(const RobotFrame& frame, double now_s);
+
+  // From now on no target is accepted and the TCP is brought to rest.
+  void begin_shutdown();
+
+  bool at_rest() const { return velocity_m_s_.isZero(); }
+  bool has_target() const { return has_goal_ || pending_; }
+  Eigen::Vector2d velocity_m_s() const { return velocity_m_s_; }
+  const MotionLimits& limits() const { return limits_; }
+
+ private:
+  double axis_accel() const;
+  Eigen::Vector2d desired_velocity(double now_s) const;
+  Eigen::Vector2d keep_in_box(const Eigen::Vector2d& v, const Eigen::Vector2d& actual_m) const;
+
+  MotionLimits limits_;
+  Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();
+  Eigen::Vector2d commanded_m_ = Eigen::Vector2d::Zero();  // TCP x, y as commanded so far
+  bool have_frame_ = false;
+  Eigen::Vector2d pending_m_ = Eigen::Vector2d::Zero();    // action not yet resolved to a goal
+  bool pending_ = false;
+  Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
+  bool has_goal_ = false;
+  double last_action_s_ = 0;
+  bool shutting_down_ = false;
+};
+
+}  // namespace vpf::gateway
