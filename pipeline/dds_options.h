@@ -3,7 +3,8 @@
 // Resolution order for each: command-line flag, then environment, then default.
 //   --domain N            VPF_DOMAIN            0           (0..232: Fast DDS refuses more)
 //   --dds-profile NAME    VPF_DDS_PROFILE       vpf_local   (shared memory, host only)
-//   --dds-profiles FILE   VPF_DDS_PROFILES      the vpf_dds_profiles.xml of this build
+//   --dds-profiles FILE   VPF_DDS_PROFILES      extra profiles, loaded after this build's
+//                                               vpf_dds_profiles.xml (e.g. DDS Security participants)
 
 #include <cstdint>
 #include <string>

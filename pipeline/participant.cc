@@ -1,5 +1,7 @@
 #include "pipeline/participant.h"
 
+#include <set>
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastrtps/types/TypesBase.h>
 
@@ -12,22 +14,25 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
 
-// Profiles are parsed once per process; loading the same file again is harmless
-// but a different file in the same process would mix definitions.
+// Each profile file is parsed once per process: loading one twice would redefine its
+// profiles. Several files may be loaded (their profile names must differ).
 void load_profiles_once(const std::string& file) {
   static std::mutex mutex;
-  static std::string loaded;
+  static std::set<std::string> loaded;
   std::lock_guard lock(mutex);
-  if (loaded == file) return;
+  if (loaded.count(file)) return;
   if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
     throw InputError("DDS profile file '" + file + "' could not be parsed");
-  loaded = file;
+  loaded.insert(file);
 }
 
 }  // namespace
 
 Participant::Participant(const DdsOptions& options) : options_(options) {
-  load_profiles_once(options_.profiles_file);
+  // The project's QoS profiles always; a --dds-profiles file adds participants (DDS
+  // Security identities, other transports) or overrides nothing it does not name.
+  load_profiles_once(default_profiles_file());
+  if (options_.profiles_file != default_profiles_file()) load_profiles_once(options_.profiles_file);
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options_.participant_profile, qos) != ReturnCode_t::RETCODE_OK)
