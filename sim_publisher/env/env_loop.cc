@@ -9,6 +9,7 @@
 #include "sim_publisher/env/messages.h"
 #include "sim_publisher/env/sim_node.h"
 #include "sim_publisher/env/sim_world.h"
+#include "sim_publisher/env/sim_writers.h"
 
 namespace vpf::sim {
 namespace {
@@ -24,8 +25,7 @@ struct Reset {
 class EnvSession {
  public:
   EnvSession(const SimConfig& config, Participant& participant)
-      : config_(config), world_(config), observations_(participant), step_results_(participant),
-        robot_states_(participant), episodes_(participant), actions_(participant), commands_(participant) {}
+      : config_(config), world_(config), writers_(participant), actions_(participant), commands_(participant) {}
 
   RunSummary run() {
     const int64_t start_ns = steady_clock_ns();
@@ -39,9 +39,7 @@ class EnvSession {
     }
     if (running_) end_episode(true);
     summary_.wall_s = (steady_clock_ns() - start_ns) * 1e-9;
-    observations_.wait_acknowledged(std::chrono::seconds(5));
-    step_results_.wait_acknowledged(std::chrono::seconds(5));
-    episodes_.wait_acknowledged(std::chrono::seconds(5));
+    writers_.flush(std::chrono::seconds(5));
     return summary_;
   }
 
@@ -100,21 +98,21 @@ class EnvSession {
     step_ = 0;
     running_ = true;
     episode_start_ns_ = steady_clock_ns();
-    episodes_.write(episode_message(world_, config_.env_id, episode_, msg::EPISODE_BEGIN, mode_, seed_));
+    writers_.episode.write(episode_message(world_, config_.env_id, episode_, msg::EPISODE_BEGIN, mode_, seed_));
     publish_observation();
   }
 
   void publish_observation() {
     fill_observation(world_, step_key(config_.env_id, episode_, step_), observation_);
-    observations_.write(observation_);
+    writers_.observation.write(observation_);
   }
 
   void apply(const msg::Action& action) {
     const msg::StepKey key = action.key();
     const StepOutcome outcome =
         world_.apply({action.dx_m(), action.dy_m()}, action.frame() == msg::FRAME_CAMERA, action.dyaw_rad());
-    step_results_.write(step_result_message(world_, key, outcome));
-    robot_states_.write(robot_state_message(world_, key));
+    writers_.step_result.write(step_result_message(world_, key, outcome));
+    writers_.robot_state.write(robot_state_message(world_, key));
     ++step_;
     if (outcome.ended()) end_episode(false);
     else publish_observation();
@@ -122,7 +120,7 @@ class EnvSession {
 
   void end_episode(bool stopped) {
     if (stopped) world_.stop_episode();
-    episodes_.write(episode_message(world_, config_.env_id, episode_, msg::EPISODE_END, mode_, seed_));
+    writers_.episode.write(episode_message(world_, config_.env_id, episode_, msg::EPISODE_END, mode_, seed_));
     const EpisodeTracker& e = world_.episode();
     if (!config_.quiet)
       std::fprintf(stderr, "vpf sim [env %u]: episode %u: %u steps, mean distance %.2f mm, reward %.0f (%.1f s wall)\n",
@@ -134,10 +132,7 @@ class EnvSession {
 
   SimConfig config_;
   SimWorld world_;
-  Writer<msg::Observation> observations_;
-  Writer<msg::StepResult> step_results_;
-  Writer<msg::RobotState> robot_states_;
-  Writer<msg::Episode> episodes_;
+  SimWriters writers_;
   Reader<msg::Action> actions_;
   Reader<msg::EnvCommand> commands_;
   msg::Observation observation_;

@@ -12,27 +12,10 @@
 #include "sim_publisher/camera/png_writer.h"
 #include "sim_publisher/env/messages.h"
 #include "sim_publisher/env/sim_world.h"
+#include "sim_publisher/env/sim_writers.h"
 
 namespace vpf::sim {
 namespace {
-
-// The writers of one simulated environment.
-struct SimWriters {
-  explicit SimWriters(Participant& p) : observation(p), step_result(p), robot_state(p), episode(p) {}
-  Writer<msg::Observation> observation;
-  Writer<msg::StepResult> step_result;
-  Writer<msg::RobotState> robot_state;
-  Writer<msg::Episode> episode;
-
-  // Before a writer is destroyed, every reliable reader must have every sample.
-  void flush() const {
-    const auto timeout = std::chrono::seconds(10);
-    const bool all = observation.wait_acknowledged(timeout) & step_result.wait_acknowledged(timeout) &
-                     robot_state.wait_acknowledged(timeout) & episode.wait_acknowledged(timeout);
-    if (!all && !stop_requested())
-      std::fprintf(stderr, "vpf sim: warning: a reliable reader did not acknowledge every sample within 10 s\n");
-  }
-};
 
 class FrameDump {  // --render-to DIR: every observation as a PNG
  public:
