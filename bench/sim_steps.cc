@@ -2,7 +2,8 @@
 // 64x64 camera + IK + Bullet physics (8 sub-steps) + reward. Printed beside real time
 // (one 32 ms control step per 32 ms) and the parts measured alone in the same run.
 //
-//   vpf_bench_sim_steps [--steps N] [--robot irb4600|kr6r900]
+//   vpf_bench_sim_steps [--steps N] [--robot irb4600|kr6r900] [--realism NAME[:KEY=V,...]]
+// (a realism profile adds the RSI-cycle servo, one more IK, blur renders and lighting).
 
 #include <cstdio>
 
@@ -18,11 +19,14 @@ int main(int argc, char** argv) {
     args.add_option("steps", "N", "steps to time", "20000");
     args.add_option("robot", "NAME", "robot", "irb4600");
     args.add_option("path", "train|test|FILE.csv", "path (the KR6 reaches only 1.0 x 0.44 m: give it a CSV)", "train");
+    args.add_option("realism", "NAME[:KEY=V,...]", "realism profile, as vpf sim --realism", "ideal");
     if (!args.parse(argc, argv)) return kExitOk;
     const uint64_t steps = args.get_uint("steps");
     sim::SimConfig config;
     config.robot = args.get("robot");
     config.path = args.get("path");
+    config.realism = sim::parse_realism(args.get("realism"));
+    config.camera.noise_sd = config.realism.noise_sd;
     sim::SimWorld world(config);
     uint8_t rgb[12288];
 
@@ -43,8 +47,9 @@ int main(int argc, char** argv) {
                   rate * config.control_step_s);
       return rate;
     };
-    std::printf("robot %s, %llu steps, control step %.0f ms (real time = %.2f steps/s)\n", config.robot.c_str(),
-                static_cast<unsigned long long>(steps), config.control_step_s * 1e3, 1.0 / config.control_step_s);
+    std::printf("robot %s, %llu steps, control step %.0f ms (real time = %.2f steps/s), %s\n", config.robot.c_str(),
+                static_cast<unsigned long long>(steps), config.control_step_s * 1e3, 1.0 / config.control_step_s,
+                sim::describe(config.realism).c_str());
     timed("render only (camera)", true, false);
     timed("physics only (IK + Bullet + reward)", false, true);
     timed("full step (render + physics)", true, true);

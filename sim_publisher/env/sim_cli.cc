@@ -1,6 +1,8 @@
 #include "sim_publisher/env/sim_cli.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "pipeline/errors.h"
@@ -42,6 +44,18 @@ std::optional<WorkbenchImage> workbench_image_from(const CliArgs& args) {
   return image;
 }
 
+// --realism: the profile with its overrides; `--realism help` prints the table and exits 0
+// like --help (here, so that `vpf eval`, which shares these options, gets it too).
+RealismProfile realism_from(const CliArgs& args) {
+  const std::string text = args.get("realism");
+  if (text == "help") {
+    std::fputs(realism_help_text().c_str(), stdout);
+    std::fflush(stdout);
+    std::exit(0);
+  }
+  return parse_realism(text);
+}
+
 }  // namespace
 
 void add_sim_options(CliArgs& a) {
@@ -68,12 +82,16 @@ void add_sim_options(CliArgs& a) {
   a.add_option("max-steps", "N", "step limit per episode (0: 3 x waypoints)", "0");
   a.add_option("camera-footprint", "M", "side of the square the camera sees (m)", "0.096");
   a.add_option("brightness", "GAIN", "camera brightness gain", "1.0");
-  a.add_option("noise", "SD", "camera noise standard deviation (0-255 units)", "0");
+  a.add_option("noise", "SD", "camera noise standard deviation (0-255 units; unset: the --realism profile's)", "0");
   a.add_option("line-width", "M", "drawn line width (m)", "0.008");
   a.add_switch("randomise", "randomise workbench colours, line width, texture, lighting per episode");
   a.add_option("workbench-image", "FILE", "use a photo as the workbench texture");
   a.add_option("workbench-scale", "PX/M", "scale of --workbench-image", "1000");
   a.add_option("workbench-origin", "COL,ROW", "pixel of the workbench centre in --workbench-image", "0,0");
+  a.add_option("realism", "NAME[:KEY=V,...]",
+               "cell realism: ideal | kr6-rsi | harsh, optional overrides e.g. kr6-rsi:delay_s=0.02; sets servo lag, "
+               "image delay, blur, camera mount, noise, lighting, not the robot model (--robot); 'help' lists all",
+               d.realism.name);
   a.add_option("corrective", "K", "expert mode: K extra off-path samples per step, labelled back to the path", "0");
   a.add_option("corrective-offset", "M", "lateral offset range of corrective samples (+-M)", "0.015");
   a.add_option("corrective-yaw", "DEG", "camera yaw range of corrective samples (+-DEG)", "20");
@@ -111,7 +129,10 @@ SimConfig sim_config_from(const CliArgs& a) {
   c.max_steps = static_cast<uint32_t>(a.get_uint("max-steps"));
   c.camera.footprint_m = positive(a, "camera-footprint");
   c.camera.brightness_gain = positive(a, "brightness");
-  c.camera.noise_sd = non_negative(a, "noise");
+  c.realism = realism_from(a);
+  // The profile's sensor noise, unless --noise says otherwise (then the banner shows that).
+  if (a.has("noise")) c.realism.noise_sd = non_negative(a, "noise");
+  c.camera.noise_sd = c.realism.noise_sd;
   c.workbench.line_width_m = positive(a, "line-width");
   c.randomisation.enabled = a.get_switch("randomise");
   c.workbench_image = workbench_image_from(a);

@@ -26,7 +26,7 @@ std::string describe(const SimConfig& c) {
                 c.workbench_image ? c.workbench_image->file.c_str() : "drawn from the path",
                 c.workbench.line_width_m * 1e3, c.randomisation.enabled ? ", randomised per episode" : "",
                 c.off_track_m * 1e3, c.max_steps ? std::to_string(c.max_steps).c_str() : "3 x waypoints");
-  return text;
+  return std::string(text) + "\n  " + describe(c.realism);
 }
 
 }  // namespace vpf::sim

@@ -10,6 +10,7 @@
 #include "sim_publisher/camera/camera_config.h"
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/camera/workbench_randomisation.h"
+#include "sim_publisher/env/realism.h"
 
 namespace vpf::sim {
 
@@ -70,6 +71,9 @@ struct SimConfig {
   WorkbenchStyle workbench;
   WorkbenchRandomisation randomisation;
   std::optional<WorkbenchImage> workbench_image;
+  // Servo dynamics, image delay, blur, mount error, lighting (realism.h); `ideal` = none.
+  // Its noise_sd is already in camera.noise_sd (sim_cli.cc: unless --noise was given).
+  RealismProfile realism;
 
   double rate_hz = 0;              // expert mode pacing; 0 = as fast as readers take it
   uint32_t wait_subscribers = 1;   // expert mode: wait for this many observation readers

@@ -8,6 +8,8 @@
 #include "sim_publisher/camera/tcp_camera.h"
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/camera/workbench_randomisation.h"
+#include "sim_publisher/env/blur_camera.h"
+#include "sim_publisher/env/servo_model.h"
 #include "sim_publisher/path/builtin_paths.h"
 #include "sim_publisher/path/path_io.h"
 #include "sim_publisher/path/path_smoothing.h"
@@ -38,7 +40,8 @@ SimWorld::SimWorld(const SimConfig& config)
       bullet_(std::make_unique<BulletRobot>(model_, placement_,
                                             PhysicsConfig{config.control_step_s, config.physics_substeps})),
       q_command_(placement_.home_q),
-      noise_rng_(static_cast<std::mt19937::result_type>(config.seed)) {
+      noise_rng_(static_cast<std::mt19937::result_type>(config.seed)),
+      realistic_(!config.realism.is_ideal()) {
   // One simulation is one core: parallel rollouts come from several sims (--env-id).
   cv::setNumThreads(1);
   // Load (and so validate) the configured path now: bad input fails before any DDS wait.
@@ -86,18 +89,19 @@ void SimWorld::rebuild_workbench(uint64_t seed) {
   } else {
     texture_ = std::make_unique<WorkbenchTexture>(draw_workbench(path_file_order_, config_.workbench));
   }
-  camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
+  if (realistic_) blur_camera_ = std::make_unique<BlurCamera>(*texture_, config_.camera);
+  else camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
 }
 
 void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64_t seed, uint32_t max_steps) {
-  const bool new_path = path_spec != loaded_path_spec_ || !camera_;
+  const bool new_path = path_spec != loaded_path_spec_ || !has_camera();
   if (path_spec != loaded_path_spec_) {
     path_file_order_ = load_path(path_spec);
     loaded_path_spec_ = path_spec;
   }
   direction_ = direction < 0 ? -1 : +1;
   path_ = direction_ > 0 ? path_file_order_ : reversed(path_file_order_);
-  if (new_path || config_.randomisation.enabled || !camera_) {
+  if (new_path || config_.randomisation.enabled || !has_camera()) {
     if (new_path && !config_.workbench_image) texture_.reset();
     rebuild_workbench(seed);
   }
@@ -108,6 +112,7 @@ void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64
   commanded_tcp_ = {start.x(), start.y(), yaw};
   move_robot_to(commanded_tcp_);
   next_waypoint_ = 1;
+  if (realistic_) begin_realism(seed);
 
   EpisodeRules rules;
   rules.off_track_m = config_.off_track_m;
@@ -129,11 +134,13 @@ void SimWorld::move_robot_to(const PlanarPose& pose) {
 }
 
 void SimWorld::observe(uint8_t* rgb_out) {
+  if (realistic_) return observe_realistic(PlanarPose{}, rgb_out);
   camera_->render(measured_tcp_.x_m, measured_tcp_.y_m, measured_tcp_.yaw_rad, rgb_out,
                   config_.camera.noise_sd > 0 ? &noise_rng_ : nullptr);
 }
 
 StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
+  if (realistic_) return apply_realistic(step_m, camera_frame, dyaw_rad);
   const Eigen::Vector2d step_workbench = camera_frame ? camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
   const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
   const IkResult ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_command_);
@@ -144,7 +151,13 @@ StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, do
     q_command_ = ik.q;
   }
   bullet_->step(q_command_);
+  read_joints(commanded_tcp_.yaw_rad);
+  if (next_waypoint_ < path_.waypoints_m.size()) ++next_waypoint_;
+  return tracker_.on_step(measured_tcp_.position_m(), config_.control_step_s,
+                          axes_.power_w.sum() * config_.control_step_s);
+}
 
+void SimWorld::read_joints(double yaw_reference_rad) {
   const JointState joints = bullet_->state();
   axes_.position_rad = joints.position_rad;
   axes_.velocity_rad_s = joints.velocity_rad_s;
@@ -152,10 +165,7 @@ StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, do
   axes_.power_w = joints.mechanical_power_w();
   const Eigen::Isometry3d tcp = tcp_in_workbench(model_, placement_, joints.position_rad);
   measured_tcp_ = {tcp.translation().x(), tcp.translation().y(),
-                   nearest_equivalent_angle(tool_yaw_rad(tcp), commanded_tcp_.yaw_rad)};
-  if (next_waypoint_ < path_.waypoints_m.size()) ++next_waypoint_;
-  return tracker_.on_step(measured_tcp_.position_m(), config_.control_step_s,
-                          axes_.power_w.sum() * config_.control_step_s);
+                   nearest_equivalent_angle(tool_yaw_rad(tcp), yaw_reference_rad)};
 }
 
 void SimWorld::stop_episode() { tracker_.stop(); }
@@ -179,6 +189,11 @@ PlanarPose SimWorld::perturbed_pose(double lateral_m, double dyaw_rad) const {
 }
 
 void SimWorld::observe_at(const PlanarPose& pose, uint8_t* rgb_out) {
+  if (realistic_) {
+    const PlanarPose shift{pose.x_m - commanded_tcp_.x_m, pose.y_m - commanded_tcp_.y_m,
+                           pose.yaw_rad - commanded_tcp_.yaw_rad};
+    return observe_realistic(shift, rgb_out);
+  }
   camera_->render(pose.x_m, pose.y_m, pose.yaw_rad, rgb_out, config_.camera.noise_sd > 0 ? &noise_rng_ : nullptr);
 }
 
@@ -188,9 +203,13 @@ Eigen::Vector2d SimWorld::expert_step_from(const PlanarPose& pose, bool camera_f
   return camera_frame ? workbench_to_camera(step, pose.yaw_rad) : step;
 }
 
-bool SimWorld::expert_done() const { return next_waypoint_ >= path_.waypoints_m.size(); }
+bool SimWorld::expert_done() const {
+  return next_waypoint_ >= path_.waypoints_m.size() && (!realistic_ || tracker_.ended());
+}
 
 double SimWorld::tcp_height_m() const { return placement_.tool_height_m; }
+
+double SimWorld::step_start_s() const { return static_cast<double>(tracker_.steps()) * config_.control_step_s; }
 
 int64_t SimWorld::sim_time_ns() const {
   return static_cast<int64_t>(tracker_.steps()) * std::llround(config_.control_step_s * 1e9);

@@ -6,6 +6,15 @@
 // Contract: call begin_episode() before anything else; observe() renders the camera
 // at the current TCP; apply() moves the TCP by one control step and reports the
 // reward (Eq. 9), the distance to the path (Eq. 10) and whether the episode ended.
+//
+// Realism (config.realism, realism.h; `ideal` = all of this off, the code path of before):
+// an action's step is added to the goal (chained from the previous goal); the set-point
+// moves toward it every RSI cycle within speed and acceleration limits and the measured
+// TCP lags it (servo_model.h), so the TCP is generally still moving when a step ends.
+// observe() then shows the TCP where it was delay_s before the next step's motion begins,
+// blurred over the exposure, through a camera mount that is off by a fixed (and per-episode
+// jittered) offset and rotation, under drifting light. Reward and distance stay the TCP's;
+// expert labels are the step from the goal to the next waypoint.
 
 #include <cstdint>
 #include <memory>
@@ -14,7 +23,9 @@
 
 #include <Eigen/Core>
 
+#include "sim_publisher/env/camera_effects.h"
 #include "sim_publisher/env/episode_tracker.h"
+#include "sim_publisher/env/pose_history.h"
 #include "sim_publisher/env/sim_config.h"
 #include "sim_publisher/env/tcp_motion.h"
 #include "sim_publisher/path/path.h"
@@ -24,6 +35,8 @@
 
 namespace vpf::sim {
 
+class BlurCamera;
+class ServoModel;
 class TcpCamera;
 struct WorkbenchTexture;
 
@@ -45,18 +58,23 @@ class SimWorld {
   StepOutcome apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
   void stop_episode();  // ends a running episode as END_STOPPED (reset / shutdown)
 
-  // The expert's label for the current state: the step to the next waypoint.
+  // The expert's label for the current state: the step to the next waypoint (from the goal).
   Eigen::Vector2d expert_step(bool camera_frame) const;
-  bool expert_done() const;  // the TCP has passed the last waypoint
+  // The goal has passed the last waypoint (and, with a lagging servo, the episode ended:
+  // the expert then holds the goal while the TCP settles onto the path's end).
+  bool expert_done() const;
 
   // Corrective supervision: a pose pushed off the path beside the TCP (lateral offset
   // along the path normal, extra camera yaw), its camera image, and the expert step from
   // there to the next waypoint. The robot does not move.
   PlanarPose perturbed_pose(double lateral_m, double dyaw_rad) const;
+  // With realism, the view observe() would give, shifted by how far `pose` is from the goal.
   void observe_at(const PlanarPose& pose, uint8_t* rgb_out);
   Eigen::Vector2d expert_step_from(const PlanarPose& pose, bool camera_frame) const;
 
   PlanarPose tcp() const { return measured_tcp_; }  // from Bullet's joints (forward kinematics)
+  PlanarPose goal() const { return commanded_tcp_; }  // where the actions so far lead
+  bool realistic() const { return realistic_; }       // config.realism is not ideal
   double tcp_height_m() const;
   const AxisState& axes() const { return axes_; }
   const EpisodeTracker& episode() const { return tracker_; }
@@ -71,6 +89,14 @@ class SimWorld {
   Path load_path(const std::string& path_spec) const;
   void rebuild_workbench(uint64_t seed);
   void move_robot_to(const PlanarPose& pose);
+  bool has_camera() const { return camera_ || blur_camera_; }
+  void read_joints(double yaw_reference_rad);  // Bullet -> axes_, measured_tcp_
+  double step_start_s() const;                 // sim time at the start of the next step
+  // Realism (sim_world_realism.cc).
+  void begin_realism(uint64_t seed);
+  StepOutcome apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
+  void observe_realistic(const PlanarPose& shift, uint8_t* rgb_out);
+  int servo_cycles() const;
 
   SimConfig config_;
   RobotModel model_;
@@ -87,6 +113,14 @@ class SimWorld {
   size_t next_waypoint_ = 1;
   AxisState axes_;
   EpisodeTracker tracker_;
+  // Realism state (unused when ideal).
+  bool realistic_ = false;
+  std::unique_ptr<ServoModel> servo_;
+  std::unique_ptr<BlurCamera> blur_camera_;
+  JointVector q_goal_;   // IK of the goal: the reach check and the seed for the next goal
+  PoseHistory history_;
+  CameraMount mount_;
+  Lighting lighting_;
 };
 
 }  // namespace vpf::sim

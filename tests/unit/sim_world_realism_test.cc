@@ -1,0 +1,225 @@
+// SimWorld under realism profiles: `ideal` is the world of before, kr6-rsi changes what the
+// camera sees and where the TCP goes, repeatably per seed; the expert still completes the
+// training and test paths; the image shows the TCP a delay earlier, through the mount.
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim_publisher/env/pose_history.h"
+#include "sim_publisher/env/sim_world.h"
+#include "sim_publisher/path/builtin_paths.h"
+#include "sim_publisher/path/path_io.h"
+
+namespace vpf::sim {
+namespace {
+
+SimConfig with_realism(const std::string& profile) {
+  SimConfig config;
+  config.realism = parse_realism(profile);
+  config.camera.noise_sd = config.realism.noise_sd;  // as sim_cli.cc does without --noise
+  return config;
+}
+
+struct Digest {  // everything a run produces, for exact comparisons
+  std::vector<uint8_t> images;
+  std::vector<double> numbers;
+  bool operator==(const Digest&) const = default;
+};
+
+Digest expert_run(const SimConfig& config, const std::string& path, int direction, uint64_t seed, int steps) {
+  SimWorld world(config);
+  world.begin_episode(path, direction, seed);
+  Digest d;
+  std::vector<uint8_t> rgb(12288);
+  for (int k = 0; k < steps && !world.episode().ended(); ++k) {
+    world.observe(rgb.data());
+    d.images.insert(d.images.end(), rgb.begin(), rgb.end());
+    const StepOutcome o = world.apply(world.expert_step(true), true, 0.0);
+    d.numbers.insert(d.numbers.end(), {o.distance_m, o.reward, o.progress, world.tcp().x_m, world.tcp().y_m,
+                                       world.tcp().yaw_rad, world.axes().power_w.sum()});
+  }
+  return d;
+}
+
+double mean_abs_difference(const uint8_t* a, const uint8_t* b, size_t n) {
+  double sum = 0;
+  for (size_t i = 0; i < n; ++i) sum += std::abs(int(a[i]) - int(b[i]));
+  return sum / n;
+}
+
+TEST(SimWorldRealism, IdealIsTheWorldOfBefore) {
+  SimConfig plain;
+  plain.camera.noise_sd = 4;  // noise stays the plain camera's, in both
+  SimConfig ideal = with_realism("ideal:noise_sd=4");
+  EXPECT_FALSE(SimWorld(ideal).realistic());
+  EXPECT_TRUE(expert_run(plain, "test", +1, 3, 400) == expert_run(ideal, "test", +1, 3, 400));
+}
+
+TEST(SimWorldRealism, Kr6RsiChangesOutcomesAndRepeatsPerSeed) {
+  const SimConfig kr6 = with_realism("kr6-rsi");
+  EXPECT_TRUE(SimWorld(kr6).realistic());
+  const Digest a = expert_run(kr6, "test", +1, 3, 60);
+  const Digest b = expert_run(kr6, "test", +1, 3, 60);
+  EXPECT_TRUE(a == b);
+  const Digest other_seed = expert_run(kr6, "test", +1, 4, 60);
+  EXPECT_NE(a.images, other_seed.images);  // mount jitter, lighting, noise
+  const Digest ideal = expert_run(SimConfig{}, "test", +1, 3, 60);
+  EXPECT_NE(a.images, ideal.images);
+  EXPECT_NE(a.numbers, ideal.numbers);
+}
+
+TEST(SimWorldRealism, TheTcpLagsTheGoalAndIsStillMovingAtTheEndOfAStep) {
+  SimWorld world(with_realism("kr6-rsi"));
+  world.begin_episode("test", +1, 1);
+  for (int k = 0; k < 20; ++k) world.apply(world.expert_step(true), true, 0.0);
+  EXPECT_GT((world.goal().position_m() - world.tcp().position_m()).norm(), 1e-3);
+  EXPECT_GT(world.axes().velocity_rad_s.norm(), 0.01);
+}
+
+// Run the expert as `vpf eval --expert` does (until the episode ends) and return the mean
+// distance to the path; the test paths of SPEC 7 on the IRB 4600, both directions.
+double expert_mean_distance_m(const SimConfig& config, const std::string& path, int direction, msg::EndReason& end) {
+  SimWorld world(config);
+  world.begin_episode(path, direction, 1);
+  while (!world.episode().ended()) world.apply(world.expert_step(true), true, 0.0);
+  end = world.episode().end_reason();
+  return world.episode().mean_distance_m();
+}
+
+TEST(SimWorldRealism, TheExpertCompletesTrainingAndTestPathsUnderEveryProfile) {
+  for (const char* profile : {"ideal", "kr6-rsi", "harsh"}) {
+    for (const char* path : {"train", "test"}) {
+      for (int direction : {+1, -1}) {
+        msg::EndReason end = msg::END_NONE;
+        const double mean_m = expert_mean_distance_m(with_realism(profile), path, direction, end);
+        std::printf("expert, %-8s %-5s %s: mean distance %.4f mm, %s\n", profile, path, direction > 0 ? "+x" : "-x",
+                    mean_m * 1e3, end == msg::END_PATH_COMPLETE ? "complete" : "NOT complete");
+        EXPECT_EQ(end, msg::END_PATH_COMPLETE) << profile << " " << path << " " << direction;
+        EXPECT_LT(mean_m, 0.01) << profile << " " << path;  // within Eq. 9's best band
+      }
+    }
+  }
+}
+
+TEST(SimWorldRealism, ExpertModeEndsWithThePathCompleteAfterSettling) {
+  SimConfig config = with_realism("kr6-rsi");
+  config.path = "test";
+  SimWorld world(config);
+  world.begin_episode("test", -1, 1);
+  StepOutcome outcome;
+  uint32_t steps = 0;
+  while (!world.expert_done()) {  // the loop of `vpf sim --mode expert`
+    outcome = world.apply(world.expert_step(true), true, 0.0);
+    ++steps;
+  }
+  EXPECT_EQ(outcome.reason, msg::END_PATH_COMPLETE);
+  const size_t waypoint_steps = builtin_test_path().waypoints_m.size() - 1;
+  EXPECT_GE(steps, waypoint_steps);
+  EXPECT_LE(steps, waypoint_steps + 5);  // a few zero steps while the TCP settles
+  std::printf("expert mode, kr6-rsi test -x: %u steps for %zu waypoint steps\n", steps, waypoint_steps);
+}
+
+TEST(SimWorldRealism, TheKr6UnderKr6RsiFollowsTheTestPathSqueezedIntoItsReach) {
+  // The profile leaves the kinematic model alone: the KR6 reaches only 1.0 x 0.44 m.
+  const std::string file = ::testing::TempDir() + "/vpf_kr6_realism_path.csv";
+  Path squeezed = builtin_test_path();
+  for (auto& p : squeezed.waypoints_m) p.y() *= 0.5;
+  save_path_csv(squeezed, file);
+  SimConfig config = with_realism("kr6-rsi");
+  config.robot = "kr6r900";
+  config.path = file;
+  for (int direction : {+1, -1}) {
+    msg::EndReason end = msg::END_NONE;
+    const double mean_m = expert_mean_distance_m(config, file, direction, end);
+    EXPECT_EQ(end, msg::END_PATH_COMPLETE) << direction;
+    EXPECT_LT(mean_m, 0.002) << direction;
+  }
+}
+
+TEST(SimWorldRealism, TheImageShowsTheTcpADelayEarlier) {
+  // An exact servo and only a one-step delay: the image at step k is the ideal image at k - 1.
+  SimWorld delayed(with_realism("ideal:delay_s=0.032"));
+  SimWorld ideal(SimConfig{});
+  delayed.begin_episode("test", +1, 1);
+  ideal.begin_episode("test", +1, 1);
+  std::vector<uint8_t> before(12288), now(12288), seen(12288);
+  ideal.observe(now.data());
+  for (int k = 0; k < 30; ++k) {
+    before = now;
+    ideal.apply(ideal.expert_step(true), true, 0.0);
+    delayed.apply(delayed.expert_step(true), true, 0.0);
+    ideal.observe(now.data());
+    delayed.observe(seen.data());
+    EXPECT_LT(mean_abs_difference(seen.data(), before.data(), seen.size()), 0.05) << k;
+  }
+  EXPECT_GT(mean_abs_difference(before.data(), now.data(), now.size()), 1.0);  // the scene moves
+}
+
+TEST(SimWorldRealism, TheMountShiftsAndTurnsTheView) {
+  SimWorld mounted(with_realism("ideal:mount_x_m=0.003,mount_yaw_rad=0.02"));
+  SimWorld ideal(SimConfig{});
+  mounted.begin_episode("test", +1, 1);
+  ideal.begin_episode("test", +1, 1);
+  const PlanarPose tcp = ideal.tcp();
+  const Eigen::Vector2d right = camera_to_workbench({0.003, 0.0}, tcp.yaw_rad);
+  std::vector<uint8_t> seen(12288), expected(12288);
+  mounted.observe(seen.data());
+  ideal.observe_at({tcp.x_m + right.x(), tcp.y_m + right.y(), tcp.yaw_rad + 0.02}, expected.data());
+  EXPECT_EQ(seen, expected);
+  // The reward stays the TCP's: at rest on the path.
+  EXPECT_NEAR(mounted.apply({0, 0}, true, 0.0).distance_m, 0.0, 1e-4);
+}
+
+TEST(SimWorldRealism, CorrectiveSamplesShiftTheRealisticView) {
+  SimWorld world(with_realism("kr6-rsi:noise_sd=0"));
+  world.begin_episode("test", +1, 1);
+  for (int k = 0; k < 10; ++k) world.apply(world.expert_step(true), true, 0.0);
+  std::vector<uint8_t> on_path(12288), via_goal(12288), off_path(12288);
+  world.observe(on_path.data());
+  world.observe_at(world.perturbed_pose(0.0, 0.0), via_goal.data());
+  world.observe_at(world.perturbed_pose(0.01, 0.0), off_path.data());
+  EXPECT_EQ(on_path, via_goal);  // no perturbation: the same delayed, blurred view
+  EXPECT_GT(mean_abs_difference(on_path.data(), off_path.data(), on_path.size()), 1.0);
+  const Eigen::Vector2d back = world.expert_step_from(world.perturbed_pose(0.01, 0.0), false);
+  EXPECT_NEAR((back - world.expert_step(false)).norm(), 0.01, 1e-9);
+}
+
+// A policy that reads the TCP pose perfectly off the image it is shown (the pose delay_s
+// earlier) and steps from there to the next waypoint. Its steps chain onto the goal, which
+// runs ahead of the lagging TCP: what the delay and the lag cost a view-only policy.
+double view_only_policy_mean_distance_m(const std::string& profile, int direction, msg::EndReason& end) {
+  const SimConfig config = with_realism(profile);
+  SimWorld world(config);
+  world.begin_episode("test", direction, 1);
+  PoseHistory shown(1.0);
+  shown.reset(0.0, world.tcp());
+  const auto& waypoints = world.path().waypoints_m;
+  for (size_t next = 1; !world.episode().ended(); ++next) {
+    const double t_s = world.episode().steps() * config.control_step_s;
+    const Eigen::Vector2d seen_m = shown.at(t_s - config.realism.delay_s).position_m();
+    world.apply(waypoints[std::min(next, waypoints.size() - 1)] - seen_m, false, 0.0);
+    shown.push(t_s + config.control_step_s, world.tcp());
+  }
+  end = world.episode().end_reason();
+  return world.episode().mean_distance_m();
+}
+
+TEST(SimWorldRealism, AViewOnlyPolicyFeelsTheDelayAndTheLag) {
+  msg::EndReason end = msg::END_NONE;
+  double ideal_m = 0;
+  for (const char* profile : {"ideal", "kr6-rsi:delay_s=0", "kr6-rsi", "harsh"}) {
+    const double mean_m = view_only_policy_mean_distance_m(profile, +1, end);
+    std::printf("view-only policy, %-18s test +x: mean distance %.2f mm, %s\n", profile, mean_m * 1e3,
+                end == msg::END_PATH_COMPLETE ? "complete" : "NOT complete");
+    if (std::string(profile) == "ideal") ideal_m = mean_m;
+    if (std::string(profile) != "kr6-rsi" && std::string(profile) != "harsh") {
+      EXPECT_EQ(end, msg::END_PATH_COMPLETE) << profile;
+    } else {
+      EXPECT_GT(mean_m, 10 * ideal_m + 1e-3) << profile;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vpf::sim
