@@ -76,7 +76,7 @@ double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int en
     const PolicyFn policy = [&](const uint8_t* p, int64_t n) {
       const ActBatch a = agent.act(p, n, 0.02, rng);
       std::vector<PolicyStep> s(n);
-      for (int64_t i = 0; i < n; ++i) s[i] = {a.action[i], a.action_m[i], a.log_prob[i], a.value[i]};
+      for (int64_t i = 0; i < n; ++i) s[i] = {a.action[i], a.mean[i], a.action_m[i], a.log_prob[i], a.value[i]};
       return s;
     };
     const ValueFn value = [&](const uint8_t* p, int64_t n) { return agent.values(p, n); };

@@ -93,12 +93,13 @@ TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
   // One row per episode, from both envs; every step limited to 20.
   const std::vector<std::string> episodes = lines_of(out / "ppo_episodes.csv");
   ASSERT_EQ(episodes.size(), 5u) << err;
-  EXPECT_EQ(episodes[0], "ppo_episode,env_id,env_episode,return,steps,mean_distance_m,end_reason");
+  EXPECT_EQ(episodes[0], "ppo_episode,env_id,env_episode,return,steps,mean_distance_m,end_reason,env_return");
   std::set<std::string> envs;
   int64_t steps = 0;
   for (size_t i = 1; i < episodes.size(); ++i) {
     const auto f = fields_of(episodes[i]);
-    ASSERT_EQ(f.size(), 7u) << episodes[i];
+    ASSERT_EQ(f.size(), 8u) << episodes[i];
+    EXPECT_EQ(f[3], f[7]) << "--reward eq9: the learner's return is the env's";
     EXPECT_EQ(f[0], std::to_string(i - 1));
     envs.insert(f[1]);
     EXPECT_LE(std::stoi(f[4]), 20);

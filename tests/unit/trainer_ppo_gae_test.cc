@@ -67,7 +67,7 @@ TEST(PpoGae, InterleavedEnvsInTheBufferMatchSeparateRuns) {
     t.episode = 3;
     t.step = step;
     t.value = v;
-    b.add(t, pixels.data(), r, end);
+    b.add(t, pixels.data(), r, 0.0f, end);
   };
   add(0, 0, 1, 0.5f, StepEnd::none);
   add(1, 0, 4, 0.0f, StepEnd::none);
@@ -104,7 +104,7 @@ TEST(PpoConfigText, RoundTripsAndStaysReadableAsAnSlConfig) {
   c.buffer_size = 64;
   c.noise_sd = 0.05;
   c.path = "/tmp/p.csv";
-  c.direction = -1;
+  c.direction = "-x";
   c.clip_value_loss = true;
   c.reward_scale = 0.01;
   const std::string text = to_text(SlConfig{}) + ppo_config_text(c);
@@ -112,7 +112,8 @@ TEST(PpoConfigText, RoundTripsAndStaysReadableAsAnSlConfig) {
   EXPECT_EQ(r.buffer_size, 64);
   EXPECT_DOUBLE_EQ(r.noise_sd, 0.05);
   EXPECT_EQ(r.path, "/tmp/p.csv");
-  EXPECT_EQ(r.direction, -1);
+  EXPECT_EQ(r.direction, "-x");
+  EXPECT_EQ(direction_sign(r), -1);
   EXPECT_TRUE(r.clip_value_loss);
   EXPECT_DOUBLE_EQ(r.reward_scale, 0.01);
   EXPECT_EQ(sl_config_from_text(text, "t").action_frame, "camera");  // eval reads PPO checkpoints too
@@ -120,10 +121,10 @@ TEST(PpoConfigText, RoundTripsAndStaysReadableAsAnSlConfig) {
   EXPECT_THROW(ppo_config_from_text("# ppo.bogus = 1\n", "t"), InputError);
   const auto [a_early, c_early] = ppo_learning_rates(c, 149);
   const auto [a_late, c_late] = ppo_learning_rates(c, 150);
-  EXPECT_DOUBLE_EQ(a_early, 1e-6);
-  EXPECT_DOUBLE_EQ(c_early, 2e-6);
+  EXPECT_DOUBLE_EQ(a_early, 1e-6);  // SPEC §5
+  EXPECT_DOUBLE_EQ(c_early, 3e-4);  // [ours] on standardised targets (SPEC §5: 2e-6)
   EXPECT_DOUBLE_EQ(a_late, 5e-7);
-  EXPECT_DOUBLE_EQ(c_late, 1e-6);
+  EXPECT_DOUBLE_EQ(c_late, 1e-4);
 }
 
 TEST(HybridPlan, RoutesOptionsToEachStage) {

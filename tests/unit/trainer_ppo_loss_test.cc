@@ -121,21 +121,30 @@ TEST_F(PpoAgentTest, AnUpdateMovesBothNetworksAndResumes) {
   PpoConfig c;
   c.minibatch_size = 16;
   c.update_epochs = 1;
+  c.critic_epochs = 3;
   c.actor_lr = c.critic_lr = 1e-3;
   PpoAgent agent(file_, false, c);
   std::mt19937_64 rng(2);
   const ActBatch a = agent.act(pixels_.data(), kN, c.noise_sd, rng);
   RolloutBuffer buffer(kN, 1);
   for (int64_t i = 0; i < kN; ++i) {
-    Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.log_prob[i], a.value[i]};
-    buffer.add(t, pixels_.data() + i * kImageBytes, i % 3 == 0 ? 10.0f : -1.0f,
+    Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
+    buffer.add(t, pixels_.data() + i * kImageBytes, i % 3 == 0 ? 10.0f : -1.0f, i % 3 == 0 ? 0.0f : 0.03f,
                i == kN - 1 ? StepEnd::terminal : StepEnd::none);
   }
   const torch::Tensor before = agent.actor->parameters().back().clone();
   const torch::Tensor critic_before = agent.critic->parameters().back().clone();
   const PpoUpdateStats s = ppo_update(agent, buffer, c, rng);
-  EXPECT_EQ(s.minibatches, 2);
+  EXPECT_EQ(s.minibatches, 2 + 3 * 2);  // actor: 1 epoch x 2 minibatches; critic: 3 x 2
   EXPECT_EQ(s.epochs_run, 1);
+  EXPECT_TRUE(s.actor_trained);
+  // Diagnostics: 2 of 3 steps are off Eq. 9's best band (distance 30 mm); ValueNorm saw the buffer.
+  EXPECT_NEAR(s.buffer.off_best_share, 21.0 / 32.0, 1e-12);
+  EXPECT_GT(s.buffer.advantage_sd, 0);
+  EXPECT_GT(s.actor_step_l2, 0);
+  EXPECT_TRUE(std::isfinite(s.critic_loss_before) && std::isfinite(s.critic_loss_after));
+  EXPECT_LT(s.critic_loss_after, s.critic_loss_before);  // 6 Adam steps at 1e-3 on 32 targets
+  EXPECT_EQ(agent.value_stats.count(), kN);
   EXPECT_TRUE(std::isfinite(s.policy_loss) && std::isfinite(s.value_loss) && std::isfinite(s.approx_kl));
   EXPECT_GT(s.value_loss, 0);
   EXPECT_FALSE(torch::equal(before, agent.actor->parameters().back()));
@@ -150,7 +159,37 @@ TEST_F(PpoAgentTest, AnUpdateMovesBothNetworksAndResumes) {
   EXPECT_EQ(resumed.resumed_config.minibatch_size, 16);
   EXPECT_EQ(resumed.actor_distance_to(ppo_file), 0.0);
   EXPECT_TRUE(torch::equal(agent.critic->parameters().back(), resumed.critic->parameters().back()));
+  // The critic's return statistics travel with it (resuming is exact).
+  EXPECT_EQ(resumed.value_stats.count(), kN);
+  EXPECT_DOUBLE_EQ(resumed.value_stats.mean(), agent.value_stats.mean());
+  EXPECT_DOUBLE_EQ(resumed.value_stats.sd(), agent.value_stats.sd());
   EXPECT_THROW(PpoAgent(file_, true, c), InputError);  // an SL checkpoint cannot be resumed as PPO
+}
+
+TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling) {
+  PpoConfig c;
+  c.minibatch_size = 16;
+  c.critic_epochs = 1;
+  c.noise_m = 0.02;  // SPEC §5's 0.02 read as metres
+  PpoAgent agent(file_, false, c);
+  const PpoAgent::Sd sd = agent.exploration_sd(c);
+  for (int d = 0; d < 2; ++d) EXPECT_NEAR(sd[d] * agent.scaling.metres_per_unit(d), 0.02, 1e-12) << d;
+  std::mt19937_64 rng(3);
+  const ActBatch a = agent.act(pixels_.data(), kN, sd, rng);
+  RolloutBuffer buffer(kN, 1);
+  for (int64_t i = 0; i < kN; ++i) {
+    Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
+    buffer.add(t, pixels_.data() + i * kImageBytes, 10.0f, 0.001f, StepEnd::none);
+  }
+  buffer.set_bootstrap(kN - 1, 0.0f);
+  const auto actor_before = agent.actor_snapshot();
+  const PpoUpdateStats s = ppo_update(agent, buffer, c, rng, /*train_actor=*/false);
+  EXPECT_FALSE(s.actor_trained);
+  EXPECT_EQ(s.epochs_run, 0);
+  EXPECT_EQ(s.minibatches, 2);
+  EXPECT_EQ(agent.actor_distance_to(actor_before), 0.0);
+  EXPECT_EQ(s.actor_step_l2, 0.0);
+  EXPECT_EQ(s.buffer.off_best_share, 0.0);
 }
 
 }  // namespace

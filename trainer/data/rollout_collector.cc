@@ -60,7 +60,7 @@ void RolloutCollector::on_observation(size_t i, const msg::Observation& o, Rollo
     s.known = s.running = true;
     s.reset_pending = s.in_flight = false;
     s.episode = episode;
-    s.ep_return = s.distance_sum = 0;
+    s.ep_return = s.ep_env_return = s.distance_sum = 0;
     s.ep_steps = 0;
   } else if (!(s.running && episode == s.episode && !s.has_obs && step == s.obs_step + 1)) {
     ++stale_;
@@ -79,14 +79,19 @@ void RolloutCollector::on_result(size_t i, const msg::StepResult& r, RolloutBuff
     ++stale_;
     return;
   }
-  const StepEnd end = r.done() ? StepEnd::terminal : r.truncated() ? StepEnd::truncated : StepEnd::none;
-  buffer.add(s.transition, s.act_pixels.data(), static_cast<float>(r.reward()), end);
+  const bool completion_bootstraps = r.reason() == msg::END_PATH_COMPLETE && !options_.completion_terminal;
+  const StepEnd end = r.done() && !completion_bootstraps ? StepEnd::terminal
+                      : r.done() || r.truncated()         ? StepEnd::truncated
+                                                          : StepEnd::none;
+  const double reward = learner_reward(options_.reward, r.reward(), r.distance_m());
+  buffer.add(s.transition, s.act_pixels.data(), static_cast<float>(reward), static_cast<float>(r.distance_m()), end);
   // Truncated: the env sends no observation after the last step, so V(s_T) is
-  // estimated by V(s_{T-1}) [ours]; done (complete / off track) bootstraps with 0.
+  // estimated by V(s_{T-1}) [ours]; terminal (off track, or complete) bootstraps with 0.
   if (end == StepEnd::truncated) buffer.set_bootstrap(buffer.size() - 1, s.transition.value);
   s.in_flight = false;
   s.waiting_since = Clock::now();
-  s.ep_return += r.reward();
+  s.ep_return += reward;
+  s.ep_env_return += r.reward();
   s.distance_sum += r.distance_m();
   ++s.ep_steps;
   ++env_steps_;
@@ -97,6 +102,7 @@ void RolloutCollector::on_result(size_t i, const msg::StepResult& r, RolloutBuff
   record.env_episode = s.episode;
   record.steps = s.ep_steps;
   record.total_return = s.ep_return;
+  record.env_return = s.ep_env_return;
   record.mean_distance_m = s.distance_sum / s.ep_steps;
   record.end_reason = reason_name(r.reason());
   s.running = s.has_obs = false;
@@ -121,7 +127,7 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   for (size_t k = 0; k < ready.size(); ++k) {
     Slot& s = slots_[ready[k]];
     const PolicyStep& p = steps[k];
-    s.transition = {static_cast<uint32_t>(ready[k]), s.episode, s.obs_step, p.action, p.log_prob, p.value};
+    s.transition = {static_cast<uint32_t>(ready[k]), s.episode, s.obs_step, p.action, p.mean, p.log_prob, p.value};
     s.act_pixels.swap(s.obs_pixels);
     s.has_obs = false;
     s.in_flight = true;

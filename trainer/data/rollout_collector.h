@@ -23,11 +23,13 @@
 
 #include "trainer/data/env_driver.h"
 #include "trainer/learning/ppo_rollout.h"
+#include "trainer/learning/reward_shaping.h"
 
 namespace vpf::trainer {
 
 struct PolicyStep {
   std::array<float, 2> action{};   // unclipped normalised u (stored, for the log-prob)
+  std::array<float, 2> mean{};     // the policy's mean (stored, for the diagnostics)
   std::array<double, 2> action_m{};  // sent to the env
   float log_prob = 0, value = 0;
 };
@@ -38,7 +40,8 @@ using ValueFn = std::function<std::vector<float>(const uint8_t* pixels, int64_t 
 struct EpisodeRecord {
   int64_t ppo_episode = 0;  // 0-based, in the order episodes ended
   uint32_t env_id = 0, env_episode = 0, steps = 0;
-  double total_return = 0, mean_distance_m = 0;
+  double total_return = 0, mean_distance_m = 0;  // return: the learner's reward (--reward)
+  double env_return = 0;    // the env's own (Eq. 9) return
   std::string end_reason;   // path_complete, off_track, step_limit
 };
 
@@ -49,6 +52,10 @@ struct CollectorOptions {
   int64_t episodes_done = 0;   // already done (resume)
   msg::ActionFrame frame = msg::FRAME_CAMERA;
   double wait_timeout_s = 30, resend_s = 1.0;
+  RewardKind reward = RewardKind::eq9;  // what the buffer stores (reward_shaping.h)
+  // A completed path: terminal (V(next) = 0), or treated like the step limit (bootstrap
+  // from the critic), so the critic is not asked how far the end is [ours].
+  bool completion_terminal = true;
 };
 
 class RolloutCollector {
@@ -79,7 +86,7 @@ class RolloutCollector {
     Transition transition;
     msg::Action action;          // last sent (resent when unanswered)
     ResetSpec reset_spec;        // last reset sent
-    double ep_return = 0, distance_sum = 0;
+    double ep_return = 0, ep_env_return = 0, distance_sum = 0;
     uint32_t ep_steps = 0;
     Clock::time_point sent_at;      // last reset or action sent
     Clock::time_point waiting_since;  // first send of what we wait for

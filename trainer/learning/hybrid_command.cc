@@ -16,8 +16,11 @@
 namespace vpf::trainer {
 namespace {
 
-const std::set<std::string> kSwitches = {"quiet", "no-status", "clip-value-loss", "no-adv-norm", "close-envs",
-                                         "no-final-update"};
+// Switches take no value: SL's and the trainer's own, plus PPO's from its option table.
+bool is_switch(const std::string& name) {
+  const auto& ppo = ppo_switch_names();
+  return name == "quiet" || name == "no-status" || std::find(ppo.begin(), ppo.end(), name) != ppo.end();
+}
 const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "threads", "seed", "wait-timeout",
                                      "quiet", "no-status"};
 
@@ -57,7 +60,7 @@ HybridPlan plan_hybrid(int argc, const char* const* argv) {
       value = name.substr(eq + 1);
       name = name.substr(0, eq);
       has_value = true;
-    } else if (!kSwitches.count(name)) {
+    } else if (!is_switch(name)) {
       if (i + 1 >= argc) throw UsageError("option '--" + name + "' needs a value");
       value = argv[++i];
       has_value = true;

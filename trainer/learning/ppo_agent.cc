@@ -1,6 +1,7 @@
 #include "trainer/learning/ppo_agent.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <torch/torch.h>
@@ -17,7 +18,7 @@ std::string without_ppo_lines(const std::string& text) {
   std::istringstream in(text);
   std::string out;
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("# ppo.", 0) != 0) out += line + "\n";
+    if (line.rfind("# ppo.", 0) != 0 && line.rfind("# ppo_state.", 0) != 0) out += line + "\n";
   return out;
 }
 
@@ -52,6 +53,35 @@ PpoAgent::PpoAgent(const std::string& file, bool resume, const PpoConfig& config
                   resume ? critic_optimizer.get() : nullptr);
   critic_loaded = info.has_critic;
   episodes_done = resume ? info.epoch : 0;
+  value_norm = c.value_norm;
+  // A critic from a checkpoint comes with the statistics it learnt under (none: identity).
+  if (info.has_critic) value_stats.from_text(info.config_text, file + " (config)");
+}
+
+PpoAgent::Sd PpoAgent::exploration_sd(const PpoConfig& c) const {
+  if (c.noise_m <= 0) return {c.noise_sd, c.noise_sd};
+  return {c.noise_m / scaling.metres_per_unit(0), c.noise_m / scaling.metres_per_unit(1)};
+}
+
+torch::Tensor PpoAgent::value_of(const torch::Tensor& x) {
+  const torch::Tensor v = critic->forward(x).reshape({x.size(0)});
+  if (!value_norm) return v;
+  return v * value_stats.sd() + value_stats.mean();
+}
+
+std::vector<torch::Tensor> PpoAgent::actor_snapshot() const {
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> copy;
+  for (const torch::Tensor& p : actor->parameters()) copy.push_back(p.detach().clone());
+  return copy;
+}
+
+double PpoAgent::actor_distance_to(const std::vector<torch::Tensor>& snapshot) const {
+  torch::NoGradGuard no_grad;
+  double sum = 0;
+  const auto mine = actor->parameters();
+  for (size_t i = 0; i < mine.size(); ++i) sum += (mine[i] - snapshot[i]).pow(2).sum().item<double>();
+  return std::sqrt(sum);
 }
 
 torch::Tensor PpoAgent::input(const uint8_t* pixels, int64_t n) const {
@@ -60,16 +90,16 @@ torch::Tensor PpoAgent::input(const uint8_t* pixels, int64_t n) const {
   return images_to_input(raw, sl_config.channels_last);
 }
 
-ActBatch PpoAgent::act(const uint8_t* pixels, int64_t n, double noise_sd, std::mt19937_64& rng) {
+ActBatch PpoAgent::act(const uint8_t* pixels, int64_t n, const Sd& noise_sd, std::mt19937_64& rng) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = input(pixels, n);
   const torch::Tensor mean = actor->forward(x).to(torch::kFloat32).contiguous();
-  const torch::Tensor value = critic->forward(x).reshape({n}).to(torch::kFloat32).contiguous();
-  // Exploration (SPEC §5): u = pi(s) + N(0, sd), normalised space; seeded host RNG.
-  std::normal_distribution<float> noise(0.0f, static_cast<float>(noise_sd));
+  const torch::Tensor value = value_of(x).to(torch::kFloat32).contiguous();
+  // Exploration (SPEC §5): u = pi(s) + N(0, sd_d), normalised space; seeded host RNG.
+  std::normal_distribution<float> noise(0.0f, 1.0f);
   torch::Tensor u = mean.clone();
   float* up = u.data_ptr<float>();
-  for (int64_t i = 0; i < n * 2; ++i) up[i] += noise(rng);
+  for (int64_t i = 0; i < n * 2; ++i) up[i] += static_cast<float>(noise_sd[i % 2]) * noise(rng);
   const torch::Tensor log_prob = gaussian_log_prob(u, mean, noise_sd).to(torch::kFloat32).contiguous();
   ActBatch out;
   const float* mp = mean.data_ptr<float>();
@@ -87,7 +117,7 @@ ActBatch PpoAgent::act(const uint8_t* pixels, int64_t n, double noise_sd, std::m
 
 std::vector<float> PpoAgent::values(const uint8_t* pixels, int64_t n) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor v = critic->forward(input(pixels, n)).reshape({n}).to(torch::kFloat32).contiguous();
+  const torch::Tensor v = value_of(input(pixels, n)).to(torch::kFloat32).contiguous();
   return std::vector<float>(v.data_ptr<float>(), v.data_ptr<float>() + n);
 }
 
@@ -100,7 +130,7 @@ void PpoAgent::save(const std::string& file, int64_t episodes, const PpoConfig& 
   CheckpointInfo info;
   info.epoch = episodes;
   info.seed = config.seed;
-  info.config_text = sl_config_text + ppo_config_text(config);
+  info.config_text = sl_config_text + ppo_config_text(config) + value_stats.to_text();
   info.scaling = scaling;
   save_checkpoint(file, info, actor, *actor_optimizer, &critic, critic_optimizer.get());
 }

@@ -5,8 +5,10 @@
 // (action frame, memory format) the actor was trained with.
 //
 // act(): one batched forward pass of both networks over the images waiting, then
-// u = mean + N(0, sd) per component, log_prob = gaussian_log_prob(u; mean, sd)
+// u = mean + N(0, sd_d) per component d, log_prob = gaussian_log_prob(u; mean, sd)
 // (ppo_loss.h, the same function the update uses), metres = scaling^-1(clamp(u, -1, 1)).
+// Values are in the critic's target units (reward x reward_scale): with value
+// normalisation the network's output is de-normalised by the running return statistics.
 
 #include <array>
 #include <cstdint>
@@ -19,6 +21,7 @@
 
 #include "trainer/learning/output_scaling.h"
 #include "trainer/learning/ppo_config.h"
+#include "trainer/learning/return_normaliser.h"
 #include "trainer/learning/sl_config.h"
 #include "trainer/nets/actor_net.h"
 #include "trainer/nets/critic_net.h"
@@ -38,9 +41,22 @@ class PpoAgent {
   // InputError naming the file for a missing, corrupt or mismatched checkpoint.
   PpoAgent(const std::string& file, bool resume, const PpoConfig& config);
 
-  ActBatch act(const uint8_t* pixels, int64_t n, double noise_sd, std::mt19937_64& rng);
+  using Sd = std::array<double, 2>;
+  ActBatch act(const uint8_t* pixels, int64_t n, const Sd& noise_sd, std::mt19937_64& rng);
+  ActBatch act(const uint8_t* pixels, int64_t n, double noise_sd, std::mt19937_64& rng) {
+    return act(pixels, n, Sd{noise_sd, noise_sd}, rng);
+  }
   std::vector<float> values(const uint8_t* pixels, int64_t n);
   torch::Tensor input(const uint8_t* pixels, int64_t n) const;  // uint8 HWC -> network input
+  // The critic's output for a batch of inputs, in target units (de-normalised).
+  torch::Tensor value_of(const torch::Tensor& x);
+  // Exploration SD per normalised component: noise_sd, or noise_m metres through the
+  // actor's Eq. 1-2 scaling (ppo_config.h).
+  Sd exploration_sd(const PpoConfig& config) const;
+
+  // A copy of the actor's parameters, and the L2 distance of the actor to such a copy.
+  std::vector<torch::Tensor> actor_snapshot() const;
+  double actor_distance_to(const std::vector<torch::Tensor>& snapshot) const;
 
   void set_learning_rates(double actor_lr, double critic_lr);
   // PPO checkpoint: epoch = PPO episodes done; config = the SL text + "# ppo." lines.
@@ -54,6 +70,8 @@ class PpoAgent {
   OutputScaling scaling;
   SlConfig sl_config;
   std::string sl_config_text;        // as the checkpoint had it, minus "# ppo." lines
+  ReturnNormaliser value_stats;      // running return statistics (used when value_norm)
+  bool value_norm = false;           // the critic's output is standardised (PpoConfig::value_norm)
   bool critic_loaded = false;        // false: a fresh critic (an SL checkpoint)
   int64_t episodes_done = 0;         // from a resumed checkpoint
   PpoConfig resumed_config;          // from a resumed checkpoint

@@ -1,10 +1,12 @@
 #include "trainer/learning/ppo_config.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <functional>
 #include <map>
 #include <sstream>
 #include <thread>
+#include <variant>
 
 #include "pipeline/errors.h"
 
@@ -17,22 +19,139 @@ std::string number(double v) {
   return text;
 }
 
-int64_t at_least(const CliArgs& args, const std::string& name, int64_t minimum) {
-  const int64_t value = args.get_int(name);
-  if (value < minimum)
-    throw UsageError("option '--" + name + "' must be >= " + std::to_string(minimum) + ", got '" + args.get(name) + "'");
-  return value;
+// One hyper-parameter: its field, flag, checkpoint key, help and valid values.
+// A bool is a switch: giving the flag sets the field to `when_given`.
+struct Field {
+  using Member = std::variant<int64_t PpoConfig::*, uint64_t PpoConfig::*, double PpoConfig::*, bool PpoConfig::*,
+                              std::string PpoConfig::*>;
+  const char* flag;
+  const char* key;
+  const char* meta;      // value name in --help ("" for a switch)
+  const char* help;
+  Member member;
+  double lo = 0, hi = 0;           // numeric range (inclusive)
+  const char* choices = nullptr;   // text: "a|b|c"; nullptr = any text
+  bool when_given = true;          // switches
+  const char* legacy = nullptr;    // value before the key existed (older checkpoints)
+  bool shared_with_sl = false;     // SL has an option of this name too (hybrid routing)
+};
+
+const std::vector<Field>& fields() {
+  static const std::vector<Field> table = {
+      {"epochs", "epochs", "N", "PPO episodes in total (SPEC §5/§6: 250; an epoch = one episode [ours])",
+       &PpoConfig::epochs, 1, 1e9, nullptr, true, nullptr, true},
+      {"buffer-size", "buffer_size", "N", "transitions per update (SPEC §5: 1024)", &PpoConfig::buffer_size, 2, 1e7},
+      {"minibatch-size", "minibatch_size", "N", "minibatch size (SPEC §5: 64)", &PpoConfig::minibatch_size, 1, 1e7},
+      {"update-epochs", "update_epochs", "K", "actor passes over the buffer per update [ours: ~40 s each at 1024]",
+       &PpoConfig::update_epochs, 1, 1000},
+      {"no-final-update", "final_partial_update", "", "at the end, drop a partial buffer instead of learning from it",
+       &PpoConfig::final_partial_update, 0, 0, nullptr, false},
+      {"noise-sd", "noise_sd", "SD", "exploration N(0, SD) in the normalised action space (SPEC §5: 0.02)",
+       &PpoConfig::noise_sd, 1e-6, 10},
+      {"noise-m", "noise_m", "M",
+       "exploration SD in metres per action component, instead of --noise-sd (SPEC §5's 0.02 read as 20 mm) [ours; "
+       "0: off]",
+       &PpoConfig::noise_m, 0, 1, nullptr, true, "0"},
+      {"reward", "reward", "eq9|graded",
+       "eq9: the env's Eq. 9 reward; graded [ours]: 10 - 5 d/10 mm below 10 mm, Eq. 9 beyond", &PpoConfig::reward, 0,
+       0, "eq9|graded", true, "eq9"},
+      {"completion", "completion", "bootstrap|terminal",
+       "a completed path: bootstrap V like a step limit [ours], or terminal (V = 0, the paper's reading)",
+       &PpoConfig::completion, 0, 0, "bootstrap|terminal", true, "terminal"},
+      {"gamma", "gamma", "G", "discount (SPEC §5: 0.99)", &PpoConfig::gamma, 0, 1},
+      {"gae-lambda", "gae_lambda", "L", "GAE lambda [ours; SPEC: estimator not given]", &PpoConfig::gae_lambda, 0, 1},
+      {"reward-scale", "reward_scale", "S", "the critic and GAE see reward x S [ours; 1: the paper]",
+       &PpoConfig::reward_scale, 1e-9, 1e9},
+      {"clip-eps", "clip_eps", "E", "surrogate clip (SPEC §5, Eq. 8: 0.2)", &PpoConfig::clip_eps, 1e-6, 10},
+      {"no-adv-norm", "normalise_advantages", "", "do not normalise advantages per minibatch [ours: normalised]",
+       &PpoConfig::normalise_advantages, 0, 0, nullptr, false},
+      {"max-grad-norm", "max_grad_norm", "N", "gradient-norm clip per network [ours, CleanRL: 0.5; 0: none]",
+       &PpoConfig::max_grad_norm, 0, 1e9},
+      {"target-kl", "target_kl", "KL", "end the actor's epochs early once approx-KL exceeds this [ours; 0: never]",
+       &PpoConfig::target_kl, 0, 1e9},
+      {"no-value-norm", "value_norm", "",
+       "the critic learns raw returns (the paper) instead of returns standardised by running statistics [ours]",
+       &PpoConfig::value_norm, 0, 0, nullptr, false, "0"},
+      {"critic-epochs", "critic_epochs", "K", "critic passes over the buffer per update [ours: 8]",
+       &PpoConfig::critic_epochs, 1, 1000, nullptr, true, nullptr},
+      {"critic-warmup", "critic_warmup", "N", "updates that train a fresh critic alone, the actor frozen [ours: 2]",
+       &PpoConfig::critic_warmup, 0, 1e6, nullptr, true, "0"},
+      {"clip-value-loss", "clip_value_loss", "", "clip the value loss like the policy ratio [ours, CleanRL option]",
+       &PpoConfig::clip_value_loss, 0, 0, nullptr, true},
+      {"lr-switch-episode", "lr_switch_episode", "E", "episode where the learning rates drop (SPEC §5: 150)",
+       &PpoConfig::lr_switch_episode, 0, 1e9},
+      {"actor-lr", "actor_lr", "LR", "actor Adam rate before the switch (SPEC §5: 1e-6)", &PpoConfig::actor_lr, 0, 1},
+      {"actor-lr-late", "actor_lr_late", "LR", "actor Adam rate from the switch (SPEC §5: 5e-7)",
+       &PpoConfig::actor_lr_late, 0, 1},
+      {"critic-lr", "critic_lr", "LR", "critic Adam rate before the switch [ours: 3e-4; SPEC §5: 2e-6]",
+       &PpoConfig::critic_lr, 0, 1},
+      {"critic-lr-late", "critic_lr_late", "LR", "critic Adam rate from the switch [ours: 1e-4; SPEC §5: 1e-6]",
+       &PpoConfig::critic_lr_late, 0, 1},
+      {"adam-eps", "adam_eps", "E", "Adam epsilon [ours, CleanRL PPO: 1e-5]", &PpoConfig::adam_eps, 1e-12, 1},
+      {"seed", "seed", "N", "seed of the noise, a fresh critic and the env resets [ours]", &PpoConfig::seed, 0, 1.8e19,
+       nullptr, true, nullptr, true},
+      {"path", "path", "train|test|FILE.csv", "path of every episode (SPEC §5: the training path)", &PpoConfig::path},
+      {"direction", "direction", "+x|-x|both", "travel direction; both alternates per episode [ours]",
+       &PpoConfig::direction, 0, 0, "+x|-x|both"},
+      {"max-steps", "max_steps", "N", "step limit per episode (0: the env's default) [ours]", &PpoConfig::max_steps, 0,
+       4e9},
+  };
+  return table;
 }
 
-double in_range(const CliArgs& args, const std::string& name, double lo, double hi) {
-  const double value = args.get_double(name);
-  if (!(value >= lo && value <= hi))
-    throw UsageError("option '--" + name + "' must be in [" + number(lo) + ", " + number(hi) + "], got '" +
-                     args.get(name) + "'");
-  return value;
+// The default of a field as text (help, checkpoint).
+std::string text_of(const Field& f, const PpoConfig& c) {
+  return std::visit(
+      [&](auto member) -> std::string {
+        using T = std::decay_t<decltype(c.*member)>;
+        if constexpr (std::is_same_v<T, std::string>) return c.*member;
+        else if constexpr (std::is_same_v<T, bool>) return (c.*member) ? "1" : "0";
+        else if constexpr (std::is_same_v<T, double>) return number(c.*member);
+        else return std::to_string(c.*member);
+      },
+      f.member);
+}
+
+bool is_switch(const Field& f) { return std::holds_alternative<bool PpoConfig::*>(f.member); }
+
+// Sets a field from text; `what` names the option or checkpoint line in the error.
+// Throws UsageError (command line) or InputError (checkpoint) via `fail`.
+template <class Fail>
+void set_from_text(const Field& f, PpoConfig& c, const std::string& value, Fail fail) {
+  std::visit(
+      [&](auto member) {
+        using T = std::decay_t<decltype(c.*member)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          if (f.choices) {
+            std::string list = std::string("|") + f.choices + "|";
+            if (list.find("|" + value + "|") == std::string::npos)
+              fail(std::string("must be one of ") + f.choices + "; got '" + value + "'");
+          }
+          c.*member = value;
+        } else if constexpr (std::is_same_v<T, bool>) {
+          if (value != "0" && value != "1") fail("must be 0 or 1; got '" + value + "'");
+          c.*member = value == "1";
+        } else {
+          char* end = nullptr;
+          const double v = std::strtod(value.c_str(), &end);
+          const bool integral = !std::is_same_v<T, double>;
+          if (value.empty() || *end != '\0' || !(v >= f.lo && v <= f.hi) || (integral && std::floor(v) != v))
+            fail("must be " + std::string(integral ? "an integer" : "a number") + " in [" + number(f.lo) + ", " +
+                 number(f.hi) + "]; got '" + value + "'");
+          if constexpr (std::is_same_v<T, uint64_t>) c.*member = std::strtoull(value.c_str(), nullptr, 10);
+          else c.*member = static_cast<T>(v);
+        }
+      },
+      f.member);
+}
+
+std::string legacy_direction(const std::string& v) {  // checkpoints before "+x|-x|both" stored +1/-1/0
+  return v == "1" ? "+x" : v == "-1" ? "-x" : v == "0" ? "both" : v;
 }
 
 }  // namespace
+
+int direction_sign(const PpoConfig& c) { return c.direction == "+x" ? 1 : c.direction == "-x" ? -1 : 0; }
 
 std::pair<double, double> ppo_learning_rates(const PpoConfig& c, int64_t episode) {
   if (episode < c.lr_switch_episode) return {c.actor_lr, c.critic_lr};
@@ -41,55 +160,19 @@ std::pair<double, double> ppo_learning_rates(const PpoConfig& c, int64_t episode
 
 std::string ppo_config_text(const PpoConfig& c) {
   std::ostringstream out;
-  const auto line = [&](const char* key, const std::string& value) { out << "# ppo." << key << " = " << value << "\n"; };
-  line("epochs", std::to_string(c.epochs));
-  line("buffer_size", std::to_string(c.buffer_size));
-  line("minibatch_size", std::to_string(c.minibatch_size));
-  line("update_epochs", std::to_string(c.update_epochs));
-  line("noise_sd", number(c.noise_sd));
-  line("gamma", number(c.gamma));
-  line("gae_lambda", number(c.gae_lambda));
-  line("clip_eps", number(c.clip_eps));
-  line("clip_value_loss", c.clip_value_loss ? "1" : "0");
-  line("max_grad_norm", number(c.max_grad_norm));
-  line("normalise_advantages", c.normalise_advantages ? "1" : "0");
-  line("reward_scale", number(c.reward_scale));
-  line("target_kl", number(c.target_kl));
-  line("lr_switch_episode", std::to_string(c.lr_switch_episode));
-  line("actor_lr", number(c.actor_lr));
-  line("critic_lr", number(c.critic_lr));
-  line("actor_lr_late", number(c.actor_lr_late));
-  line("critic_lr_late", number(c.critic_lr_late));
-  line("adam_eps", number(c.adam_eps));
-  line("seed", std::to_string(c.seed));
-  line("path", c.path);
-  line("direction", std::to_string(c.direction));
-  line("max_steps", std::to_string(c.max_steps));
-  line("final_partial_update", c.final_partial_update ? "1" : "0");
+  for (const Field& f : fields()) out << "# ppo." << f.key << " = " << text_of(f, c) << "\n";
   return out.str();
 }
 
 PpoConfig ppo_config_from_text(const std::string& text, const std::string& where) {
   PpoConfig c;
-  using Setter = std::function<void(const std::string&)>;
-  const auto i64 = [](int64_t& f) { return Setter([&f](const std::string& v) { f = std::stoll(v); }); };
-  const auto dbl = [](double& f) { return Setter([&f](const std::string& v) { f = std::stod(v); }); };
-  const auto flag = [](bool& f) { return Setter([&f](const std::string& v) { f = std::stoi(v) != 0; }); };
-  const std::map<std::string, Setter> setters = {
-      {"epochs", i64(c.epochs)}, {"buffer_size", i64(c.buffer_size)}, {"minibatch_size", i64(c.minibatch_size)},
-      {"update_epochs", i64(c.update_epochs)}, {"noise_sd", dbl(c.noise_sd)}, {"gamma", dbl(c.gamma)},
-      {"gae_lambda", dbl(c.gae_lambda)}, {"clip_eps", dbl(c.clip_eps)}, {"clip_value_loss", flag(c.clip_value_loss)},
-      {"max_grad_norm", dbl(c.max_grad_norm)}, {"normalise_advantages", flag(c.normalise_advantages)},
-      {"reward_scale", dbl(c.reward_scale)},
-      {"target_kl", dbl(c.target_kl)}, {"lr_switch_episode", i64(c.lr_switch_episode)}, {"actor_lr", dbl(c.actor_lr)},
-      {"critic_lr", dbl(c.critic_lr)}, {"actor_lr_late", dbl(c.actor_lr_late)},
-      {"critic_lr_late", dbl(c.critic_lr_late)}, {"adam_eps", dbl(c.adam_eps)},
-      {"seed", [&c](const std::string& v) { c.seed = std::stoull(v); }},
-      {"path", [&c](const std::string& v) { c.path = v; }},
-      {"direction", [&c](const std::string& v) { c.direction = std::stoi(v); }},
-      {"max_steps", [&c](const std::string& v) { c.max_steps = static_cast<uint32_t>(std::stoul(v)); }},
-      {"final_partial_update", flag(c.final_partial_update)},
-  };
+  std::map<std::string, const Field*> by_key;
+  for (const Field& f : fields()) {
+    by_key[f.key] = &f;
+    if (f.legacy) set_from_text(f, c, f.legacy, [](const std::string&) {});
+  }
+  // Older checkpoints: the critic made as many passes as the actor.
+  bool critic_epochs_given = false;
   std::istringstream in(text);
   std::string line;
   bool any = false;
@@ -97,17 +180,18 @@ PpoConfig ppo_config_from_text(const std::string& text, const std::string& where
     if (line.rfind("# ppo.", 0) != 0) continue;  // SL lines and other comments
     const size_t eq = line.find(" = ");
     const std::string key = eq == std::string::npos ? "" : line.substr(6, eq - 6);
-    const auto setter = setters.find(key);
     const std::string at = where + ":" + std::to_string(line_no) + ": ";
-    if (setter == setters.end()) throw InputError(at + "unknown PPO config line '" + line + "'");
-    try {
-      setter->second(line.substr(eq + 3));
-    } catch (const std::exception&) {
-      throw InputError(at + "bad value in '" + line + "'");
-    }
+    const auto field = by_key.find(key);
+    if (field == by_key.end()) throw InputError(at + "unknown PPO config line '" + line + "'");
+    std::string value = line.substr(eq + 3);
+    if (key == "direction") value = legacy_direction(value);
+    set_from_text(*field->second, c, value,
+                  [&](const std::string& why) { throw InputError(at + "'" + key + "' " + why); });
+    critic_epochs_given = critic_epochs_given || key == "critic_epochs";
     any = true;
   }
   if (!any) throw InputError(where + ": holds no PPO config (not a checkpoint of `vpf train ppo`)");
+  if (!critic_epochs_given) c.critic_epochs = c.update_epochs;
   return c;
 }
 
@@ -128,11 +212,22 @@ std::vector<uint32_t> parse_env_ids(const std::string& text) {
 }
 
 const std::vector<std::string>& ppo_only_option_names() {
-  static const std::vector<std::string> names = {
-      "init", "env-ids", "path", "direction", "max-steps", "buffer-size", "minibatch-size", "update-epochs",
-      "noise-sd", "gamma", "gae-lambda", "clip-eps", "clip-value-loss", "max-grad-norm", "no-adv-norm", "reward-scale", "target-kl",
-      "lr-switch-episode", "actor-lr", "critic-lr", "actor-lr-late", "critic-lr-late", "adam-eps",
-      "checkpoint-every", "close-envs", "no-final-update"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"init", "env-ids", "checkpoint-every", "close-envs"};
+    for (const Field& f : fields())
+      if (!f.shared_with_sl) n.push_back(f.flag);
+    return n;
+  }();
+  return names;
+}
+
+const std::vector<std::string>& ppo_switch_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n = {"close-envs"};
+    for (const Field& f : fields())
+      if (is_switch(f)) n.push_back(f.flag);
+    return n;
+  }();
   return names;
 }
 
@@ -140,38 +235,13 @@ void add_ppo_options(CliArgs& a) {
   const PpoConfig d;
   a.add_option("init", "CHECKPOINT", "start from this actor (an SL checkpoint: weights, Eq. 1-2 scaling, action frame)");
   a.add_option("resume", "CHECKPOINT", "continue a PPO run from one of its checkpoints (actor, critic, Adam, episode)");
-  a.add_option("out", "DIR", "folder for checkpoints, CSV logs and the reward plot", "out/ppo");
+  a.add_option("out", "DIR", "folder for checkpoints, CSV logs and the plots", "out/ppo");
   a.add_option("env-ids", "K,K,..", "ids of the running `vpf sim --mode env` processes to drive", "0");
-  a.add_option("epochs", "N", "PPO episodes in total (SPEC §5/§6: 250; an epoch = one episode [ours])",
-               std::to_string(d.epochs));
-  a.add_option("path", "train|test|FILE.csv", "path of every episode (SPEC §5: the training path)", d.path);
-  a.add_option("direction", "+x|-x|both", "travel direction; both alternates per episode [ours]", "both");
-  a.add_option("max-steps", "N", "step limit per episode (0: the env's default, 3 x waypoints) [ours]", "0");
-  a.add_option("buffer-size", "N", "transitions per update (SPEC §5: 1024)", std::to_string(d.buffer_size));
-  a.add_option("minibatch-size", "N", "minibatch size (SPEC §5: 64)", std::to_string(d.minibatch_size));
-  a.add_option("update-epochs", "K", "passes over the buffer per update [ours: ~40 s each at 1024 on 2 cores]",
-               std::to_string(d.update_epochs));
-  a.add_option("noise-sd", "SD", "exploration N(0, SD) in the normalised action space (SPEC §5: 0.02)",
-               number(d.noise_sd));
-  a.add_option("gamma", "G", "discount (SPEC §5: 0.99)", number(d.gamma));
-  a.add_option("gae-lambda", "L", "GAE lambda [ours; SPEC: estimator not given]", number(d.gae_lambda));
-  a.add_option("clip-eps", "E", "surrogate clip (SPEC §5, Eq. 8: 0.2)", number(d.clip_eps));
-  a.add_switch("clip-value-loss", "clip the value loss like the policy ratio [ours, CleanRL option; off]");
-  a.add_option("max-grad-norm", "N", "gradient-norm clip per network [ours, CleanRL: 0.5]", number(d.max_grad_norm));
-  a.add_switch("no-adv-norm", "do not normalise advantages per minibatch [ours: normalised, as CleanRL]");
-  a.add_option("reward-scale", "S", "the critic and GAE see reward x S [ours; 1: the paper; e.g. 0.01]",
-               number(d.reward_scale));
-  a.add_option("target-kl", "KL", "end an update's epochs early once approx-KL exceeds this [ours; 0: never]", "0");
-  a.add_option("lr-switch-episode", "E", "episode where the learning rates drop (SPEC §5: 150)",
-               std::to_string(d.lr_switch_episode));
-  a.add_option("actor-lr", "LR", "actor Adam rate before the switch (SPEC §5: 1e-6)", number(d.actor_lr));
-  a.add_option("critic-lr", "LR", "critic Adam rate before the switch (SPEC §5: 2e-6)", number(d.critic_lr));
-  a.add_option("actor-lr-late", "LR", "actor Adam rate from the switch (SPEC §5: 5e-7)", number(d.actor_lr_late));
-  a.add_option("critic-lr-late", "LR", "critic Adam rate from the switch (SPEC §5: 1e-6)", number(d.critic_lr_late));
-  a.add_option("adam-eps", "E", "Adam epsilon [ours, CleanRL PPO: 1e-5]", number(d.adam_eps));
-  a.add_option("seed", "N", "seed of the noise, a fresh critic and the env resets [ours]", std::to_string(d.seed));
+  for (const Field& f : fields()) {
+    if (is_switch(f)) a.add_switch(f.flag, f.help);
+    else a.add_option(f.flag, f.meta, f.help, text_of(f, d));
+  }
   a.add_option("checkpoint-every", "N", "checkpoint every N PPO episodes (0: only at the end)", "50");
-  a.add_switch("no-final-update", "at the end, drop a partial buffer instead of learning from it [ours: learn]");
   a.add_option("wait-timeout", "S", "error when an env does not answer within S seconds", "30");
   a.add_switch("close-envs", "send COMMAND_CLOSE to the envs at the end (default: leave them running)");
   a.add_option("threads", "N", "CPU threads for libtorch (default: all cores)",
@@ -183,46 +253,37 @@ void add_ppo_options(CliArgs& a) {
 PpoRunOptions ppo_options_from(const CliArgs& a) {
   PpoRunOptions o;
   PpoConfig& c = o.config;
+  for (const Field& f : fields()) {
+    if (is_switch(f)) {
+      if (a.get_switch(f.flag)) c.*std::get<bool PpoConfig::*>(f.member) = f.when_given;
+    } else {
+      set_from_text(f, c, a.get(f.flag), [&](const std::string& why) {
+        throw UsageError(std::string("option '--") + f.flag + "' " + why);
+      });
+    }
+  }
+  if (c.minibatch_size > c.buffer_size)
+    throw UsageError("option '--minibatch-size' (" + a.get("minibatch-size") + ") exceeds '--buffer-size' (" +
+                     a.get("buffer-size") + ")");
   o.init_file = a.get("init");
   o.resume_file = a.get("resume");
   if (o.init_file.empty() == o.resume_file.empty())
     throw UsageError("give exactly one of '--init CHECKPOINT' (start) or '--resume CHECKPOINT' (continue)");
   o.out_dir = a.get("out");
   o.env_ids = parse_env_ids(a.get("env-ids"));
-  c.epochs = at_least(a, "epochs", 1);
   o.epochs_given = a.has("epochs");
-  c.path = a.get("path");
-  const std::string dir = a.get("direction");
-  if (dir != "+x" && dir != "-x" && dir != "both")
-    throw UsageError("option '--direction' must be one of +x, -x, both; got '" + dir + "'");
-  c.direction = dir == "+x" ? 1 : dir == "-x" ? -1 : 0;
-  c.max_steps = static_cast<uint32_t>(at_least(a, "max-steps", 0));
-  c.buffer_size = at_least(a, "buffer-size", 2);
-  c.minibatch_size = at_least(a, "minibatch-size", 1);
-  if (c.minibatch_size > c.buffer_size)
-    throw UsageError("option '--minibatch-size' (" + a.get("minibatch-size") + ") exceeds '--buffer-size' (" +
-                     a.get("buffer-size") + ")");
-  c.update_epochs = at_least(a, "update-epochs", 1);
-  c.noise_sd = in_range(a, "noise-sd", 1e-6, 10);
-  c.gamma = in_range(a, "gamma", 0, 1);
-  c.gae_lambda = in_range(a, "gae-lambda", 0, 1);
-  c.clip_eps = in_range(a, "clip-eps", 1e-6, 10);
-  c.clip_value_loss = a.get_switch("clip-value-loss");
-  c.max_grad_norm = in_range(a, "max-grad-norm", 0, 1e9);
-  c.normalise_advantages = !a.get_switch("no-adv-norm");
-  c.reward_scale = in_range(a, "reward-scale", 1e-9, 1e9);
-  c.target_kl = in_range(a, "target-kl", 0, 1e9);
-  c.lr_switch_episode = at_least(a, "lr-switch-episode", 0);
-  c.actor_lr = in_range(a, "actor-lr", 0, 1);
-  c.critic_lr = in_range(a, "critic-lr", 0, 1);
-  c.actor_lr_late = in_range(a, "actor-lr-late", 0, 1);
-  c.critic_lr_late = in_range(a, "critic-lr-late", 0, 1);
-  c.adam_eps = in_range(a, "adam-eps", 1e-12, 1);
-  c.seed = a.get_uint("seed");
-  c.final_partial_update = !a.get_switch("no-final-update");
-  o.checkpoint_every = at_least(a, "checkpoint-every", 0);
-  o.wait_timeout_s = in_range(a, "wait-timeout", 0.05, 86400);
-  o.threads = static_cast<int>(at_least(a, "threads", 1));
+  const auto positive = [&](const char* name, double lo, double hi) {
+    const double v = a.get_double(name);
+    if (!(v >= lo && v <= hi))
+      throw UsageError(std::string("option '--") + name + "' must be in [" + number(lo) + ", " + number(hi) +
+                       "], got '" + a.get(name) + "'");
+    return v;
+  };
+  o.checkpoint_every = a.get_int("checkpoint-every");
+  if (o.checkpoint_every < 0) throw UsageError("option '--checkpoint-every' must be >= 0, got '" + a.get("checkpoint-every") + "'");
+  o.wait_timeout_s = positive("wait-timeout", 0.05, 86400);
+  o.threads = static_cast<int>(a.get_int("threads"));
+  if (o.threads < 1 || o.threads > 256) throw UsageError("option '--threads' must be in [1, 256], got '" + a.get("threads") + "'");
   o.close_envs = a.get_switch("close-envs");
   o.publish_status = !a.get_switch("no-status");
   o.quiet = a.get_switch("quiet");

@@ -8,11 +8,14 @@
 namespace vpf::trainer {
 namespace {
 
-constexpr const char* kEpisodesHeader = "ppo_episode,env_id,env_episode,return,steps,mean_distance_m,end_reason";
+constexpr const char* kEpisodesHeader =
+    "ppo_episode,env_id,env_episode,return,steps,mean_distance_m,end_reason,env_return";
 constexpr const char* kUpdatesHeader =
     "update,episodes_done,env_steps,transitions,episodes_in_update,mean_return,avg100_return,approx_kl,clipfrac,"
     "explained_variance,policy_loss,value_loss,actor_lr,critic_lr,update_epochs_run,actor_grad_norm,"
-    "critic_grad_norm,collect_s,update_s,env_steps_per_s";
+    "critic_grad_norm,collect_s,update_s,env_steps_per_s,actor_trained,explained_variance_after,critic_loss_before,"
+    "critic_loss_after,advantage_sd,adv_noise_corr_x,adv_noise_corr_y,off_best_share,actor_step_l2,actor_moved_l2,"
+    "return_mean,return_sd";
 
 // Rows of `file` (after its header) whose column `column` is < limit (keep_equal: <=).
 std::vector<std::string> kept_rows(const std::string& file, int column, int64_t limit, bool keep_equal) {
@@ -78,19 +81,23 @@ double PpoLogs::average_of_last(size_t window) const {
 
 void PpoLogs::episode(const EpisodeRecord& e) {
   returns_.push_back(e.total_return);
-  std::fprintf(episodes_, "%lld,%u,%u,%.6g,%u,%.6g,%s\n", static_cast<long long>(e.ppo_episode), e.env_id,
-               e.env_episode, e.total_return, e.steps, e.mean_distance_m, e.end_reason.c_str());
+  std::fprintf(episodes_, "%lld,%u,%u,%.6g,%u,%.6g,%s,%.6g\n", static_cast<long long>(e.ppo_episode), e.env_id,
+               e.env_episode, e.total_return, e.steps, e.mean_distance_m, e.end_reason.c_str(), e.env_return);
   std::fflush(episodes_);
 }
 
 void PpoLogs::update(const UpdateRow& r) {
-  std::fprintf(updates_, "%lld,%lld,%llu,%lld,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lld,%.6g,%.6g,%.3f,%.3f,%.2f\n",
+  std::fprintf(updates_, "%lld,%lld,%llu,%lld,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lld,%.6g,%.6g,%.3f,%.3f,%.2f",
                static_cast<long long>(r.update), static_cast<long long>(r.episodes_done),
                static_cast<unsigned long long>(r.env_steps), static_cast<long long>(r.transitions),
                static_cast<long long>(r.episodes_in_update), r.mean_return, r.avg100_return, r.approx_kl, r.clipfrac,
                r.explained_variance, r.policy_loss, r.value_loss, r.actor_lr, r.critic_lr,
                static_cast<long long>(r.update_epochs_run), r.actor_grad_norm, r.critic_grad_norm, r.collect_s,
                r.update_s, r.env_steps_per_s);
+  std::fprintf(updates_, ",%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", r.actor_trained ? 1 : 0,
+               r.explained_variance_after, r.critic_loss_before, r.critic_loss_after, r.advantage_sd,
+               r.adv_noise_corr_x, r.adv_noise_corr_y, r.off_best_share, r.actor_step_l2, r.actor_moved_l2,
+               r.return_mean, r.return_sd);
   std::fflush(updates_);
 }
 

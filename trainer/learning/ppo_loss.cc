@@ -12,6 +12,12 @@ torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mea
   return (-0.5 * z * z - log_norm).sum(-1);
 }
 
+torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mean, const std::array<double, 2>& sd) {
+  const torch::Tensor sd_t = torch::tensor({sd[0], sd[1]}, u.options());
+  const torch::Tensor z = (u - mean) / sd_t;
+  return (-0.5 * z * z - sd_t.log() - 0.5 * std::log(2.0 * M_PI)).sum(-1);
+}
+
 PolicyLoss clipped_surrogate(const torch::Tensor& new_log_prob, const torch::Tensor& old_log_prob,
                              const torch::Tensor& advantages, double clip_eps) {
   PolicyLoss out;

@@ -2,6 +2,8 @@
 // The loss terms of PPO (Schulman et al. 2017; SPEC §5, Eq. 8) as plain tensor
 // functions, so unit tests check them on hand-made batches.
 
+#include <array>
+
 #include <torch/types.h>
 
 namespace vpf::trainer {
@@ -9,6 +11,8 @@ namespace vpf::trainer {
 // log N(u; mean, sd^2 I), summed over the action components: [N, D] -> [N].
 // The density of the *unclipped* normalised action u (see ppo_config.h).
 torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mean, double sd);
+// The same with one SD per component (D = 2): log N(u; mean, diag(sd_d^2)).
+torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mean, const std::array<double, 2>& sd);
 
 struct PolicyLoss {
   torch::Tensor loss;     // scalar, to minimise: -mean(min(r A, clip(r, 1-eps, 1+eps) A))

@@ -11,24 +11,29 @@ RolloutBuffer::RolloutBuffer(int64_t capacity, int64_t env_count)
     : capacity_(capacity),
       pixels_(static_cast<size_t>(capacity) * kImageBytes),
       actions_(static_cast<size_t>(capacity) * kActionDims),
+      means_(static_cast<size_t>(capacity) * kActionDims),
       log_probs_(capacity),
       values_(capacity),
       rewards_(capacity),
+      distances_m_(capacity),
       bootstrap_(capacity),
       ends_(capacity),
       next_(capacity, -1),
       last_of_env_(env_count, -1),
       episode_of_(capacity) {}
 
-void RolloutBuffer::add(const Transition& t, const uint8_t* pixels, float reward, StepEnd end) {
+void RolloutBuffer::add(const Transition& t, const uint8_t* pixels, float reward, float distance_m, StepEnd end) {
   if (size_ >= capacity_ || t.env_index >= last_of_env_.size()) std::abort();  // caller's invariant
   const int64_t i = size_++;
   std::memcpy(pixels_.data() + i * kImageBytes, pixels, kImageBytes);
   actions_[i * kActionDims + 0] = t.action[0];
   actions_[i * kActionDims + 1] = t.action[1];
+  means_[i * kActionDims + 0] = t.mean[0];
+  means_[i * kActionDims + 1] = t.mean[1];
   log_probs_[i] = t.log_prob;
   values_[i] = t.value;
   rewards_[i] = reward;
+  distances_m_[i] = distance_m;
   ends_[i] = end;
   next_[i] = -1;
   bootstrap_[i] = 0;

@@ -24,6 +24,7 @@ struct Transition {  // one step as acting saw it, before the env answered
   uint32_t env_index = 0;  // position in --env-ids
   uint32_t episode = 0, step = 0;
   std::array<float, kActionDims> action{};  // unclipped u in normalised space
+  std::array<float, kActionDims> mean{};    // the policy's mean mu(s), normalised
   float log_prob = 0, value = 0;
 };
 
@@ -36,7 +37,7 @@ class RolloutBuffer {
   bool full() const { return size_ == capacity_; }
   // Appends a completed step; links it after the env's previous step of the same
   // episode when that one did not end. Aborts when full (an invariant of the caller).
-  void add(const Transition& t, const uint8_t* pixels, float reward, StepEnd end);
+  void add(const Transition& t, const uint8_t* pixels, float reward, float distance_m, StepEnd end);
   // Value of the observation that followed the last stored step of env `env_index`
   // (for a step the buffer cut, or the estimate for a truncated one).
   void set_bootstrap(int64_t index, float next_value) { bootstrap_[index] = next_value; }
@@ -47,6 +48,8 @@ class RolloutBuffer {
   // Storage, [capacity] (pixels: [capacity][64*64*3]); valid up to size().
   const uint8_t* pixels() const { return pixels_.data(); }
   const float* actions() const { return actions_.data(); }  // [capacity][2]
+  const float* means() const { return means_.data(); }      // [capacity][2]
+  const std::vector<float>& distances_m() const { return distances_m_; }
   const std::vector<float>& log_probs() const { return log_probs_; }
   const std::vector<float>& values() const { return values_; }
   const std::vector<float>& rewards() const { return rewards_; }
@@ -58,7 +61,7 @@ class RolloutBuffer {
  private:
   int64_t capacity_, size_ = 0;
   std::vector<uint8_t> pixels_;
-  std::vector<float> actions_, log_probs_, values_, rewards_, bootstrap_;
+  std::vector<float> actions_, means_, log_probs_, values_, rewards_, distances_m_, bootstrap_;
   std::vector<StepEnd> ends_;
   std::vector<int64_t> next_;
   std::vector<int64_t> last_of_env_;

@@ -11,85 +11,154 @@
 #include "trainer/learning/ppo_loss.h"
 
 namespace vpf::trainer {
+namespace {
 
-PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const PpoConfig& c, std::mt19937_64& rng) {
+constexpr int64_t kEvalBatch = 256;  // no-grad critic passes over the whole buffer
+
+torch::Tensor tensor_of(const float* p, std::vector<int64_t> shape) {
+  return torch::from_blob(const_cast<float*>(p), shape, torch::kFloat32).clone();
+}
+
+// The critic's (de-normalised) values of every image, without gradients.
+std::vector<float> critic_values(PpoAgent& agent, const torch::Tensor& images) {
+  torch::NoGradGuard no_grad;
+  std::vector<float> out;
+  for (int64_t from = 0; from < images.size(0); from += kEvalBatch) {
+    const torch::Tensor v = agent.value_of(images.slice(0, from, std::min(images.size(0), from + kEvalBatch)))
+                                .to(torch::kFloat32).contiguous();
+    out.insert(out.end(), v.data_ptr<float>(), v.data_ptr<float>() + v.numel());
+  }
+  return out;
+}
+
+// 0.5 E[(V - R)^2] in the units the critic learns in (standardised with ValueNorm).
+double critic_loss(const PpoAgent& agent, const std::vector<float>& values, const std::vector<float>& returns) {
+  const double scale = agent.value_norm ? agent.value_stats.sd() : 1.0;
+  double sum = 0;
+  for (size_t i = 0; i < returns.size(); ++i) {
+    const double d = (values[i] - returns[i]) / scale;
+    sum += d * d;
+  }
+  return returns.empty() ? 0 : 0.5 * sum / static_cast<double>(returns.size());
+}
+
+void shuffle_into(std::vector<int64_t>& order, std::mt19937_64& rng) {
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), rng);
+}
+
+}  // namespace
+
+PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const PpoConfig& c, std::mt19937_64& rng,
+                          bool train_actor) {
   const auto start = std::chrono::steady_clock::now();
   const int64_t n = buffer.size();
   PpoUpdateStats s;
   s.transitions = n;
   if (n == 0) return s;
+  const PpoAgent::Sd sd = agent.exploration_sd(c);
 
-  // GAE and returns, with the values acting saw (see ppo_gae.h for done vs truncated).
+  // 1. GAE and returns, with the values acting saw (see ppo_gae.h for done vs truncated).
   const GaeResult gae = compute_gae(buffer, c.gamma, c.gae_lambda, c.reward_scale);
-  s.explained_variance = explained_variance(buffer.values(), gae.returns, n);
   // Logged in reward units, whatever scale the critic works in.
   s.mean_advantage = std::accumulate(gae.advantages.begin(), gae.advantages.end(), 0.0) / n / c.reward_scale;
   s.mean_return = std::accumulate(gae.returns.begin(), gae.returns.end(), 0.0) / n / c.reward_scale;
 
+  // 2. Value targets: the running statistics see this buffer's returns first.
+  if (agent.value_norm) agent.value_stats.update(gae.returns.data(), n);
+  std::vector<float> targets(gae.returns);
+  if (agent.value_norm)
+    for (float& t : targets) t = static_cast<float>(agent.value_stats.normalise(t));
+
   // The whole batch as tensors, once (1024 images = 50 MB of float input).
   const torch::Tensor images = agent.input(buffer.pixels(), n);
-  const auto f32 = [&](const float* p, std::vector<int64_t> shape) {
-    return torch::from_blob(const_cast<float*>(p), shape, torch::kFloat32).clone();
-  };
-  const torch::Tensor actions = f32(buffer.actions(), {n, kActionDims});
-  const torch::Tensor old_log_prob = f32(buffer.log_probs().data(), {n});
-  const torch::Tensor old_value = f32(buffer.values().data(), {n});
-  const torch::Tensor advantages = f32(gae.advantages.data(), {n});
-  const torch::Tensor returns = f32(gae.returns.data(), {n});
+  const torch::Tensor actions = tensor_of(buffer.actions(), {n, kActionDims});
+  const torch::Tensor old_log_prob = tensor_of(buffer.log_probs().data(), {n});
+  const torch::Tensor advantages = tensor_of(gae.advantages.data(), {n});
+  const torch::Tensor target_t = tensor_of(targets.data(), {n});
+  torch::Tensor old_value = tensor_of(buffer.values().data(), {n});
+  if (agent.value_norm) old_value = (old_value - agent.value_stats.mean()) / agent.value_stats.sd();
+
+  // 3. Diagnostics before the update.
+  s.explained_variance = explained_variance(buffer.values(), gae.returns, n);
+  s.critic_loss_before = critic_loss(agent, critic_values(agent, images), gae.returns);
+  s.buffer = buffer_diagnostics(buffer, gae.advantages, sd, c.reward_scale);
+  const std::vector<torch::Tensor> actor_before = agent.actor_snapshot();
 
   agent.actor->train();
   agent.critic->train();
   const double max_norm = c.max_grad_norm > 0 ? c.max_grad_norm : INFINITY;  // 0: no clipping
   std::vector<int64_t> order(n);
-  std::iota(order.begin(), order.end(), 0);
-  for (int64_t epoch = 0; epoch < c.update_epochs; ++epoch) {
-    std::shuffle(order.begin(), order.end(), rng);
+  const auto minibatch = [&](int64_t from) {
+    return torch::from_blob(order.data() + from, {std::min(c.minibatch_size, n - from)}, torch::kLong);
+  };
+
+  // 4. Actor: clipped surrogate on the log-prob of the stored unclipped u.
+  int64_t actor_batches = 0;
+  for (int64_t epoch = 0; train_actor && epoch < c.update_epochs; ++epoch) {
+    shuffle_into(order, rng);
     double epoch_kl = 0;
     int64_t epoch_batches = 0;
     for (int64_t from = 0; from < n; from += c.minibatch_size) {
-      const int64_t b = std::min(c.minibatch_size, n - from);
-      const torch::Tensor idx = torch::from_blob(order.data() + from, {b}, torch::kLong);
-      const torch::Tensor x = images.index_select(0, idx);
+      const torch::Tensor idx = minibatch(from);
       torch::Tensor adv = advantages.index_select(0, idx);
       if (c.normalise_advantages) adv = normalise(adv);
-
-      // Policy loss: clipped surrogate on the log-prob of the stored unclipped u.
-      const torch::Tensor mean = agent.actor->forward(x);
-      const torch::Tensor new_log_prob = gaussian_log_prob(actions.index_select(0, idx), mean, c.noise_sd);
+      const torch::Tensor mean = agent.actor->forward(images.index_select(0, idx));
+      const torch::Tensor new_log_prob = gaussian_log_prob(actions.index_select(0, idx), mean, sd);
       const PolicyLoss pl = clipped_surrogate(new_log_prob, old_log_prob.index_select(0, idx), adv, c.clip_eps);
       agent.actor_optimizer->zero_grad();
       pl.loss.backward();
       s.actor_grad_norm += torch::nn::utils::clip_grad_norm_(agent.actor->parameters(), max_norm);
       agent.actor_optimizer->step();
+      s.policy_loss += pl.loss.item<double>();
+      s.approx_kl += pl.approx_kl;
+      s.clipfrac += pl.clipfrac;
+      epoch_kl += pl.approx_kl;
+      ++epoch_batches;
+      ++actor_batches;
+    }
+    s.epochs_run = epoch + 1;
+    // Early stop [ours, optional]: the policy moved farther than target_kl this epoch.
+    if (c.target_kl > 0 && epoch_kl / epoch_batches > c.target_kl) break;
+  }
+  s.actor_trained = actor_batches > 0;
 
-      // Value loss: MSE to the GAE returns (optionally clipped); its own network and Adam.
-      const torch::Tensor new_value = agent.critic->forward(x).reshape({b});
-      const torch::Tensor vl = value_loss(new_value, old_value.index_select(0, idx), returns.index_select(0, idx),
+  // 5. Critic: MSE to the (standardised) returns, optionally clipped; its own Adam.
+  int64_t critic_batches = 0;
+  for (int64_t epoch = 0; epoch < c.critic_epochs; ++epoch) {
+    shuffle_into(order, rng);
+    for (int64_t from = 0; from < n; from += c.minibatch_size) {
+      const torch::Tensor idx = minibatch(from);
+      const torch::Tensor new_value = agent.critic->forward(images.index_select(0, idx)).reshape({idx.size(0)});
+      const torch::Tensor vl = value_loss(new_value, old_value.index_select(0, idx), target_t.index_select(0, idx),
                                           c.clip_value_loss, c.clip_eps);
       agent.critic_optimizer->zero_grad();
       vl.backward();
       s.critic_grad_norm += torch::nn::utils::clip_grad_norm_(agent.critic->parameters(), max_norm);
       agent.critic_optimizer->step();
-
-      s.policy_loss += pl.loss.item<double>();
       s.value_loss += vl.item<double>();
-      s.approx_kl += pl.approx_kl;
-      s.clipfrac += pl.clipfrac;
-      epoch_kl += pl.approx_kl;
-      ++epoch_batches;
-      ++s.minibatches;
+      ++critic_batches;
     }
-    ++s.epochs_run;
-    // Early stop [ours, optional]: the policy moved farther than target_kl this epoch.
-    if (c.target_kl > 0 && epoch_kl / epoch_batches > c.target_kl) break;
   }
-  const double m = static_cast<double>(s.minibatches);
-  s.policy_loss /= m;
-  s.value_loss /= m;
-  s.approx_kl /= m;
-  s.clipfrac /= m;
-  s.actor_grad_norm /= m;
-  s.critic_grad_norm /= m;
+  agent.actor->eval();
+  agent.critic->eval();
+
+  // 6. Diagnostics after the update.
+  const std::vector<float> values_after = critic_values(agent, images);
+  s.critic_loss_after = critic_loss(agent, values_after, gae.returns);
+  s.explained_variance_after = explained_variance(values_after, gae.returns, n);
+  s.actor_step_l2 = agent.actor_distance_to(actor_before);
+  s.minibatches = actor_batches + critic_batches;
+  if (actor_batches) {
+    s.policy_loss /= actor_batches;
+    s.approx_kl /= actor_batches;
+    s.clipfrac /= actor_batches;
+    s.actor_grad_norm /= actor_batches;
+  }
+  if (critic_batches) {
+    s.value_loss /= critic_batches;
+    s.critic_grad_norm /= critic_batches;
+  }
   s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

@@ -16,7 +16,8 @@ add_library(vpf_report STATIC
   plot_ticks.cc
   plot.cc
   figures.cc
-  csv_plot.cc)
+  csv_plot.cc
+  ppo_diagnostics_plot.cc)
 target_link_libraries(vpf_report
   PUBLIC vpf_root_includes ${OpenCV_LIBS}
   PRIVATE vpf_warnings)
