@@ -2,11 +2,12 @@
 // tiny SL checkpoint (made here by `vpf train sl` on a short expert run): it completes,
 // writes both CSV logs, the Fig. 6b PNG and checkpoints, and the actor's weights move.
 // No env answering and a bad checkpoint fail with one clear line.
-// DDS domains: 160 (SL), 161 (PPO), 162 (no env).
+// DDS domains: 160 (SL), 161 (PPO), 162 (no env), 163 (the critic learns).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -81,7 +82,7 @@ TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
   std::string err, stdout_text;
   const int code = run_to_end("vpf", {"train", "ppo", "--init", checkpoint_, "--env-ids", "1,2", "--epochs", "4",
                                       "--buffer-size", "64", "--minibatch-size", "16", "--path", path_, "--max-steps",
-                                      "20", "--checkpoint-every", "2", "--threads", "2", "--domain", "161", "--out",
+                                      "20", "--critic-warmup", "0", "--checkpoint-every", "2", "--threads", "2", "--domain", "161", "--out",
                                       out.string(), "--close-envs", "--wait-timeout", "30"},
                               &err, &stdout_text, std::chrono::seconds(150));
   ASSERT_EQ(code, 0) << err;
@@ -138,6 +139,46 @@ TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
   ASSERT_EQ(resumed.size(), 6u);
   EXPECT_EQ(fields_of(resumed[5])[0], "4");
   EXPECT_TRUE(fs::exists(out / "actor_hybrid_epoch0005.ckpt"));
+}
+
+// At the default critic settings (ValueNorm, 8 critic epochs at 3e-4, warm-up, completion
+// bootstrapped) a short run's explained variance rises from ~0 to above 0.5: the critic
+// learns the returns it is given.
+TEST_F(TrainPpoDds, TheCriticLearnsWithinAFewUpdates) {
+  ChildProcess env("vpf-sim", {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track", "0.3",
+                               "--domain", "163", "--quiet", "--env-id", "3"});
+  const fs::path out = dir_ / "critic";
+  std::string err;
+  ASSERT_EQ(run_to_end("vpf", {"train", "ppo", "--init", checkpoint_, "--env-ids", "3", "--epochs", "12",
+                               "--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1", "--path",
+                               path_, "--max-steps", "20", "--threads", "2", "--domain", "163", "--out", out.string(),
+                               "--close-envs"},
+                       &err, nullptr, std::chrono::seconds(200)),
+            0)
+      << err;
+  EXPECT_NE(err.find("critic warm-up, actor frozen"), std::string::npos) << err;
+  EXPECT_NE(err.find("explained variance"), std::string::npos) << err;
+  const std::vector<std::string> rows = lines_of(out / "ppo_log.csv");
+  ASSERT_GE(rows.size(), 6u) << err;  // header + 240 steps / 32 = 7 updates
+  const std::vector<std::string> header = fields_of(rows[0]);
+  const auto column = [&](const std::string& name) {
+    const auto at = std::find(header.begin(), header.end(), name);
+    EXPECT_NE(at, header.end()) << name;
+    return static_cast<size_t>(at - header.begin());
+  };
+  const size_t ev = column("explained_variance"), trained = column("actor_trained");
+  const size_t loss_before = column("critic_loss_before"), loss_after = column("critic_loss_after");
+  for (const char* name : {"advantage_sd", "adv_noise_corr_x", "adv_noise_corr_y", "off_best_share", "actor_step_l2",
+                           "actor_moved_l2", "explained_variance_after"})
+    column(name);
+  const std::vector<std::string> first = fields_of(rows[1]), last = fields_of(rows.back());
+  EXPECT_EQ(first[trained], "0");  // a fresh critic's warm-up
+  EXPECT_EQ(last[trained], "1");
+  EXPECT_LT(std::stod(first[ev]), 0.2) << rows[1];  // a fresh critic explains nothing yet
+  EXPECT_GT(std::stod(last[ev]), 0.5) << rows.back();
+  EXPECT_LT(std::stod(first[loss_after]), std::stod(first[loss_before])) << rows[1];
+  EXPECT_TRUE(fs::exists(out / "ppo_diagnostics.png"));
+  EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << env.stderr_text();
 }
 
 TEST_F(TrainPpoDds, NoEnvAnsweringNamesTheEnvsAndTheDomain) {
