@@ -9,6 +9,7 @@ add_library(vpf_demo STATIC
 target_link_libraries(vpf_demo PUBLIC vpf_pipeline vpf_report vpf_root_includes PRIVATE vpf_warnings)
 
 add_executable(vpf-demo demo_main.cc)
-target_link_libraries(vpf-demo PRIVATE vpf_demo vpf_warnings)
+# vpf_sim only for the --realism parser (checked before any child starts).
+target_link_libraries(vpf-demo PRIVATE vpf_demo vpf_sim vpf_warnings)
 # The demo runs these; building vpf-demo builds them too.
 add_dependencies(vpf-demo vpf vpf-sim vpf-record vpf-train vpf-eval)

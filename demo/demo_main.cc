@@ -11,6 +11,7 @@
 #include "pipeline/cli_args.h"
 #include "pipeline/command_main.h"
 #include "pipeline/stop.h"
+#include "sim_publisher/env/realism.h"
 
 namespace {
 
@@ -40,6 +41,9 @@ int main(int argc, char** argv) {
     args.add_option("sl-half-epochs", "N", "SL-only trains 2N epochs, the hybrid starts PPO at epoch N (0: the profile's)", "0");
     args.add_option("ppo-epochs", "M", "PPO episodes of the hybrid (0: the profile's)", "0");
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
+    args.add_option("realism", "NAME[:KEY=V,..]",
+                    "realism profile of every simulation (collection, PPO envs, evaluation); 'help' lists them",
+                    "ideal");
     if (!args.parse(argc, argv)) return vpf::kExitOk;
 
     vpf::demo::DemoOptions options;
@@ -55,6 +59,12 @@ int main(int argc, char** argv) {
       throw vpf::UsageError("option '--threads' must be in [1, 256], got '" + args.get("threads") + "'");
     options.threads = static_cast<int>(threads);
     options.skip_ppo = args.get_switch("skip-ppo");
+    options.realism = args.get("realism");
+    if (options.realism == "help") {
+      std::fputs(vpf::sim::realism_help_text().c_str(), stdout);
+      return vpf::kExitOk;
+    }
+    vpf::sim::parse_realism(options.realism);  // one UsageError before any child starts
     options.bin_dir = own_bin_dir();
     options.command_line = "vpf demo";
     for (int i = 1; i < argc; ++i) options.command_line += std::string(" ") + argv[i];

@@ -26,6 +26,7 @@ struct DemoOptions {
   uint32_t domain = 42;
   int threads = 2;          // libtorch threads of vpf train (SL, PPO)
   bool skip_ppo = false;    // the SL half only (no hybrid, no Table IV)
+  std::string realism = "ideal";  // --realism of every sim and eval child (vpf sim --realism help)
   std::string bin_dir;      // where the vpf-* executables are
   std::string command_line; // for the report
 };

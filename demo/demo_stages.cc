@@ -96,13 +96,13 @@ void DemoRun::collect_and_train_sl() {
   std::vector<std::string> train_args = {"sl", "--domain", d, "--episodes", std::to_string(p.collect_episodes),
                                          "--epochs", std::to_string(2 * p.sl_half_epochs), "--checkpoint-at",
                                          std::to_string(p.sl_half_epochs), "--threads", std::to_string(options_.threads),
-                                         "--out", sl_dir, "--wait-timeout", "120"};
+                                         "--out", sl_dir, "--wait-timeout", "120", "--realism", options_.realism};
   if (p.max_samples) train_args.insert(train_args.end(), {"--samples", std::to_string(p.max_samples)});
   const auto trainer = start("train_sl", "vpf-train", train_args);
   const auto sim = start("sim_expert", "vpf-sim",
                          {"--mode", "expert", "--path", path_arg(p.train_path), "--episodes",
                           std::to_string(p.collect_episodes), "--direction", "both", "--domain", d,
-                          "--wait-subscribers", "2", "--wait-timeout", "120"});
+                          "--wait-subscribers", "2", "--wait-timeout", "120", "--realism", options_.realism});
   wait_for(sim, "", 600 + 4 * p.collect_s);
   require_success(sim);
   // Collection is over when the trainer says so; the recorder has had the same samples.
@@ -155,12 +155,12 @@ void DemoRun::train_ppo() {
   for (int k = 0; k < p.env_count; ++k) {
     sims.push_back(start("sim_env" + std::to_string(k), "vpf-sim",
                          {"--mode", "env", "--env-id", std::to_string(k), "--path", path_arg(p.train_path),
-                          "--domain", d, "--quiet"}));
+                          "--domain", d, "--quiet", "--realism", options_.realism}));
     env_ids += (k ? "," : "") + std::to_string(k);
   }
   std::vector<std::string> args = {"ppo", "--init", hybrid_start_ckpt_, "--out", ppo_dir, "--env-ids", env_ids,
                                    "--epochs", std::to_string(p.ppo_epochs), "--path", path_arg(p.train_path),
-                                   "--domain", d,
+                                   "--domain", d, "--realism", options_.realism,
                                    "--threads", std::to_string(options_.threads)};
   args.insert(args.end(), p.ppo_extra_args.begin(), p.ppo_extra_args.end());
   const auto trainer = start("train_ppo", "vpf-train", args);
@@ -208,7 +208,7 @@ void DemoRun::evaluate() {
     job.h = start("eval_" + job.name, "vpf-eval",
                   {"--policy", job.checkpoint, "--path", path_arg(p.eval_path), "--runs", std::to_string(p.eval_runs),
                    "--direction", "both", "--json", job.json, "--plots", dir("plots"), "--plots-prefix",
-                   "fig8_9_" + job.name, "--threads", "1"},
+                   "fig8_9_" + job.name, "--threads", "1", "--realism", options_.realism},
                   dir("metrics/eval_" + job.name + "_summary.txt"));
   }
   for (Job& job : jobs) {

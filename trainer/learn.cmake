@@ -1,7 +1,7 @@
 # The libtorch part of trainer/ (included by trainer/CMakeLists.txt): networks (nets/),
 # scaling, checkpoints and training loops (learning/), DDS data collection (data/),
 # as the library vpf_trainer, plus the `vpf-train` command.
-# Torch headers cost ~20 s and ~1.2 GB per translation unit (FACTS.md): only the .cc
+# Torch headers cost ~20 s and ~1.2 GB per translation unit (measured here): only the .cc
 # files that need them include them; data/ and train_main.cc stay torch-free.
 find_package(Torch REQUIRED)
 # Torch's imported targets are local to this folder; tests/ and bench/ link vpf_trainer

@@ -109,7 +109,7 @@ int run_ppo_command(int argc, const char* const* argv) {
   add_ppo_options(args);
   if (!args.parse(argc, argv)) return kExitOk;
   const PpoRunOptions o = ppo_options_from(args);
-  at::set_num_threads(o.threads);  // libtorch defaults to 1 thread here (FACTS.md)
+  at::set_num_threads(o.threads);  // libtorch defaults to 1 thread here (measured here)
   install_stop_signals();
   std::error_code error;
   std::filesystem::create_directories(o.out_dir, error);

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "pipeline/errors.h"
+#include "trainer/learning/realism_option.h"
 
 namespace vpf::trainer {
 namespace {
@@ -95,6 +96,9 @@ const std::vector<Field>& fields() {
        &PpoConfig::direction, 0, 0, "+x|-x|both"},
       {"max-steps", "max_steps", "N", "step limit per episode (0: the env's default) [ours]", &PpoConfig::max_steps, 0,
        4e9},
+      {"realism", "realism", "NAME[:KEY=V,..]",
+       "the --realism of the envs, recorded in the checkpoint ('help' lists the profiles)", &PpoConfig::realism, 0, 0,
+       nullptr, true, "ideal", true},
   };
   return table;
 }
@@ -262,6 +266,7 @@ PpoRunOptions ppo_options_from(const CliArgs& a) {
       });
     }
   }
+  c.realism = checked_realism(c.realism);
   if (c.minibatch_size > c.buffer_size)
     throw UsageError("option '--minibatch-size' (" + a.get("minibatch-size") + ") exceeds '--buffer-size' (" +
                      a.get("buffer-size") + ")");

@@ -62,6 +62,7 @@ struct PpoConfig {
   std::string path = "train";       // SPEC §5: episodes over the training path
   std::string direction = "both";   // +x, -x, or both: alternate per episode [ours]
   int64_t max_steps = 0;            // per episode, 0: the env's default
+  std::string realism = "ideal";    // the envs' --realism, recorded in the checkpoint [ours]
 };
 
 // +1, -1, or 0 (alternate) for config.direction.

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "pipeline/errors.h"
+#include "trainer/learning/realism_option.h"
 
 namespace vpf::trainer {
 namespace {
@@ -46,6 +47,8 @@ void add_sl_options(CliArgs& a) {
   a.add_option("threads", "N", "CPU threads for libtorch (default: all cores)",
                std::to_string(std::max(1u, std::thread::hardware_concurrency())));
   a.add_option("out", "DIR", "folder for checkpoints and the loss CSV", "out/sl");
+  a.add_option("realism", "NAME[:KEY=V,..]",
+               "the --realism of the sim the data comes from, recorded in the checkpoint ('help' lists them)", "ideal");
   a.add_option("resume", "CHECKPOINT", "continue training from this checkpoint (its config, scaling, epoch)");
   a.add_switch("no-status", "do not publish vpf/trainer_status");
   a.add_switch("quiet", "no progress lines");
@@ -65,6 +68,7 @@ SlRunOptions sl_options_from(const CliArgs& a) {
   o.config.test_fraction = in_range(a, "test-fraction", 0.001, 0.5);
   o.config.brightness = in_range(a, "brightness", 0, 0.9);
   o.config.seed = a.get_uint("seed");
+  o.config.realism = checked_realism(a.get("realism"));
   const std::string format = a.get("memory-format");
   if (format != "channels-last" && format != "nchw")
     throw UsageError("option '--memory-format' must be channels-last or nchw, got '" + format + "'");

@@ -54,7 +54,7 @@ int run_sl_command(int argc, const char* const* argv) {
   add_sl_options(args);
   if (!args.parse(argc, argv)) return kExitOk;
   const SlRunOptions o = sl_options_from(args);
-  at::set_num_threads(o.threads);  // libtorch defaults to 1 thread here (FACTS.md)
+  at::set_num_threads(o.threads);  // libtorch defaults to 1 thread here (measured here)
   install_stop_signals();
 
   std::error_code error;

@@ -31,7 +31,8 @@ std::string to_text(const SlConfig& c) {
       << "seed = " << c.seed << "\n"
       << "channels_last = " << (c.channels_last ? 1 : 0) << "\n"
       << "eval_batch_size = " << c.eval_batch_size << "\n"
-      << "action_frame = " << c.action_frame << "\n";
+      << "action_frame = " << c.action_frame << "\n"
+      << "realism = " << c.realism << "\n";
   return out.str();
 }
 
@@ -53,6 +54,7 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
       {"channels_last", [&c](const std::string& v) { c.channels_last = std::stoi(v) != 0; }},
       {"eval_batch_size", as_int(c.eval_batch_size)},
       {"action_frame", [&c](const std::string& v) { c.action_frame = v; }},
+      {"realism", [&c](const std::string& v) { c.realism = v; }},
   };
   std::istringstream in(text);
   std::string line;

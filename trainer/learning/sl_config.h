@@ -23,6 +23,9 @@ struct SlConfig {
   // The frame of the expert actions learnt ("camera" or "workbench", from vpf/action):
   // the policy must later be run with the same --action-frame.
   std::string action_frame = "camera";
+  // The --realism profile of the cell the data came from (vpf sim --realism help) [ours]:
+  // recorded so a policy's provenance says which simulation it learnt in.
+  std::string realism = "ideal";
 };
 
 std::string to_text(const SlConfig& config);  // "key = value" lines

@@ -23,7 +23,7 @@ struct Model {
 }  // namespace
 
 CheckpointPolicy load_checkpoint_policy(const std::string& file, int threads) {
-  at::set_num_threads(threads < 1 ? 1 : threads);  // libtorch defaults to 1 here (FACTS.md)
+  at::set_num_threads(threads < 1 ? 1 : threads);  // libtorch defaults to 1 here (measured here)
   auto model = std::make_shared<Model>();
   // Weights only: no optimiser is given, so its state in the file is not needed.
   const trainer::CheckpointInfo info = trainer::load_checkpoint(file, model->actor, nullptr);

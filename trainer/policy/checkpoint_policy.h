@@ -4,7 +4,7 @@
 // Eq. 1-2 output scaling, so the function returns the TCP step in metres. The action
 // frame it learnt comes from the checkpoint's config (checkpoint_frame.h); the caller
 // must run the sim with that frame. Torch-free header: only checkpoint_policy.cc
-// includes libtorch (FACTS.md: one such TU costs ~20 s to compile).
+// includes libtorch (measurements on this machine: one such TU costs ~20 s to compile).
 
 #include <cstdint>
 #include <functional>

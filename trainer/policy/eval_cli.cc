@@ -27,11 +27,11 @@ EvalRequest eval_request_from(const CliArgs& a) {
       throw UsageError(std::string("option '--") + ignored + "' is a vpf sim option that vpf eval does not use" +
                        (std::string(ignored) == "episodes" ? " (give --runs N)" : ""));
   EvalRequest r;
+  r.eval.sim = sim::sim_config_from(a);  // first: `--realism help` answers without a policy
   r.policy_file = a.get("policy");
   r.expert = a.get_switch("expert");
   if (r.expert == !r.policy_file.empty())
     throw UsageError("give exactly one of '--policy CHECKPOINT' and '--expert'");
-  r.eval.sim = sim::sim_config_from(a);
   r.eval.path = a.has("path") ? a.get("path") : "test";  // SPEC §7: the test path
   const std::string direction = a.has("direction") ? a.get("direction") : "both";  // SPEC §7: +x and -x
   r.eval.direction = direction == "both" ? 0 : r.eval.sim.direction;
