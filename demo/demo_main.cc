@@ -34,7 +34,11 @@ int main(int argc, char** argv) {
     const char* env_domain = std::getenv("VPF_DOMAIN");
     args.add_option("out", "DIR", "run folder: recordings/, checkpoints/, metrics/, plots/, logs/, report.md",
                     "out/demo");
-    args.add_option("profile", "quick|paper", "budgets: quick (~15 min) or the paper's (500 / 250 + 250)", "quick");
+    args.add_option("profile", "quick|study|paper",
+                    "budgets: quick (~15 min, 1 seed), study (quick's budgets, 5 seeds per arm, ~70 min) or the "
+                    "paper's (500 / 250 + 250)", "quick");
+    args.add_option("seeds", "K", "training seeds per arm (0: the profile's); 2 or more add metrics/seeds_table.md",
+                    "0");
     args.add_option("domain", "N", "DDS domain of every child (or VPF_DOMAIN)", env_domain ? env_domain : "42");
     args.add_option("threads", "N", "libtorch threads of the trainers (default: all cores)",
                     std::to_string(std::max(1u, std::thread::hardware_concurrency())));
@@ -50,6 +54,7 @@ int main(int argc, char** argv) {
     options.out_dir = args.get("out");
     options.profile = vpf::demo::profile_named(args.get("profile"));
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
+    vpf::demo::override_seeds(options.profile, args.get_int("seeds"));
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)
       throw vpf::UsageError("option '--domain' must be in [0, 232], got '" + args.get("domain") + "'");

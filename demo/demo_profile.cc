@@ -15,7 +15,7 @@ DemoProfile profile_named(const std::string& name) {
     p.eval_s = 300;
     return p;
   }
-  if (name == "quick") {
+  if (name == "quick" || name == "study") {
     // About 15 minutes on 2 cores (measured 2025-12-14, other builds sharing the cores):
     // collecting both directions of the training path = 722 pairs in ~6 s; SL at 12-41
     // samples/s = 16-53 s per epoch (~20 s typical). The SL loss leaves its plateau between
@@ -30,6 +30,8 @@ DemoProfile profile_named(const std::string& name) {
     p.ppo_epochs = 12;
     p.eval_runs = 10;
     p.collect_s = 10, p.sl_s = 24 * 20.0, p.ppo_s = 360, p.eval_s = 20;
+    // study: the same per seed, 5 seeds per arm, so the arms compare across seeds.
+    if (name == "study") p.seeds = 5;
     return p;
   }
   if (name == "smoke") {
@@ -45,7 +47,12 @@ DemoProfile profile_named(const std::string& name) {
     p.collect_s = 10, p.sl_s = 15, p.ppo_s = 30, p.eval_s = 10;
     return p;
   }
-  throw UsageError("option '--profile' must be quick or paper, got '" + name + "'");
+  throw UsageError("option '--profile' must be quick, study or paper, got '" + name + "'");
+}
+
+void override_seeds(DemoProfile& p, int64_t seeds) {
+  if (seeds < 0 || seeds > 50) throw UsageError("option '--seeds' must be in [1, 50], got " + std::to_string(seeds));
+  if (seeds > 0) p.seeds = static_cast<int>(seeds);
 }
 
 void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs) {

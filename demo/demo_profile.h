@@ -3,6 +3,7 @@
 // SL-250 + PPO-250, 10 test runs. `quick` keeps the protocol (hybrid = SL-N + PPO-M
 // against SL-2N, both from the same collected set) at budgets that finish in about
 // 15 minutes on a 2-core machine; the figures behind them are in demo_profile.cc.
+// `study` is quick's budgets with 5 training seeds per arm (about 70 minutes).
 // `smoke` (hidden, for the test) is the smallest run that exercises every stage.
 
 #include <cstdint>
@@ -21,6 +22,10 @@ struct DemoProfile {
   int64_t sl_half_epochs = 250;
   int64_t ppo_epochs = 250;          // `vpf train ppo --epochs`
   int env_count = 2;                 // `vpf sim --mode env` processes feeding PPO
+  // Training seeds per arm [ours]: each seed collects, trains SL (and PPO from its own SL
+  // start) and is evaluated; with 2 or more, metrics/seeds_table.md compares the arms on
+  // one outcome per seed (mean ± 95 % CI, tests across seeds: vpf eval --seeds).
+  int seeds = 1;
   std::vector<std::string> ppo_extra_args;  // e.g. a tiny buffer for the smoke run
   // Evaluation (SPEC §7): the test path, both directions.
   std::string eval_path = "test";    // or "smoke"
@@ -29,8 +34,11 @@ struct DemoProfile {
   double collect_s = 60, sl_s = 600, ppo_s = 600, eval_s = 180;
 };
 
-// "quick", "paper" or "smoke"; throws UsageError for anything else.
+// "quick", "study", "paper" or "smoke"; throws UsageError for anything else.
 DemoProfile profile_named(const std::string& name);
+
+// `--seeds K` on top of a profile (0 keeps the profile's); throws UsageError beyond 1..50.
+void override_seeds(DemoProfile& p, int64_t seeds);
 
 // `--sl-half-epochs N` / `--ppo-epochs M` on top of a profile (0 keeps the profile's):
 // SL-only then trains 2N epochs and the hybrid is SL-N + PPO-M. The stage estimates

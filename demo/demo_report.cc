@@ -35,7 +35,10 @@ std::string budgets_text(const DemoProfile& p) {
   for (const std::string& arg : p.ppo_extra_args) out << (arg == p.ppo_extra_args.front() ? " (extra: " : " ") << arg;
   if (!p.ppo_extra_args.empty()) out << ")";
   out << "\n- evaluation: " << p.eval_runs << " closed-loop runs per policy on path `" << p.eval_path
-      << "`, alternating +x / -x, no exploration noise\n";
+      << "`, alternating +x / -x, no exploration noise\n"
+      << "- training seeds per arm: " << p.seeds
+      << (p.seeds > 1 ? " (each seed collects, trains and is evaluated on its own; compared across seeds)\n"
+                      : " (no confidence interval across seeds: give --seeds K or --profile study)\n");
   return out.str();
 }
 
@@ -49,6 +52,7 @@ std::string format_report_md(const DemoReport& r, const DemoProfile& p) {
   for (const StageTime& s : r.stages)
     out << "| " << s.name << " | " << s.status << " | " << duration_text(s.wall_s) << " | ~"
         << duration_text(s.expected_s) << " | " << s.detail << " |\n";
+  if (!r.seeds_table.empty()) out << "\n## SL-only against hybrid across training seeds\n\n" << r.seeds_table;
   if (!r.table_iv.empty()) out << "\n## Table IV (this run)\n\n```\n" << r.table_iv << "```\n";
   if (!r.eval_summaries.empty()) {
     out << "\n## Evaluations\n\n```\n";

@@ -24,7 +24,8 @@ struct DemoReport {
   uint32_t domain = 0;
   std::vector<StageTime> stages;
   std::vector<std::string> commands;  // every child's command line, in start order
-  std::string table_iv;               // vpf eval --compare's output
+  std::string table_iv;               // vpf eval --compare's output (per seed)
+  std::string seeds_table;            // vpf eval --seeds' Markdown (2 or more seeds)
   std::vector<std::string> eval_summaries;
   std::vector<std::pair<std::string, std::string>> files;  // path relative to DIR, what it is
   std::string failure;                // empty when every stage passed

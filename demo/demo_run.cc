@@ -50,14 +50,19 @@ void DemoRun::run() {
   std::fflush(stdout);
   try {
     preflight();
-    collect_and_train_sl();
-    if (options_.skip_ppo) {
-      report_.stages.push_back({"ppo", p.ppo_s, 0, "skipped", "--skip-ppo: no hybrid policy"});
-    } else {
-      train_ppo();
+    // Each training seed runs the whole protocol; the arms are then compared across seeds.
+    for (seed_ = 1; seed_ <= p.seeds; ++seed_) {
+      if (p.seeds > 1) std::printf("vpf demo: training seed %d of %d\n", seed_, p.seeds);
+      collect_and_train_sl();
+      if (options_.skip_ppo) {
+        report_.stages.push_back({"ppo", p.ppo_s, 0, "skipped", "--skip-ppo: no hybrid policy"});
+      } else {
+        train_ppo();
+      }
+      evaluate();
+      if (!options_.skip_ppo) compare();
     }
-    evaluate();
-    if (!options_.skip_ppo) compare();
+    if (p.seeds > 1) compare_seeds();
   } catch (const std::exception& e) {
     children_->stop_all(5.0);
     if (!report_.stages.empty() && report_.stages.back().status == "running") {
@@ -81,17 +86,23 @@ void DemoRun::begin_stage(const std::string& name, double expected_s) {
   stage_ = name;
   stage_start_s_ = now_s();
   last_progress_text_.clear();
-  report_.stages.push_back({name, expected_s, 0, "running", ""});
+  const DemoProfile& p = options_.profile;
+  report_.stages.push_back({p.seeds > 1 ? name + " (seed " + std::to_string(seed_) + ")" : name, expected_s, 0,
+                            "running", ""});
   double remaining = 0;  // this stage and the ones after it, as planned
   expected_after_s_ = 0;
-  const DemoProfile& p = options_.profile;
   bool after = false;
+  const double ppo_s = options_.skip_ppo ? 0 : p.ppo_s;
   for (const auto& [stage, s] : std::vector<std::pair<std::string, double>>{
-           {"preflight", 2.0}, {"collect", p.collect_s}, {"sl", p.sl_s}, {"ppo", options_.skip_ppo ? 0 : p.ppo_s}, {"eval", p.eval_s}}) {
+           {"preflight", 2.0}, {"collect", p.collect_s}, {"sl", p.sl_s}, {"ppo", ppo_s}, {"eval", p.eval_s}}) {
     if (after) expected_after_s_ += s;
     after = after || stage == name;
     if (after) remaining += s;
   }
+  // The seeds still to come after this one.
+  const double later_seeds_s = std::max(0, p.seeds - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s);
+  expected_after_s_ += later_seeds_s;
+  remaining += later_seeds_s;
   std::printf("vpf demo [%s] stage %s (expected ~%s, demo ETA ~%s)\n", duration_text(elapsed_s()).c_str(), name.c_str(),
               duration_text(expected_s).c_str(), duration_text(remaining).c_str());
   std::fflush(stdout);

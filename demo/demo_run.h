@@ -50,6 +50,9 @@ class DemoRun {
   void train_ppo();
   void evaluate();
   void compare();
+  void compare_seeds();  // after every seed: vpf eval --seeds (2 or more seeds)
+  // "" with one seed, else "_seedK": every file of seed K carries it.
+  std::string seed_tag() const;
 
   // Waits for `h` to end, printing its latest progress line (containing `needle`) now and
   // then; throws StageError when it outlives timeout_s or the demo is interrupted.
@@ -74,6 +77,8 @@ class DemoRun {
   std::string last_progress_text_;
   std::string sl_only_ckpt_, hybrid_start_ckpt_, hybrid_ckpt_;
   std::string sl_only_json_, hybrid_json_;
+  int seed_ = 1;                                      // the training seed being run
+  std::vector<std::string> sl_only_jsons_, hybrid_jsons_;  // one eval file per seed
 };
 
 }  // namespace vpf::demo

@@ -86,23 +86,27 @@ void DemoRun::collect_and_train_sl() {
   const std::string d = std::to_string(options_.domain);
   const std::string sl_dir = dir("work/sl");
   std::error_code error;
-  fs::remove(dir("recordings/collect.mcap"), error);
+  const std::string tag = seed_tag(), seed = std::to_string(seed_);
+  const std::string recording = "recordings/collect" + tag + ".mcap";
+  fs::remove(dir(recording), error);
   fs::create_directories(sl_dir, error);
 
   begin_stage("collect", p.collect_s);
   // Recorder and trainer subscribe first; the expert waits for both observation readers
   // (--wait-subscribers 2), so neither misses the first frames.
-  const auto recorder = start("record", "vpf-record", {"-o", dir("recordings/collect.mcap"), "--domain", d});
+  const auto recorder = start("record" + tag, "vpf-record", {"-o", dir(recording), "--domain", d});
   std::vector<std::string> train_args = {"sl", "--domain", d, "--episodes", std::to_string(p.collect_episodes),
                                          "--epochs", std::to_string(2 * p.sl_half_epochs), "--checkpoint-at",
                                          std::to_string(p.sl_half_epochs), "--threads", std::to_string(options_.threads),
-                                         "--out", sl_dir, "--wait-timeout", "120", "--realism", options_.realism};
+                                         "--out", sl_dir, "--wait-timeout", "120", "--realism", options_.realism,
+                                         "--seed", seed};
   if (p.max_samples) train_args.insert(train_args.end(), {"--samples", std::to_string(p.max_samples)});
-  const auto trainer = start("train_sl", "vpf-train", train_args);
-  const auto sim = start("sim_expert", "vpf-sim",
+  const auto trainer = start("train_sl" + tag, "vpf-train", train_args);
+  const auto sim = start("sim_expert" + tag, "vpf-sim",
                          {"--mode", "expert", "--path", path_arg(p.train_path), "--episodes",
                           std::to_string(p.collect_episodes), "--direction", "both", "--domain", d,
-                          "--wait-subscribers", "2", "--wait-timeout", "120", "--realism", options_.realism});
+                          "--wait-subscribers", "2", "--wait-timeout", "120", "--realism", options_.realism,
+                          "--seed", seed});
   wait_for(sim, "", 600 + 4 * p.collect_s);
   require_success(sim);
   // Collection is over when the trainer says so; the recorder has had the same samples.
@@ -125,21 +129,22 @@ void DemoRun::collect_and_train_sl() {
   begin_stage("sl", p.sl_s);
   wait_for(trainer, "epoch ", 3600 + 6 * p.sl_s);
   require_success(trainer);
-  sl_only_ckpt_ = dir("checkpoints/" + sl_only_name(p) + "_final.ckpt");
-  hybrid_start_ckpt_ = dir("checkpoints/sl" + std::to_string(p.sl_half_epochs) + "_hybrid_start.ckpt");
+  sl_only_ckpt_ = dir("checkpoints/" + sl_only_name(p) + tag + "_final.ckpt");
+  hybrid_start_ckpt_ = dir("checkpoints/sl" + std::to_string(p.sl_half_epochs) + tag + "_hybrid_start.ckpt");
   move_into(checkpoint_file(sl_dir, 2 * p.sl_half_epochs), sl_only_ckpt_);
   move_into(checkpoint_file(sl_dir, p.sl_half_epochs), hybrid_start_ckpt_);
-  move_into(sl_dir + "/sl_losses.csv", dir("metrics/sl_losses.csv"));
-  const report::CsvColumns losses = report::read_csv_columns(dir("metrics/sl_losses.csv"));
-  report::plot_loss_curves(losses.column("train_loss", "sl_losses.csv"), losses.column("test_loss", "sl_losses.csv"),
-                           dir("plots/fig6a_sl_loss.png"));
-  report_.files.push_back({"recordings/collect.mcap", "every vpf topic during collection (vpf bag info, vpf replay)"});
+  const std::string losses_csv = "metrics/sl_losses" + tag + ".csv";
+  move_into(sl_dir + "/sl_losses.csv", dir(losses_csv));
+  const report::CsvColumns losses = report::read_csv_columns(dir(losses_csv));
+  report::plot_loss_curves(losses.column("train_loss", losses_csv), losses.column("test_loss", losses_csv),
+                           dir("plots/fig6a_sl_loss" + tag + ".png"));
+  report_.files.push_back({recording, "every vpf topic during collection (vpf bag info, vpf replay)"});
   report_.files.push_back({"checkpoints/" + fs::path(sl_only_ckpt_).filename().string(),
                            "SL-only policy (" + sl_only_label(p) + ")"});
   report_.files.push_back({"checkpoints/" + fs::path(hybrid_start_ckpt_).filename().string(),
                            "the same SL run at epoch " + std::to_string(p.sl_half_epochs) + ": where PPO starts"});
-  report_.files.push_back({"metrics/sl_losses.csv", "SL train/test loss per epoch"});
-  report_.files.push_back({"plots/fig6a_sl_loss.png", "Fig. 6a: SL loss curves"});
+  report_.files.push_back({losses_csv, "SL train/test loss per epoch"});
+  report_.files.push_back({"plots/fig6a_sl_loss" + tag + ".png", "Fig. 6a: SL loss curves"});
   end_stage(summary_before(last_line_of(log, "summary:"), ", loss CSV"));
 }
 
@@ -153,17 +158,18 @@ void DemoRun::train_ppo() {
   std::vector<ChildProcesses::Handle> sims;
   std::string env_ids;
   for (int k = 0; k < p.env_count; ++k) {
-    sims.push_back(start("sim_env" + std::to_string(k), "vpf-sim",
+    sims.push_back(start("sim_env" + std::to_string(k) + seed_tag(), "vpf-sim",
                          {"--mode", "env", "--env-id", std::to_string(k), "--path", path_arg(p.train_path),
-                          "--domain", d, "--quiet", "--realism", options_.realism}));
+                          "--domain", d, "--quiet", "--realism", options_.realism, "--seed",
+                          std::to_string(1000 * seed_ + k)}));
     env_ids += (k ? "," : "") + std::to_string(k);
   }
   std::vector<std::string> args = {"ppo", "--init", hybrid_start_ckpt_, "--out", ppo_dir, "--env-ids", env_ids,
                                    "--epochs", std::to_string(p.ppo_epochs), "--path", path_arg(p.train_path),
-                                   "--domain", d, "--realism", options_.realism,
+                                   "--domain", d, "--realism", options_.realism, "--seed", std::to_string(seed_),
                                    "--threads", std::to_string(options_.threads)};
   args.insert(args.end(), p.ppo_extra_args.begin(), p.ppo_extra_args.end());
-  const auto trainer = start("train_ppo", "vpf-train", args);
+  const auto trainer = start("train_ppo" + seed_tag(), "vpf-train", args);
   wait_for(trainer, "", 3600 + 6 * p.ppo_s);
   for (const auto sim : sims)
     if (!children_->running(sim) && children_->exit_code(sim) != 0)
@@ -171,18 +177,24 @@ void DemoRun::train_ppo() {
   require_success(trainer);
   for (const auto sim : sims) children_->stop(sim, 10.0);
 
-  hybrid_ckpt_ = dir("checkpoints/" + hybrid_name(p) + "_final.ckpt");
+  const std::string tag = seed_tag();
+  hybrid_ckpt_ = dir("checkpoints/" + hybrid_name(p) + tag + "_final.ckpt");
   move_into(ppo_dir + "/actor_hybrid_final.ckpt", hybrid_ckpt_);
-  for (const char* csv : {"ppo_log.csv", "ppo_episodes.csv"})
-    if (fs::exists(ppo_dir + "/" + csv)) {
-      move_into(ppo_dir + "/" + csv, dir(std::string("metrics/") + csv));
-      report_.files.push_back({std::string("metrics/") + csv, "PPO log of vpf train ppo"});
+  for (const std::string csv : {"ppo_log", "ppo_episodes"})
+    if (fs::exists(ppo_dir + "/" + csv + ".csv")) {
+      const std::string name = "metrics/" + csv + tag + ".csv";
+      move_into(ppo_dir + "/" + csv + ".csv", dir(name));
+      report_.files.push_back({name, csv == "ppo_log" ? "PPO log of vpf train ppo, per update, with diagnostics"
+                                                      : "PPO log of vpf train ppo, per episode"});
     }
   for (const auto& entry : fs::directory_iterator(ppo_dir))
     if (entry.path().extension() == ".png") {
-      const std::string name = "plots/fig6b_" + entry.path().filename().string();
+      const std::string stem = entry.path().stem().string();
+      const bool rewards = stem == "ppo_rewards";
+      const std::string name = (rewards ? "plots/fig6b_" : "plots/") + stem + tag + ".png";
       move_into(entry.path().string(), dir(name));
-      report_.files.push_back({name, "Fig. 6b: PPO return per episode and its 100-episode average"});
+      report_.files.push_back({name, rewards ? "Fig. 6b: PPO return per episode and its 100-episode average"
+                                             : "PPO diagnostics per update (README: reading PPO's diagnostics)"});
     }
   report_.files.push_back({"work/ppo/", "vpf train ppo's intermediate checkpoints"});
   report_.files.push_back({"checkpoints/" + fs::path(hybrid_ckpt_).filename().string(),
@@ -197,10 +209,11 @@ void DemoRun::evaluate() {
     std::string name, label, checkpoint, json;
     ChildProcesses::Handle h = -1;
   };
-  std::vector<Job> jobs = {{sl_only_name(p), sl_only_label(p), sl_only_ckpt_, ""}};
-  if (!options_.skip_ppo) jobs.push_back({hybrid_name(p), hybrid_label(p), hybrid_ckpt_, ""});
+  const std::string tag = seed_tag();
+  std::vector<Job> jobs = {{sl_only_name(p) + tag, sl_only_label(p), sl_only_ckpt_, ""}};
+  if (!options_.skip_ppo) jobs.push_back({hybrid_name(p) + tag, hybrid_label(p), hybrid_ckpt_, ""});
   // For reference, not in Table IV: the hybrid's SL start, so the report shows what PPO added.
-  const std::string start_name = "sl" + std::to_string(p.sl_half_epochs) + "_hybrid_start";
+  const std::string start_name = "sl" + std::to_string(p.sl_half_epochs) + tag + "_hybrid_start";
   jobs.push_back({start_name, "SL-" + std::to_string(p.sl_half_epochs) + " (hybrid start)", hybrid_start_ckpt_, ""});
   // Both at once, one inference thread each: two cores, two independent simulations.
   for (Job& job : jobs) {
@@ -223,7 +236,11 @@ void DemoRun::evaluate() {
                              "Fig. 9: " + job.label + " axis power over time"});
   }
   sl_only_json_ = jobs[0].json;
-  if (!options_.skip_ppo) hybrid_json_ = jobs[1].json;
+  sl_only_jsons_.push_back(sl_only_json_);
+  if (!options_.skip_ppo) {
+    hybrid_json_ = jobs[1].json;
+    hybrid_jsons_.push_back(hybrid_json_);
+  }
   end_stage(std::to_string(jobs.size()) + " policies x " +
             std::to_string(p.eval_runs) + " runs on " + p.eval_path);
 }
@@ -231,17 +248,47 @@ void DemoRun::evaluate() {
 void DemoRun::compare() {
   const DemoProfile& p = options_.profile;
   begin_stage("compare", 1);
-  const std::string table_file = dir("metrics/table_iv.txt");
-  const auto h = start("compare", "vpf-eval",
+  const std::string table_file = dir("metrics/table_iv" + seed_tag() + ".txt");
+  const auto h = start("compare" + seed_tag(), "vpf-eval",
                        {"--compare", sl_only_json_, hybrid_json_, "--names", sl_only_label(p) + "," + hybrid_label(p)},
                        table_file);
   wait_for(h, "", 120);
   require_success(h);
-  report_.table_iv = read_text(table_file);
-  std::printf("\nTable IV (%s, %d runs each on %s):\n%s\n", p.name.c_str(), p.eval_runs, p.eval_path.c_str(),
-              report_.table_iv.c_str());
-  report_.files.push_back({"metrics/table_iv.txt", "Table IV: SL-only against hybrid, with p-values"});
-  end_stage("Table IV in metrics/table_iv.txt");
+  const std::string table = read_text(table_file);
+  if (p.seeds > 1) report_.table_iv += "Seed " + std::to_string(seed_) + ":\n";
+  report_.table_iv += table;
+  std::printf("\nTable IV (%s, seed %d, %d runs each on %s):\n%s\n", p.name.c_str(), seed_, p.eval_runs,
+              p.eval_path.c_str(), table.c_str());
+  const std::string name = "metrics/table_iv" + seed_tag() + ".txt";
+  report_.files.push_back({name, "Table IV: SL-only against hybrid, with p-values (runs of one seed)"});
+  end_stage("Table IV in " + name);
+}
+
+std::string DemoRun::seed_tag() const {
+  return options_.profile.seeds > 1 ? "_seed" + std::to_string(seed_) : "";
+}
+
+void DemoRun::compare_seeds() {
+  const DemoProfile& p = options_.profile;
+  begin_stage("seeds", 1);
+  const auto files = [](const std::vector<std::string>& jsons) {
+    std::string list;
+    for (const std::string& f : jsons) list += (list.empty() ? "" : ",") + f;
+    return list;
+  };
+  std::vector<std::string> args = {"--seeds", "--baseline", sl_only_label(p), "--markdown",
+                                   dir("metrics/seeds_table.md"), "--json", dir("metrics/seeds_table.json"),
+                                   sl_only_label(p) + "=" + files(sl_only_jsons_)};
+  if (!options_.skip_ppo) args.push_back(hybrid_label(p) + "=" + files(hybrid_jsons_));
+  const auto h = start("seeds", "vpf-eval", args, dir("metrics/seeds_table.txt"));
+  wait_for(h, "", 120);
+  require_success(h);
+  report_.seeds_table = read_text(dir("metrics/seeds_table.md"));
+  std::printf("\nAcross %d training seeds (%s, %d runs per seed on %s):\n%s\n", p.seeds, p.name.c_str(), p.eval_runs,
+              p.eval_path.c_str(), report_.seeds_table.c_str());
+  report_.files.push_back({"metrics/seeds_table.md", "SL-only against hybrid across training seeds (mean ± 95 % CI)"});
+  report_.files.push_back({"metrics/seeds_table.json", "the same, as JSON"});
+  end_stage("across-seeds table in metrics/seeds_table.md");
 }
 
 }  // namespace vpf::demo

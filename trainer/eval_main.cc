@@ -1,6 +1,6 @@
 // vpf eval: closed-loop evaluation of a policy (trainer/policy/eval_command.h) and the
-// Table IV comparison of two eval files (trainer/report/compare_command.h), and the grid of
-// many (trainer/report/variants_table.h).
+// Table IV comparison of two eval files (trainer/report/compare_command.h), the grid of
+// many (trainer/report/variants_table.h) and arms of training seeds (seed_comparison.h).
 // Torch-free on purpose: this file compiles in a second.
 #include <iostream>
 #include <string>
@@ -9,6 +9,7 @@
 #include "pipeline/command_main.h"
 #include "trainer/policy/eval_command.h"
 #include "trainer/report/compare_command.h"
+#include "trainer/report/seed_comparison.h"
 #include "trainer/report/variants_table.h"
 
 namespace {
@@ -28,6 +29,10 @@ int main(int argc, char** argv) {
     if (std::string(argv[i]) == "--table") {
       const std::vector<std::string> rest = all_but(argc, argv, i);
       return vpf::run_command("vpf eval --table", [&] { return vpf::report::run_table(rest, std::cout, std::cerr); });
+    }
+    if (std::string(argv[i]) == "--seeds") {
+      const std::vector<std::string> rest = all_but(argc, argv, i);
+      return vpf::run_command("vpf eval --seeds", [&] { return vpf::report::run_seeds(rest, std::cout, std::cerr); });
     }
     if (std::string(argv[i]) != "--compare") continue;
     const std::vector<std::string> rest = all_but(argc, argv, i);  // A.json B.json [--names A,B]

@@ -56,6 +56,26 @@ RealismProfile realism_from(const CliArgs& args) {
   return parse_realism(text);
 }
 
+// --start-jitter M[,DEG]: lateral range in metres, optional heading range in degrees.
+StartJitter start_jitter_from(const CliArgs& args) {
+  const std::string text = args.get("start-jitter");
+  const auto number = [](const std::string& item, double& out) {
+    char* end = nullptr;
+    out = std::strtod(item.c_str(), &end);
+    return !item.empty() && *end == '\0';
+  };
+  const size_t comma = text.find(',');
+  StartJitter j;
+  double degrees = 0;
+  const bool ok = number(text.substr(0, comma), j.lateral_m) &&
+                  (comma == std::string::npos || number(text.substr(comma + 1), degrees));
+  if (!ok || !(j.lateral_m >= 0 && j.lateral_m <= 0.05) || !(degrees >= 0 && degrees <= 45))
+    throw UsageError("option '--start-jitter' expects M[,DEG] with 0 <= M <= 0.05 m and 0 <= DEG <= 45, got '" + text +
+                     "'");
+  j.yaw_rad = degrees * M_PI / 180.0;
+  return j;
+}
+
 }  // namespace
 
 void add_sim_options(CliArgs& a) {
@@ -80,6 +100,9 @@ void add_sim_options(CliArgs& a) {
                "camera");
   a.add_option("off-track", "M", "end the episode beyond this distance to the path", "0.1");
   a.add_option("max-steps", "N", "step limit per episode (0: 3 x waypoints)", "0");
+  a.add_option("start-jitter", "M[,DEG]",
+               "start each episode off the first waypoint: uniform +-M across the path and +-DEG of heading, "
+               "drawn from the episode seed [ours; 0: on the waypoint]", "0");
   a.add_option("camera-footprint", "M", "side of the square the camera sees (m)", "0.096");
   a.add_option("brightness", "GAIN", "camera brightness gain", "1.0");
   a.add_option("noise", "SD", "camera noise standard deviation (0-255 units; unset: the --realism profile's)", "0");
@@ -127,6 +150,7 @@ SimConfig sim_config_from(const CliArgs& a) {
   c.camera_frame_actions = one_of<bool>(a, "action-frame", {{"workbench", false}, {"camera", true}});
   c.off_track_m = positive(a, "off-track");
   c.max_steps = static_cast<uint32_t>(a.get_uint("max-steps"));
+  c.start_jitter = start_jitter_from(a);
   c.camera.footprint_m = positive(a, "camera-footprint");
   c.camera.brightness_gain = positive(a, "brightness");
   c.realism = realism_from(a);

@@ -1,5 +1,6 @@
 #include "sim_publisher/env/sim_config.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace vpf::sim {
@@ -15,7 +16,7 @@ std::string describe(const SimConfig& c) {
                 "mode %s, env %u, robot %s%s%s, path %s (%s%s), episodes %u, seed %llu\n"
                 "  control step %.0f ms (%d physics sub-steps), max speed %.2f m/s, heading %s, actions in the %s frame\n"
                 "  camera %dx%d px over %.0f mm, brightness x%.2f, noise sd %.1f; workbench %s, line %.1f mm%s\n"
-                "  episode ends: off track > %.0f mm, %s steps",
+                "  episode ends: off track > %.0f mm, %s steps; start jitter +-%.1f mm, +-%.1f deg",
                 c.mode == SimMode::expert ? "expert" : "env", c.env_id, c.robot.c_str(),
                 c.urdf_file.empty() ? "" : " from ", c.urdf_file.c_str(), c.path.c_str(),
                 c.alternate_directions ? "both directions" : c.direction > 0 ? "+x" : "-x",
@@ -25,7 +26,8 @@ std::string describe(const SimConfig& c) {
                 c.camera.footprint_m * 1e3, c.camera.brightness_gain, c.camera.noise_sd,
                 c.workbench_image ? c.workbench_image->file.c_str() : "drawn from the path",
                 c.workbench.line_width_m * 1e3, c.randomisation.enabled ? ", randomised per episode" : "",
-                c.off_track_m * 1e3, c.max_steps ? std::to_string(c.max_steps).c_str() : "3 x waypoints");
+                c.off_track_m * 1e3, c.max_steps ? std::to_string(c.max_steps).c_str() : "3 x waypoints",
+                c.start_jitter.lateral_m * 1e3, c.start_jitter.yaw_rad * 180 / M_PI);
   return std::string(text) + "\n  " + describe(c.realism);
 }
 

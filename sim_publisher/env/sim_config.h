@@ -29,6 +29,10 @@ struct WorkbenchImage {  // a photo used as the workbench texture
   double origin_col_px = 0.0, origin_row_px = 0.0;
 };
 
+struct StartJitter {  // see jittered_start() in tcp_motion.h
+  double lateral_m = 0, yaw_rad = 0;
+};
+
 struct SimConfig {
   SimMode mode = SimMode::expert;
   uint32_t env_id = 0;
@@ -66,6 +70,7 @@ struct SimConfig {
   double off_track_m = 0.1;        // episode ends beyond this distance (Eq. 9's last band) [ours]
   uint32_t max_steps = 0;          // 0: 3 x the path's waypoint count [ours]
   double completion_tolerance_m = 0.01;  // within this arc length of the end = complete [ours]
+  StartJitter start_jitter;        // per-episode start pose jitter [ours]; zero: on the first waypoint
 
   CameraConfig camera;
   WorkbenchStyle workbench;

@@ -107,9 +107,10 @@ void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64
   }
   noise_rng_.seed(static_cast<std::mt19937::result_type>(seed));
 
-  const Eigen::Vector2d start = path_.waypoints_m.front();
   const double yaw = config_.heading == HeadingMode::fixed ? kPaperYaw_rad : heading_of_first_segment(path_);
-  commanded_tcp_ = {start.x(), start.y(), yaw};
+  commanded_tcp_ = jittered_start({path_.waypoints_m.front().x(), path_.waypoints_m.front().y(), yaw},
+                                  heading_of_first_segment(path_), config_.start_jitter, seed);
+  const Eigen::Vector2d start = commanded_tcp_.position_m();
   move_robot_to(commanded_tcp_);
   next_waypoint_ = 1;
   if (realistic_) begin_realism(seed);

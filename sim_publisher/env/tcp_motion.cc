@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "sim_publisher/camera/camera_config.h"
 
@@ -43,6 +44,20 @@ PlanarPose advance(const PlanarPose& pose, const Eigen::Vector2d& step_workbench
   // Yaw is kept continuous (not wrapped) so the wrist never flips between +pi and -pi.
   next.yaw_rad += std::clamp(turn_rad, -limits.max_turn_rad, limits.max_turn_rad);
   return next;
+}
+
+PlanarPose jittered_start(const PlanarPose& on_path, double path_heading_rad, const StartJitter& jitter, uint64_t seed) {
+  if (jitter.lateral_m <= 0 && jitter.yaw_rad <= 0) return on_path;
+  std::seed_seq start_seed{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 0x57A127u};
+  std::mt19937 rng(start_seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double lateral_m = jitter.lateral_m * unit(rng);
+  const double dyaw_rad = jitter.yaw_rad * unit(rng);
+  PlanarPose p = on_path;
+  p.x_m += -std::sin(path_heading_rad) * lateral_m;  // the path's left normal
+  p.y_m += std::cos(path_heading_rad) * lateral_m;
+  p.yaw_rad += dyaw_rad;
+  return p;
 }
 
 }  // namespace vpf::sim

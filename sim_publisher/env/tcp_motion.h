@@ -3,6 +3,8 @@
 // limit and the camera heading. Pure functions, no robot: the robot then follows
 // the resulting pose through inverse kinematics.
 
+#include <cstdint>
+
 #include <Eigen/Core>
 
 #include "sim_publisher/env/sim_config.h"
@@ -29,6 +31,13 @@ struct MotionLimits {
   double max_turn_rad;    // yaw rate limit x control step
 };
 MotionLimits motion_limits(const SimConfig& config);
+
+// Start-pose jitter [ours]: real runs never start exactly on the first waypoint. The pose
+// is moved across the path (along the normal of its first segment, heading path_heading_rad)
+// by a uniform offset in +-lateral_m and turned by a uniform angle in +-yaw_rad, both drawn
+// from the episode seed alone, so a run repeats per seed and differs across seeds.
+// Zero jitter returns the pose unchanged.
+PlanarPose jittered_start(const PlanarPose& on_path, double path_heading_rad, const StartJitter& jitter, uint64_t seed);
 
 // The pose after a (workbench-frame) step. follow: yaw turns toward the step's
 // direction; action: yaw turns by dyaw_rad; fixed: yaw unchanged. Turns are limited.

@@ -70,6 +70,35 @@ TEST(DemoSmoke, EveryStageRunsAndLeavesTheRunFolder) {
   fs::remove_all(out);
 }
 
+// Two training seeds in the realistic cell: every file of a seed carries its tag, and the
+// arms are compared across seeds (one outcome per seed, mean ± 95 % CI).
+TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
+  const fs::path out = temp_dir("seeds");
+  std::string err, stdout_text;
+  ASSERT_EQ(run_to_end("vpf", {"demo", "--out", out.string(), "--profile", "smoke", "--seeds", "2", "--realism",
+                               "kr6-rsi", "--domain", "177"},
+                       &err, &stdout_text, std::chrono::seconds(300)),
+            0)
+      << err << stdout_text;
+  for (const char* seed : {"seed1", "seed2"}) {
+    const std::string tag = std::string("_") + seed;
+    EXPECT_TRUE(fs::exists(out / ("checkpoints/sl2" + tag + "_final.ckpt"))) << seed;
+    EXPECT_TRUE(fs::exists(out / ("checkpoints/hybrid_sl1_ppo1" + tag + "_final.ckpt"))) << seed;
+    EXPECT_TRUE(fs::exists(out / ("metrics/eval_sl2" + tag + ".json"))) << seed;
+    EXPECT_TRUE(fs::exists(out / ("metrics/ppo_log" + tag + ".csv"))) << seed;
+    EXPECT_TRUE(fs::exists(out / ("recordings/collect" + tag + ".mcap"))) << seed;
+  }
+  const std::string table = read_text(out / "metrics/seeds_table.md");
+  EXPECT_NE(table.find("| SL-2 (baseline) | 2 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| Hybrid-1+1 | 2 |"), std::string::npos) << table;
+  EXPECT_TRUE(fs::exists(out / "metrics/seeds_table.json"));
+  const std::string report = read_text(out / "report.md");
+  EXPECT_NE(report.find("across training seeds"), std::string::npos) << report;
+  EXPECT_NE(report.find("--realism kr6-rsi"), std::string::npos) << report;  // every child got it
+  EXPECT_NE(report.find("--seed 2"), std::string::npos) << report;
+  fs::remove_all(out);
+}
+
 TEST(DemoSmoke, CtrlCStopsTheStageAndSaysWhichAndWhere) {
   const fs::path out = temp_dir("interrupt");
   ChildProcess demo("vpf-demo", {"--out", out.string(), "--profile", "smoke", "--domain", "176", "--skip-ppo"});

@@ -1,6 +1,7 @@
 // Actions become TCP motion: frames, speed limit, heading.
 #include "sim_publisher/env/tcp_motion.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -49,6 +50,39 @@ TEST(TcpMotion, YawStaysContinuousAcrossPi) {
   const PlanarPose pose = advance({0, 0, yaw}, {std::cos(-M_PI + 0.0175), std::sin(-M_PI + 0.0175)}, 0.0,
                                   HeadingMode::follow, limits);
   EXPECT_NEAR(pose.yaw_rad, M_PI + 0.0175, 1e-9);
+}
+
+}  // namespace
+}  // namespace vpf::sim
+
+namespace vpf::sim {
+namespace {
+
+TEST(StartJitter, MovesAcrossThePathWithinItsRangeRepeatablyPerSeed) {
+  const PlanarPose on_path{0.1, -0.2, 0.3};
+  // No jitter: the waypoint itself.
+  const PlanarPose same = jittered_start(on_path, 0.0, StartJitter{}, 7);
+  EXPECT_EQ(same.x_m, 0.1);
+  EXPECT_EQ(same.y_m, -0.2);
+  EXPECT_EQ(same.yaw_rad, 0.3);
+  // Path heading 0 (along +x): the offset is along +-y only, within +-5 mm; yaw within +-0.1.
+  const StartJitter jitter{0.005, 0.1};
+  double spread = 0;
+  for (uint64_t seed = 1; seed <= 50; ++seed) {
+    const PlanarPose p = jittered_start(on_path, 0.0, jitter, seed);
+    EXPECT_NEAR(p.x_m, 0.1, 1e-15);
+    EXPECT_LE(std::abs(p.y_m + 0.2), 0.005);
+    EXPECT_LE(std::abs(p.yaw_rad - 0.3), 0.1);
+    spread = std::max(spread, std::abs(p.y_m + 0.2));
+    const PlanarPose again = jittered_start(on_path, 0.0, jitter, seed);
+    EXPECT_EQ(again.y_m, p.y_m);  // the seed alone decides
+  }
+  EXPECT_GT(spread, 0.004);  // the range is used
+  EXPECT_NE(jittered_start(on_path, 0.0, jitter, 1).y_m, jittered_start(on_path, 0.0, jitter, 2).y_m);
+  // Heading pi/2 (along +y): the left normal is -x.
+  const PlanarPose turned = jittered_start(on_path, M_PI / 2, StartJitter{0.005, 0}, 3);
+  EXPECT_NEAR(turned.y_m, -0.2, 1e-15);
+  EXPECT_NE(turned.x_m, 0.1);
 }
 
 }  // namespace

@@ -17,7 +17,8 @@ add_library(vpf_report STATIC
   plot.cc
   figures.cc
   csv_plot.cc
-  ppo_diagnostics_plot.cc)
+  ppo_diagnostics_plot.cc
+  seed_comparison.cc)
 target_link_libraries(vpf_report
   PUBLIC vpf_root_includes ${OpenCV_LIBS}
   PRIVATE vpf_warnings)
