@@ -99,7 +99,7 @@ void add_sim_options(CliArgs& a) {
   a.add_option("action-frame", "camera|workbench", "frame of expert actions (applied actions carry their own)",
                "camera");
   a.add_option("off-track", "M", "end the episode beyond this distance to the path", "0.1");
-  a.add_option("max-steps", "N", "step limit per episode (0: 3 x waypoints)", "0");
+  a.add_option("max-steps", "N", "step limit per episode (0: 3 x path length / 15 mm, at least waypoints + 10)", "0");
   a.add_option("start-jitter", "M[,DEG]",
                "start each episode off the first waypoint: uniform +-M across the path and +-DEG of heading, "
                "drawn from the episode seed [ours; 0: on the waypoint]", "0");

@@ -1,12 +1,15 @@
 #include "sim_publisher/env/sim_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 namespace vpf::sim {
 
-uint32_t effective_max_steps(const SimConfig& config, size_t waypoint_count) {
-  return config.max_steps ? config.max_steps : static_cast<uint32_t>(3 * waypoint_count);
+uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size_t waypoint_count) {
+  if (config.max_steps) return config.max_steps;
+  const double by_length = std::ceil(3.0 * path_length_m / kUsualStep_m);
+  return static_cast<uint32_t>(std::max(by_length, static_cast<double>(waypoint_count + 10)));
 }
 
 std::string describe(const SimConfig& c) {
@@ -26,7 +29,7 @@ std::string describe(const SimConfig& c) {
                 c.camera.footprint_m * 1e3, c.camera.brightness_gain, c.camera.noise_sd,
                 c.workbench_image ? c.workbench_image->file.c_str() : "drawn from the path",
                 c.workbench.line_width_m * 1e3, c.randomisation.enabled ? ", randomised per episode" : "",
-                c.off_track_m * 1e3, c.max_steps ? std::to_string(c.max_steps).c_str() : "3 x waypoints",
+                c.off_track_m * 1e3, c.max_steps ? std::to_string(c.max_steps).c_str() : "3 x length / 15 mm",
                 c.start_jitter.lateral_m * 1e3, c.start_jitter.yaw_rad * 180 / M_PI);
   return std::string(text) + "\n  " + describe(c.realism);
 }

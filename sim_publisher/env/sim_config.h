@@ -68,7 +68,7 @@ struct SimConfig {
   bool camera_frame_actions = true;   // expert labels in the camera frame
 
   double off_track_m = 0.1;        // episode ends beyond this distance (Eq. 9's last band) [ours]
-  uint32_t max_steps = 0;          // 0: 3 x the path's waypoint count [ours]
+  uint32_t max_steps = 0;          // 0: from the path's length, see effective_max_steps [ours]
   double completion_tolerance_m = 0.01;  // within this arc length of the end = complete [ours]
   StartJitter start_jitter;        // per-episode start pose jitter [ours]; zero: on the first waypoint
 
@@ -88,7 +88,14 @@ struct SimConfig {
   bool quiet = false;
 };
 
-uint32_t effective_max_steps(const SimConfig& config, size_t waypoint_count);
+// The step limit of an episode [ours]: config.max_steps when set, else three times the steps
+// a policy moving at the usual speed needs, 3 x length / kUsualStep_m (15 mm: the training
+// path's mean waypoint spacing, what SL policies learn to advance per step), and never fewer
+// than waypoints + 10, so the expert (one step per waypoint) always has room. Based on the
+// length, not the waypoint count, so a densely or sparsely sampled CSV of the same path
+// gets the same limit, and a slow policy ends at the limit on any path.
+constexpr double kUsualStep_m = 0.015;
+uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size_t waypoint_count);
 std::string describe(const SimConfig& config);  // one line per group, for the start banner
 
 }  // namespace vpf::sim

@@ -117,7 +117,8 @@ void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64
 
   EpisodeRules rules;
   rules.off_track_m = config_.off_track_m;
-  rules.max_steps = max_steps ? max_steps : effective_max_steps(config_, path_.waypoints_m.size());
+  rules.max_steps =
+      max_steps ? max_steps : effective_max_steps(config_, path_length_m(path_), path_.waypoints_m.size());
   rules.completion_tolerance_m = config_.completion_tolerance_m;
   tracker_.begin(path_, rules, start);
 }

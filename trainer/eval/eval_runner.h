@@ -45,7 +45,7 @@ struct EvalOptions {
   int runs = 10;                // SPEC §7: 10 runs
   int direction = 0;            // 0: alternate +x / -x; +1 or -1: every run that way
   uint64_t seed = 1;            // run i uses seed + i
-  uint32_t max_steps = 0;       // 0: the sim's limit (3 x the path's waypoint count)
+  uint32_t max_steps = 0;       // 0: the sim's limit (3 x the path's length / 15 mm, sim_config.h)
   std::string policy_name;      // provenance for the eval file ("expert", a checkpoint)
 };
 
