@@ -43,3 +43,16 @@ TEST(PolicyFrame, MismatchTellsWhichFlagToGive) {
 
 }  // namespace
 }  // namespace vpf::policy
+
+namespace vpf::policy {
+namespace {
+
+TEST(PolicyFrame, ReadsTheRealismACheckpointLearntIn) {
+  EXPECT_EQ(realism_of("action_frame = camera\n"), "ideal");  // before realism profiles
+  EXPECT_EQ(realism_of("action_frame = camera\nrealism = kr6-rsi\n"), "kr6-rsi");
+  // A PPO checkpoint: its envs' cell wins over its SL start's.
+  EXPECT_EQ(realism_of("realism = ideal\n# ppo.realism = kr6-rsi:delay_s=0.02\n"), "kr6-rsi:delay_s=0.02");
+}
+
+}  // namespace
+}  // namespace vpf::policy

@@ -25,6 +25,27 @@ std::string action_frame_of(const std::string& config_text, const std::string& f
   return found;
 }
 
+namespace {
+// The value of the last "KEY = VALUE" line whose text starts with `prefix` + KEY; "" if none.
+std::string last_value(const std::string& config_text, const std::string& prefixed_key) {
+  std::istringstream in(config_text);
+  std::string found;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(prefixed_key + " = ", 0) != 0) continue;
+    const size_t start = prefixed_key.size() + 3, end = line.find_last_not_of(" \r");
+    found = end == std::string::npos || end < start ? "" : line.substr(start, end - start + 1);
+  }
+  return found;
+}
+}  // namespace
+
+std::string realism_of(const std::string& config_text) {
+  const std::string ppo = last_value(config_text, "# ppo.realism");
+  if (!ppo.empty()) return ppo;
+  const std::string sl = last_value(config_text, "realism");
+  return sl.empty() ? "ideal" : sl;
+}
+
 void check_action_frame(const std::string& frame, bool camera_frame_actions, const std::string& file) {
   const std::string sim_frame = camera_frame_actions ? "camera" : "workbench";
   if (frame == sim_frame) return;

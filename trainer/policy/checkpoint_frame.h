@@ -13,6 +13,10 @@ namespace vpf::policy {
 // action_frame line or an unknown value.
 std::string action_frame_of(const std::string& config_text, const std::string& file);
 
+// The --realism a checkpoint learnt in: its PPO envs' ("# ppo.realism = ..."), else its SL
+// data's ("realism = ..."), else "ideal" (checkpoints from before realism profiles).
+std::string realism_of(const std::string& config_text);
+
 // Throws InputError naming the file and the flag to give when `frame` is not the frame
 // the sim applies actions in (camera_frame_actions).
 void check_action_frame(const std::string& frame, bool camera_frame_actions, const std::string& file);

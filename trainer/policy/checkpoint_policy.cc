@@ -38,6 +38,7 @@ CheckpointPolicy load_checkpoint_policy(const std::string& file, int threads) {
   CheckpointPolicy policy;
   policy.file = file;
   policy.action_frame = action_frame_of(info.config_text, file);
+  policy.realism = realism_of(info.config_text);
   policy.epoch = info.epoch;
   policy.has_critic = info.has_critic;
   policy.scaling_text = info.scaling.describe();

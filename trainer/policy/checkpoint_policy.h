@@ -17,6 +17,7 @@ namespace vpf::policy {
 struct CheckpointPolicy {
   std::string file;
   std::string action_frame;  // "camera" or "workbench", as learnt
+  std::string realism;       // the --realism it learnt in (checkpoint_frame.h: realism_of)
   int64_t epoch = 0;         // epochs done when it was written
   bool has_critic = false;   // written by PPO (actor + critic) rather than SL
   std::string scaling_text;  // OutputScaling::describe(), for the start banner

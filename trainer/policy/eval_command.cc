@@ -12,6 +12,7 @@
 #include "pipeline/stop.h"
 #include "sim_publisher/env/sim_world.h"
 #include "trainer/eval/eval_figures.h"
+#include "sim_publisher/env/realism.h"
 #include "trainer/policy/checkpoint_frame.h"
 #include "trainer/policy/checkpoint_policy.h"
 #include "trainer/policy/eval_cli.h"
@@ -83,6 +84,8 @@ int run_eval_command(int argc, const char* const* argv) {
   // The world first: a bad path, URDF or workbench image fails before a checkpoint loads.
   eval::EvalRunner runner(request.eval);
   eval::Policy policy;
+  const std::string cell = request.eval.sim.realism.name;
+  std::string policy_cell = cell;  // the expert is at home in every cell
   if (request.expert) {
     const bool camera_frame = request.eval.sim.camera_frame_actions;
     policy = [&runner, camera_frame](const uint8_t*) { return runner.world().expert_step(camera_frame); };
@@ -94,6 +97,12 @@ int run_eval_command(int argc, const char* const* argv) {
                    static_cast<long long>(loaded.epoch), loaded.has_critic ? "actor + critic" : "actor",
                    loaded.action_frame.c_str(), loaded.scaling_text.c_str());
     policy = std::move(loaded.act);
+    // Evaluating in another cell than the one trained in is a real experiment (sim-to-real
+    // in miniature), so it is said, not refused.
+    policy_cell = loaded.realism;
+    if (policy_cell.substr(0, policy_cell.find(':')) != cell)
+      std::fprintf(stderr, "vpf eval: note: %s learnt in the '%s' cell and is evaluated in '%s' (--realism)\n",
+                   request.policy_file.c_str(), policy_cell.c_str(), cell.c_str());
   }
 
   // run_all's order (eval_runner.h), one run at a time so progress shows per run.
@@ -114,7 +123,9 @@ int run_eval_command(int argc, const char* const* argv) {
   }
   if (stop_requested()) throw InputError("stopped by a signal after " + std::to_string(traces.size()) + " run(s)");
 
-  const report::EvalResult result = eval::to_eval_result(o, traces);
+  report::EvalResult result = eval::to_eval_result(o, traces);
+  result.realism = sim::describe(o.sim.realism);
+  result.policy_realism = policy_cell;
   if (!request.json_file.empty()) report::write_eval_json(result, request.json_file);
   std::fputs(format_eval_summary(result).c_str(), stdout);
   if (!request.json_file.empty()) std::printf("  json       %s\n", request.json_file.c_str());

@@ -113,6 +113,8 @@ JsonValue to_json(const EvalResult& result) {
   doc.set("policy", result.policy);
   doc.set("path", result.path);
   doc.set("workbench", result.workbench);
+  if (!result.realism.empty()) doc.set("realism", result.realism);
+  if (!result.policy_realism.empty()) doc.set("policy_realism", result.policy_realism);
   doc.set("runs", std::move(runs));
   doc.set("summary", std::move(summary));
   return doc;
@@ -124,6 +126,8 @@ EvalResult eval_result_from_json(const JsonValue& document, const std::string& s
   result.policy = top.string_or("policy", "");
   result.path = top.string_or("path", "");
   result.workbench = top.string_or("workbench", "");
+  result.realism = top.string_or("realism", "");
+  result.policy_realism = top.string_or("policy_realism", "");
   const JsonValue& runs = top.required("runs");
   if (!runs.is_array()) top.fail(std::string("\"runs\": expected an array, found ") + runs.type_name());
   for (std::size_t i = 0; i < runs.as_array().size(); ++i)

@@ -39,6 +39,8 @@ struct EvalResult {
   std::string policy;  // what was evaluated: a checkpoint file, "expert", ...
   std::string path;    // "test", "train" or the CSV file
   std::string workbench;  // the workbench image, empty for the drawn bench
+  std::string realism;    // the cell evaluated in (vpf sim --realism; optional in files)
+  std::string policy_realism;  // the cell the policy learnt in (optional in files)
   std::vector<EvalRun> runs;
 };
 
