@@ -45,6 +45,8 @@ int main(int argc, char** argv) {
     args.add_option("sl-half-epochs", "N", "SL-only trains 2N epochs, the hybrid starts PPO at epoch N (0: the profile's)", "0");
     args.add_option("ppo-epochs", "M", "PPO episodes of the hybrid (0: the profile's)", "0");
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
+    args.add_option("ppo-args", "\"OPTIONS\"",
+                    "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
     args.add_option("realism", "NAME[:KEY=V,..]",
                     "realism profile of every simulation (collection, PPO envs, evaluation); 'help' lists them",
                     "ideal");
@@ -55,6 +57,7 @@ int main(int argc, char** argv) {
     options.profile = vpf::demo::profile_named(args.get("profile"));
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
     vpf::demo::override_seeds(options.profile, args.get_int("seeds"));
+    vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)
       throw vpf::UsageError("option '--domain' must be in [0, 232], got '" + args.get("domain") + "'");

@@ -1,5 +1,7 @@
 #include "demo/demo_profile.h"
 
+#include <sstream>
+
 #include "pipeline/errors.h"
 
 namespace vpf::demo {
@@ -48,6 +50,17 @@ DemoProfile profile_named(const std::string& name) {
     return p;
   }
   throw UsageError("option '--profile' must be quick, study or paper, got '" + name + "'");
+}
+
+void add_ppo_args(DemoProfile& p, const std::string& text) {
+  std::istringstream in(text);
+  for (std::string arg; in >> arg;) {
+    for (const char* own : {"--init", "--resume", "--out", "--env-ids", "--epochs", "--domain", "--seed", "--realism",
+                            "--path"})
+      if (arg == own || arg.rfind(std::string(own) + "=", 0) == 0)
+        throw UsageError("option '--ppo-args': " + arg + " is set by the demo itself");
+    p.ppo_extra_args.push_back(arg);
+  }
 }
 
 void override_seeds(DemoProfile& p, int64_t seeds) {

@@ -37,6 +37,12 @@ struct DemoProfile {
 // "quick", "study", "paper" or "smoke"; throws UsageError for anything else.
 DemoProfile profile_named(const std::string& name);
 
+// `--ppo-args "--noise-m 0.005 --actor-lr 1e-5"`: options for every `vpf train ppo` of the
+// run, after the profile's own (a later one wins). Split on spaces; `vpf train ppo` checks
+// them (a preflight asks it before any stage). Throws UsageError for options that the demo
+// sets itself (--init, --out, --env-ids, --epochs, --domain, --seed, --realism).
+void add_ppo_args(DemoProfile& p, const std::string& text);
+
 // `--seeds K` on top of a profile (0 keeps the profile's); throws UsageError beyond 1..50.
 void override_seeds(DemoProfile& p, int64_t seeds);
 

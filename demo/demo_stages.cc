@@ -75,6 +75,16 @@ void DemoRun::preflight() {
     if (children_->exit_code(h) != 0)
       fail("this build's vpf train has no 'ppo' mode (vpf train ppo --help failed, log " + children_->log_file(h) +
            "); give --skip-ppo to run the SL half only");
+    if (!options_.profile.ppo_extra_args.empty()) {
+      // The extra options, checked now: usage errors exit 2 before the (missing) checkpoint
+      // is read, which exits 1.
+      std::vector<std::string> check = {"ppo", "--init", dir("work/preflight.ckpt"), "--out", dir("work/preflight")};
+      check.insert(check.end(), options_.profile.ppo_extra_args.begin(), options_.profile.ppo_extra_args.end());
+      const auto c = children_->start("preflight_ppo_args", "vpf-train", check);
+      wait_for(c, "\n", 60);
+      if (children_->exit_code(c) == 2)
+        fail("vpf train ppo refuses the PPO options (--ppo-args): " + last_line_of(children_->log_file(c), "error"), c);
+    }
   }
   if (options_.profile.train_path == "smoke" || options_.profile.eval_path == "smoke")
     write_smoke_path(path_arg("smoke"));

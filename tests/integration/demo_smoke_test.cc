@@ -117,6 +117,20 @@ TEST(DemoSmoke, CtrlCStopsTheStageAndSaysWhichAndWhere) {
   fs::remove_all(out);
 }
 
+// Options for PPO that vpf train ppo refuses stop the demo in its preflight, before minutes
+// of collection and SL, with vpf train ppo's own error line.
+TEST(DemoSmoke, RefusedPpoArgsStopTheDemoInThePreflight) {
+  const fs::path out = temp_dir("ppoargs");
+  std::string err, stdout_text;
+  EXPECT_EQ(run_to_end("vpf-demo", {"--out", out.string(), "--profile", "smoke", "--domain", "178", "--ppo-args",
+                                    "--noise-m -0.5"},
+                       &err, &stdout_text, std::chrono::seconds(60)),
+            1);
+  EXPECT_NE(err.find("--noise-m"), std::string::npos) << err;
+  EXPECT_EQ(stdout_text.find("stage collect"), std::string::npos) << stdout_text;
+  fs::remove_all(out);
+}
+
 TEST(DemoSmoke, BadProfileIsAUsageError) {
   std::string err;
   EXPECT_EQ(run_to_end("vpf-demo", {"--profile", "huge", "--out", temp_dir("usage").string()}, &err), 2);

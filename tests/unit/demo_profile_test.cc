@@ -32,5 +32,25 @@ TEST(DemoProfile, OverridesChangeBudgetsNamesAndEstimates) {
   EXPECT_EQ(p.sl_half_epochs, 24);  // a refused override changes nothing
 }
 
+TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
+  DemoProfile study = profile_named("study");
+  const DemoProfile quick = profile_named("quick");
+  EXPECT_EQ(study.seeds, 5);
+  EXPECT_EQ(quick.seeds, 1);
+  EXPECT_EQ(study.sl_half_epochs, quick.sl_half_epochs);  // quick's budgets per seed
+  override_seeds(study, 3);
+  EXPECT_EQ(study.seeds, 3);
+  override_seeds(study, 0);  // 0 keeps the profile's
+  EXPECT_EQ(study.seeds, 3);
+  EXPECT_THROW(override_seeds(study, 51), UsageError);
+  DemoProfile smoke = profile_named("smoke");
+  add_ppo_args(smoke, " --noise-m 0.005  --actor-lr 1e-5 ");
+  ASSERT_GE(smoke.ppo_extra_args.size(), 4u);
+  const std::vector<std::string> tail(smoke.ppo_extra_args.end() - 4, smoke.ppo_extra_args.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"--noise-m", "0.005", "--actor-lr", "1e-5"}));  // after the profile's
+  EXPECT_THROW(add_ppo_args(smoke, "--epochs 3"), UsageError);  // the demo sets it
+  EXPECT_THROW(add_ppo_args(smoke, "--seed=4"), UsageError);
+}
+
 }  // namespace
 }  // namespace vpf::demo
