@@ -47,7 +47,7 @@ std::optional<msg::RecorderStatus> wait_for_state(Reader<msg::RecorderStatus>& s
 
 TEST(RecorderControl, ReplayPausesResumesAndStopsOnCommand) {
   const std::string file = temp_file("control.mcap");
-  // 4 s of recorded time (paced at 100 Hz), replayed at a quarter of real time below.
+  // ~3.6 s of recorded time (paced at 100 Hz), replayed at a tenth of real time below.
   record_sim_episodes(file, "127", {}, {"--path", "train", "--rate-hz", "100", "--max-steps", "400"});
 
   Participant participant(test_dds(127));
@@ -57,9 +57,11 @@ TEST(RecorderControl, ReplayPausesResumesAndStopsOnCommand) {
   // stream, and the replay's end (waiting for every reader's acknowledgement) with it.
   std::optional<Reader<msg::Observation>> observations;
   observations.emplace(participant);
-  // A quarter of real time: 16 s of replay, so that on a slow machine (late discovery) the
-  // pause and resume still fall well inside it rather than after its end.
-  ChildProcess replay("vpf-replay", {file, "--domain", "127", "--quiet", "--rate", "0.25"});
+  // A tenth of real time: ~36 s of replay, so that on a slow machine (late discovery, two
+  // tests at once) the pause and the resume still fall well inside it rather than near its
+  // end (CI here saw "running" not come back after the resume at a quarter). The STOP below
+  // ends it early, so the test does not take longer.
+  ChildProcess replay("vpf-replay", {file, "--domain", "127", "--quiet", "--rate", "0.1"});
   ASSERT_TRUE(wait_for_state(status, "running", std::chrono::seconds(20))) << replay.stderr_text();
 
   auto command = [&](msg::ControlKind kind) {
@@ -80,7 +82,7 @@ TEST(RecorderControl, ReplayPausesResumesAndStopsOnCommand) {
   observations.reset();
 
   command(msg::CONTROL_RESUME);
-  ASSERT_TRUE(wait_for_state(status, "running", std::chrono::seconds(5)));
+  ASSERT_TRUE(wait_for_state(status, "running", std::chrono::seconds(10)));
   command(msg::CONTROL_STOP);
   const auto finished = wait_for_state(status, "finished", std::chrono::seconds(10));
   ASSERT_TRUE(finished);
