@@ -2,7 +2,8 @@
 """The paper's actor (SPEC Table I) trained by PyTorch the way vpf trains it in C++:
 batch 32, +-10 % brightness, MAE loss, Adam 1e-4, an epoch over N in-memory images plus a
 test pass over 32. The baseline of bench/trainer_sl_throughput.cc (same machine, same run,
-same thread count), in NCHW and channels-last. Prints one line per layout:
+same thread count), in NCHW and channels-last fp32, and channels-last under bf16 CPU autocast
+(the loss in fp32, as vpf's --precision bf16). Prints one line per variant:
     pytorch <layout> <samples/s>
 Needs Debian's python3-torch (scripts/setup.sh bench installs it)."""
 import argparse
@@ -22,7 +23,7 @@ def actor() -> nn.Module:
         nn.Linear(1024, 2), nn.Tanh())
 
 
-def epoch(net, opt, images, labels, memory_format):
+def epoch(net, opt, images, labels, memory_format, bf16=False):
     net.train()
     order = torch.randperm(images.shape[0])
     for start in range(0, images.shape[0], 32):
@@ -30,7 +31,9 @@ def epoch(net, opt, images, labels, memory_format):
         x = images[idx].permute(0, 3, 1, 2).float().div(255)
         x = x * (1 + (torch.rand(x.shape[0], 1, 1, 1) * 0.2 - 0.1))  # +-10 % brightness
         x = x.contiguous(memory_format=memory_format)
-        loss = (net(x) - labels[idx]).abs().mean()
+        with torch.autocast("cpu", dtype=torch.bfloat16, enabled=bf16):
+            out = net(x)
+        loss = (out.float() - labels[idx]).abs().mean()
         opt.zero_grad()
         loss.backward()
         opt.step()
@@ -50,13 +53,15 @@ def main():
     torch.manual_seed(1)
     images = torch.randint(0, 256, (args.images, 64, 64, 3), dtype=torch.uint8)
     labels = torch.rand(args.images, 2) * 2 - 1
-    for name, fmt in (("NCHW", torch.contiguous_format), ("channels-last", torch.channels_last)):
+    variants = (("NCHW", torch.contiguous_format, False), ("channels-last", torch.channels_last, False),
+                ("channels-last-bf16", torch.channels_last, True))
+    for name, fmt, bf16 in variants:
         net = actor().to(memory_format=fmt)
         opt = torch.optim.Adam(net.parameters(), lr=1e-4)
-        epoch(net, opt, images, labels, fmt)  # warm-up
+        epoch(net, opt, images, labels, fmt, bf16)  # warm-up
         start = time.perf_counter()
         for _ in range(args.epochs):
-            epoch(net, opt, images, labels, fmt)
+            epoch(net, opt, images, labels, fmt, bf16)
         seconds = time.perf_counter() - start
         print(f"pytorch {name} {args.epochs * args.images / seconds:.2f}", flush=True)
 

@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
+    args.add_option("precision", "fp32|bf16",
+                    "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (2.5x faster here)", "fp32");
     args.add_option("realism", "NAME[:KEY=V,..]",
                     "realism profile of every simulation (collection, PPO envs, evaluation); 'help' lists them",
                     "ideal");
@@ -58,6 +60,9 @@ int main(int argc, char** argv) {
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
     vpf::demo::override_seeds(options.profile, args.get_int("seeds"));
     vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
+    options.profile.precision = args.get("precision");
+    if (options.profile.precision != "fp32" && options.profile.precision != "bf16")
+      throw vpf::UsageError("option '--precision' must be fp32 or bf16, got '" + options.profile.precision + "'");
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)
       throw vpf::UsageError("option '--domain' must be in [0, 232], got '" + args.get("domain") + "'");

@@ -26,6 +26,8 @@ struct DemoProfile {
   // start) and is evaluated; with 2 or more, metrics/seeds_table.md compares the arms on
   // one outcome per seed (mean ± 95 % CI, tests across seeds: vpf eval --seeds).
   int seeds = 1;
+  // Training passes of SL and PPO: fp32, or bf16 by CPU autocast (vpf train --precision) [ours].
+  std::string precision = "fp32";
   std::vector<std::string> ppo_extra_args;  // e.g. a tiny buffer for the smoke run
   // Evaluation (SPEC §7): the test path, both directions.
   std::string eval_path = "test";    // or "smoke"

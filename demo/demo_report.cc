@@ -34,7 +34,9 @@ std::string budgets_text(const DemoProfile& p) {
       << " `vpf sim --mode env` process(es)";
   for (const std::string& arg : p.ppo_extra_args) out << (arg == p.ppo_extra_args.front() ? " (extra: " : " ") << arg;
   if (!p.ppo_extra_args.empty()) out << ")";
-  out << "\n- evaluation: " << p.eval_runs << " closed-loop runs per policy on path `" << p.eval_path
+  out << "\n- training precision: " << p.precision
+      << (p.precision == "bf16" ? " (CPU autocast; weights fp32; evaluation in fp32)" : "")
+      << "\n- evaluation: " << p.eval_runs << " closed-loop runs per policy on path `" << p.eval_path
       << "`, alternating +x / -x, no exploration noise\n"
       << "- training seeds per arm: " << p.seeds
       << (p.seeds > 1 ? " (each seed collects, trains and is evaluated on its own; compared across seeds)\n"

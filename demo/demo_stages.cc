@@ -109,7 +109,7 @@ void DemoRun::collect_and_train_sl() {
                                          "--epochs", std::to_string(2 * p.sl_half_epochs), "--checkpoint-at",
                                          std::to_string(p.sl_half_epochs), "--threads", std::to_string(options_.threads),
                                          "--out", sl_dir, "--wait-timeout", "120", "--realism", options_.realism,
-                                         "--seed", seed};
+                                         "--seed", seed, "--precision", p.precision};
   if (p.max_samples) train_args.insert(train_args.end(), {"--samples", std::to_string(p.max_samples)});
   const auto trainer = start("train_sl" + tag, "vpf-train", train_args);
   const auto sim = start("sim_expert" + tag, "vpf-sim",
@@ -177,7 +177,7 @@ void DemoRun::train_ppo() {
   std::vector<std::string> args = {"ppo", "--init", hybrid_start_ckpt_, "--out", ppo_dir, "--env-ids", env_ids,
                                    "--epochs", std::to_string(p.ppo_epochs), "--path", path_arg(p.train_path),
                                    "--domain", d, "--realism", options_.realism, "--seed", std::to_string(seed_),
-                                   "--threads", std::to_string(options_.threads)};
+                                   "--threads", std::to_string(options_.threads), "--precision", p.precision};
   args.insert(args.end(), p.ppo_extra_args.begin(), p.ppo_extra_args.end());
   const auto trainer = start("train_ppo" + seed_tag(), "vpf-train", args);
   wait_for(trainer, "", 3600 + 6 * p.ppo_s);

@@ -8,6 +8,8 @@
 #include "trainer/nets/critic_net.h"
 #include "trainer/nets/image_input.h"
 #include "trainer/nets/network_summary.h"
+#include "trainer/nets/precision.h"
+#include "pipeline/errors.h"
 
 namespace vpf::trainer {
 namespace {
@@ -85,6 +87,33 @@ TEST(TrainerNets, ActorOutputIsBoundedAndFormatIndependent) {
   set_channels_last(*actor, true);
   const torch::Tensor out_cl = actor->forward(images_to_input(pixels, true));
   EXPECT_TRUE(torch::allclose(out, out_cl, 1e-4, 1e-5));
+}
+
+TEST(TrainerNets, Bf16AutocastOnlyInsideItsScopeAndCloseToFp32) {
+  torch::manual_seed(4);
+  Actor actor;
+  actor->eval();
+  set_channels_last(*actor, true);
+  const torch::Tensor x = images_to_input(torch::randint(0, 256, {4, 64, 64, 3}, torch::kUInt8), true);
+  const torch::Tensor fp32 = actor->forward(x);
+  EXPECT_EQ(fp32.scalar_type(), torch::kFloat32);
+  torch::Tensor bf16;
+  {
+    const AutocastScope outer(Precision::bf16);
+    {
+      const AutocastScope inner(Precision::fp32);  // fp32 inside bf16: changes nothing
+      bf16 = actor->forward(x);
+    }
+    EXPECT_EQ(actor->forward(x).scalar_type(), torch::kBFloat16);
+  }
+  EXPECT_EQ(bf16.scalar_type(), torch::kBFloat16);
+  EXPECT_EQ(actor->forward(x).scalar_type(), torch::kFloat32) << "autocast must end with its scope";
+  for (const torch::Tensor& p : actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
+  // bf16 keeps ~3 significant digits: outputs in [-1, 1] agree to a few 1e-3.
+  EXPECT_LT((bf16.to(torch::kFloat32) - fp32).abs().max().item<float>(), 0.02f);
+  EXPECT_EQ(parse_precision("bf16", "precision"), Precision::bf16);
+  EXPECT_EQ(precision_name(Precision::fp32), "fp32");
+  EXPECT_THROW(parse_precision("fp16", "precision"), UsageError);
 }
 
 TEST(TrainerNets, PixelsBecomeNchwInUnitRange) {

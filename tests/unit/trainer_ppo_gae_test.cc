@@ -137,6 +137,12 @@ TEST(HybridPlan, RoutesOptionsToEachStage) {
   EXPECT_EQ(p.ppo_args, (std::vector<std::string>{"ppo", "--init", "/tmp/h/sl/actor_sl_epoch0007.ckpt", "--out",
                                                   "/tmp/h/ppo", "--epochs", "3", "--env-ids", "0,1", "--domain", "165",
                                                   "--quiet", "--buffer-size", "64"}));
+  // The realism the data came from and the training precision are both trainers' business.
+  const char* shared[] = {"hybrid", "--realism", "kr6-rsi", "--precision", "bf16"};
+  const HybridPlan q = plan_hybrid(5, shared);
+  const std::vector<std::string> both = {"--realism", "kr6-rsi", "--precision", "bf16"};
+  EXPECT_TRUE(std::equal(both.begin(), both.end(), q.sl_args.end() - 4));
+  EXPECT_TRUE(std::equal(both.begin(), both.end(), q.ppo_args.end() - 4));
   const char* bad[] = {"hybrid", "--epochs", "3"};
   EXPECT_THROW(plan_hybrid(3, bad), UsageError);
   EXPECT_THROW(parse_env_ids("0,,1"), UsageError);

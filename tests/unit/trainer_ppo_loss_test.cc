@@ -192,5 +192,44 @@ TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling
   EXPECT_EQ(s.buffer.off_best_share, 0.0);
 }
 
+// --precision bf16: the update recomputes the behaviour log-probs in bf16, so an actor that
+// does not move (learning rate 0) keeps its ratio near 1 at SPEC §5's sigma 0.02, where the
+// bf16 rounding of the mean alone (an ulp is 0.002 at 0.5) would shift the log-probs.
+TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
+  PpoConfig c;
+  c.minibatch_size = kN;
+  c.update_epochs = 1;
+  c.critic_epochs = 1;
+  c.noise_sd = 0.02;
+  c.actor_lr = c.actor_lr_late = 0;
+  c.precision = "bf16";
+  PpoAgent agent(file_, false, c);
+  {  // means of a trained actor's size (|mu| ~ 0.5, where a bf16 ulp is 0.002), not ~0.01
+    torch::NoGradGuard no_grad;
+    for (auto& p : agent.actor->named_parameters())
+      if (p.key().find("dense3") != std::string::npos) p.value().mul_(40);
+  }
+  std::mt19937_64 rng(5);
+  const PpoAgent::Sd sd = agent.exploration_sd(c);
+  const ActBatch a = agent.act(pixels_.data(), kN, sd, rng);
+  double mean_abs = 0;
+  for (const auto& m : a.mean) mean_abs += (std::abs(m[0]) + std::abs(m[1])) / (2.0 * kN);
+  ASSERT_GT(mean_abs, 0.3);
+  RolloutBuffer buffer(kN, 1);
+  for (int64_t i = 0; i < kN; ++i) {
+    Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
+    buffer.add(t, pixels_.data() + i * kImageBytes, 10.0f - static_cast<float>(i % 3), 0.001f, StepEnd::none);
+  }
+  buffer.set_bootstrap(kN - 1, 0.0f);
+  const PpoUpdateStats s = ppo_update(agent, buffer, c, rng, /*train_actor=*/true);
+  EXPECT_TRUE(s.actor_trained);
+  // Measured: 2.6e-4 and 0 (bf16 kernels round a little differently per batch shape); with
+  // the rollout's fp32 log-probs instead, 3.3e-3 and 3 % of the samples clipped.
+  EXPECT_EQ(s.clipfrac, 0.0);
+  EXPECT_LT(std::abs(s.approx_kl), 1e-3);  // fp32 behaviour log-probs: ~1e-2
+  EXPECT_TRUE(std::isfinite(s.value_loss));
+  for (const torch::Tensor& p : agent.actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
+}
+
 }  // namespace
 }  // namespace vpf::trainer

@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include "sim_publisher/env/sim_world.h"
+#include "pipeline/errors.h"
 #include "trainer/learning/sl_training.h"
 
 namespace vpf::trainer {
@@ -67,6 +68,28 @@ TEST(TrainerSupervised, TinyRunOnSimulatedImagesLowersTheTestLoss) {
   const double scale_m = 0.5 * (state.scaling.metres_per_unit(0) + state.scaling.metres_per_unit(1));
   EXPECT_GT(epochs.back().test_mae_m, 0.0);
   EXPECT_LT(epochs.back().test_mae_m, 2.0 * scale_m * loss_after + 1e-9);
+}
+
+// --precision bf16: the same run under CPU autocast learns too, the weights stay fp32, and
+// the checkpoint text says how it was trained.
+TEST(TrainerSupervised, Bf16TrainingLowersTheTestLossAndKeepsFp32Weights) {
+  at::set_num_threads(2);
+  const SlDataset all = render_expert_images(3, 120);
+  const auto [train, test] = split_dataset(all, 0.1, 1);
+  SlConfig config;
+  config.epochs = 3;
+  config.precision = "bf16";
+  SlState state(config, fit_output_scaling(train));
+  const SlData data(train, test, state.scaling);
+  const double loss_before = evaluate_sl(state, data.test, data.test_targets).first;
+  double loss_after = 0;
+  train_supervised(state, data, {[&](const SlEpochStats& s, SlState&) { loss_after = s.test_loss; }, {}});
+  EXPECT_LT(loss_after, 0.8 * loss_before) << "before " << loss_before << ", after " << loss_after;
+  for (const torch::Tensor& p : state.actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
+  EXPECT_NE(to_text(state.config).find("precision = bf16\n"), std::string::npos);
+  EXPECT_EQ(sl_config_from_text(to_text(state.config), "t").precision, "bf16");
+  EXPECT_EQ(sl_config_from_text("epochs = 3\n", "old").precision, "fp32");  // older checkpoints
+  EXPECT_THROW(sl_config_from_text("precision = fp16\n", "bad"), InputError);
 }
 
 }  // namespace

@@ -21,8 +21,9 @@ bool is_switch(const std::string& name) {
   const auto& ppo = ppo_switch_names();
   return name == "quiet" || name == "no-status" || std::find(ppo.begin(), ppo.end(), name) != ppo.end();
 }
+// Options both trainers take (PPO's table marks them shared_with_sl; --epochs is split above).
 const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "threads", "seed", "wait-timeout",
-                                     "quiet", "no-status"};
+                                     "quiet", "no-status", "realism", "precision"};
 
 int run_with(const std::vector<std::string>& args, int (*command)(int, const char* const*)) {
   std::vector<const char*> argv;
@@ -35,8 +36,8 @@ void print_help() {
             "Hybrid learning (SPEC §6): supervised learning to --sl-epochs, then PPO from that checkpoint.\n"
             "Needs a `vpf sim --mode expert` (or `vpf replay`) for the SL collection and `vpf sim --mode env`\n"
             "processes (--env-ids) for PPO, on the same domain. Other options are passed on: PPO's own\n"
-            "(vpf train ppo --help) to PPO; --domain, --threads, --seed, --wait-timeout, --quiet, --no-status to\n"
-            "both; the rest (collection and SL training: vpf train sl --help) to SL.\n"
+            "(vpf train ppo --help) to PPO; --domain, --threads, --seed, --realism, --precision, --wait-timeout,\n"
+            "--quiet, --no-status to both; the rest (collection and SL training: vpf train sl --help) to SL.\n"
             "Leaves DIR/sl/actor_sl_epochNNNN.ckpt, DIR/sl/sl_losses.csv, and in DIR/ppo the PPO outputs\n"
             "(actor_hybrid_final.ckpt, ppo_log.csv, ppo_episodes.csv, ppo_rewards.png).");
   a.add_option("out", "DIR", "run folder (sl/ and ppo/ inside)", "out/hybrid");

@@ -62,6 +62,7 @@ struct PpoConfig {
   std::string path = "train";       // SPEC §5: episodes over the training path
   std::string direction = "both";   // +x, -x, or both: alternate per episode [ours]
   int64_t max_steps = 0;            // per episode, 0: the env's default
+  std::string precision = "fp32";  // training passes: fp32 or bf16 CPU autocast (nets/precision.h) [ours]
   std::string realism = "ideal";    // the envs' --realism, recorded in the checkpoint [ours]
 };
 

@@ -9,6 +9,7 @@
 
 #include "trainer/learning/ppo_gae.h"
 #include "trainer/learning/ppo_loss.h"
+#include "trainer/nets/precision.h"
 
 namespace vpf::trainer {
 namespace {
@@ -42,6 +43,33 @@ double critic_loss(const PpoAgent& agent, const std::vector<float>& values, cons
   return returns.empty() ? 0 : 0.5 * sum / static_cast<double>(returns.size());
 }
 
+// The training passes, in `precision`; their outputs in fp32 for the losses.
+torch::Tensor actor_mean(PpoAgent& agent, const torch::Tensor& images, Precision precision) {
+  const AutocastScope autocast(precision);
+  return agent.actor->forward(images).to(torch::kFloat32);
+}
+
+torch::Tensor critic_output(PpoAgent& agent, const torch::Tensor& images, Precision precision) {
+  const AutocastScope autocast(precision);
+  return agent.critic->forward(images).reshape({images.size(0)}).to(torch::kFloat32);
+}
+
+// The behaviour policy's log-probs recomputed in the update's precision: the rollout's fp32
+// values differ from bf16 passes by rounding alone, which would otherwise enter the ratio as
+// if the policy had moved (measured at sigma 0.02, |mu| ~ 0.8: approx-KL 3.3e-3 and 3 % of the
+// samples clipped before any step; recomputed, 2.6e-4 and none; trainer_ppo_loss_test.cc).
+torch::Tensor log_probs_at(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& actions,
+                           const PpoAgent::Sd& sd, Precision precision) {
+  torch::NoGradGuard no_grad;
+  agent.actor->eval();
+  std::vector<torch::Tensor> parts;
+  for (int64_t from = 0; from < images.size(0); from += kEvalBatch) {
+    const int64_t to = std::min(images.size(0), from + kEvalBatch);
+    parts.push_back(gaussian_log_prob(actions.slice(0, from, to), actor_mean(agent, images.slice(0, from, to), precision), sd));
+  }
+  return torch::cat(parts).to(torch::kFloat32).contiguous();
+}
+
 void shuffle_into(std::vector<int64_t>& order, std::mt19937_64& rng) {
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
@@ -73,7 +101,10 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
   // The whole batch as tensors, once (1024 images = 50 MB of float input).
   const torch::Tensor images = agent.input(buffer.pixels(), n);
   const torch::Tensor actions = tensor_of(buffer.actions(), {n, kActionDims});
-  const torch::Tensor old_log_prob = tensor_of(buffer.log_probs().data(), {n});
+  const Precision precision = parse_precision(c.precision, "precision");
+  const torch::Tensor old_log_prob = precision == Precision::fp32
+                                         ? tensor_of(buffer.log_probs().data(), {n})
+                                         : log_probs_at(agent, images, actions, sd, precision);
   const torch::Tensor advantages = tensor_of(gae.advantages.data(), {n});
   const torch::Tensor target_t = tensor_of(targets.data(), {n});
   torch::Tensor old_value = tensor_of(buffer.values().data(), {n});
@@ -103,7 +134,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
       const torch::Tensor idx = minibatch(from);
       torch::Tensor adv = advantages.index_select(0, idx);
       if (c.normalise_advantages) adv = normalise(adv);
-      const torch::Tensor mean = agent.actor->forward(images.index_select(0, idx));
+      const torch::Tensor mean = actor_mean(agent, images.index_select(0, idx), precision);
       const torch::Tensor new_log_prob = gaussian_log_prob(actions.index_select(0, idx), mean, sd);
       const PolicyLoss pl = clipped_surrogate(new_log_prob, old_log_prob.index_select(0, idx), adv, c.clip_eps);
       agent.actor_optimizer->zero_grad();
@@ -129,7 +160,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
     shuffle_into(order, rng);
     for (int64_t from = 0; from < n; from += c.minibatch_size) {
       const torch::Tensor idx = minibatch(from);
-      const torch::Tensor new_value = agent.critic->forward(images.index_select(0, idx)).reshape({idx.size(0)});
+      const torch::Tensor new_value = critic_output(agent, images.index_select(0, idx), precision);
       const torch::Tensor vl = value_loss(new_value, old_value.index_select(0, idx), target_t.index_select(0, idx),
                                           c.clip_value_loss, c.clip_eps);
       agent.critic_optimizer->zero_grad();

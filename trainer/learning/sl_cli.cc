@@ -4,6 +4,7 @@
 
 #include "pipeline/errors.h"
 #include "trainer/learning/realism_option.h"
+#include "trainer/nets/precision.h"
 
 namespace vpf::trainer {
 namespace {
@@ -44,6 +45,9 @@ void add_sl_options(CliArgs& a) {
   a.add_option("seed", "N", "seed of weights, split, shuffling and augmentation [ours]", std::to_string(d.seed));
   a.add_option("memory-format", "channels-last|nchw", "tensor layout for the convolutions [ours: measured]",
                d.channels_last ? "channels-last" : "nchw");
+  a.add_option("precision", "fp32|bf16",
+               "training passes in fp32, or bf16 by CPU autocast (weights stay fp32) [ours: measured, README]",
+               d.precision);
   a.add_option("threads", "N", "CPU threads for libtorch (default: all cores)",
                std::to_string(std::max(1u, std::thread::hardware_concurrency())));
   a.add_option("out", "DIR", "folder for checkpoints and the loss CSV", "out/sl");
@@ -73,11 +77,13 @@ SlRunOptions sl_options_from(const CliArgs& a) {
   if (format != "channels-last" && format != "nchw")
     throw UsageError("option '--memory-format' must be channels-last or nchw, got '" + format + "'");
   o.config.channels_last = format == "channels-last";
+  o.config.precision = precision_name(parse_precision(a.get("precision"), "precision"));
   o.threads = static_cast<int>(at_least(a, "threads", 1));
   o.out_dir = a.get("out");
   o.resume_file = a.get("resume");
   o.epochs_given = a.has("epochs");
   o.checkpoint_at_given = a.has("checkpoint-at");
+  o.precision_given = a.has("precision");
   o.publish_status = !a.get_switch("no-status");
   o.quiet = o.collect.quiet = a.get_switch("quiet");
   return o;

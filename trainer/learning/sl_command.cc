@@ -38,6 +38,7 @@ std::unique_ptr<SlState> make_state(const SlRunOptions& o, const std::string& da
                      "-frame actions, but the expert now sends " + data_frame + "-frame actions");
   if (o.epochs_given) state->config.epochs = o.config.epochs;
   if (o.checkpoint_at_given) state->config.checkpoint_at = o.config.checkpoint_at;
+  if (o.precision_given) state->config.precision = o.config.precision;
   state->config.eval_batch_size = o.config.eval_batch_size;
   return state;
 }

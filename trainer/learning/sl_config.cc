@@ -30,6 +30,7 @@ std::string to_text(const SlConfig& c) {
       << "adam_eps = " << number(c.adam_eps) << "\n"
       << "seed = " << c.seed << "\n"
       << "channels_last = " << (c.channels_last ? 1 : 0) << "\n"
+      << "precision = " << c.precision << "\n"
       << "eval_batch_size = " << c.eval_batch_size << "\n"
       << "action_frame = " << c.action_frame << "\n"
       << "realism = " << c.realism << "\n";
@@ -52,6 +53,7 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
       {"adam_eps", as_double(c.adam_eps)},
       {"seed", [&c](const std::string& v) { c.seed = std::stoull(v); }},
       {"channels_last", [&c](const std::string& v) { c.channels_last = std::stoi(v) != 0; }},
+      {"precision", [&c](const std::string& v) { c.precision = v; }},
       {"eval_batch_size", as_int(c.eval_batch_size)},
       {"action_frame", [&c](const std::string& v) { c.action_frame = v; }},
       {"realism", [&c](const std::string& v) { c.realism = v; }},
@@ -71,6 +73,8 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
       throw InputError(at + "bad value in '" + line + "'");
     }
   }
+  if (c.precision != "fp32" && c.precision != "bf16")
+    throw InputError(where + ": precision must be fp32 or bf16, got '" + c.precision + "'");
   if (c.action_frame != "camera" && c.action_frame != "workbench")
     throw InputError(where + ": action_frame must be camera or workbench, got '" + c.action_frame + "'");
   return c;

@@ -19,6 +19,9 @@ struct SlConfig {
   double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 1e-8;
   uint64_t seed = 1;               // [ours] initial weights, split, shuffling, augmentation
   bool channels_last = true;       // [ours] measured faster here (bench/trainer_sl_throughput.cc)
+  // [ours] "fp32" or "bf16" (CPU autocast for the training passes, nets/precision.h); the
+  // checkpoint's weights are fp32 either way. Older checkpoints: fp32.
+  std::string precision = "fp32";
   int64_t eval_batch_size = 256;   // [ours] test-set evaluation only; does not change results
   // The frame of the expert actions learnt ("camera" or "workbench", from vpf/action):
   // the policy must later be run with the same --action-frame.

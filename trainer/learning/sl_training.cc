@@ -10,6 +10,7 @@
 
 #include "trainer/learning/lr_schedule.h"
 #include "trainer/nets/image_input.h"
+#include "trainer/nets/precision.h"
 
 namespace vpf::trainer {
 namespace {
@@ -49,6 +50,7 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
   for (float& g : gains) g = gain(rng);
 
   state.actor->train();
+  const Precision precision = parse_precision(c.precision, "precision");
   torch::Tensor abs_error_sum = torch::zeros({2}, torch::kFloat64);
   double loss_sum = 0;
   for (int64_t from = 0; from < n; from += c.batch_size) {
@@ -58,7 +60,12 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
     // SPEC §4: random brightness of the input image by up to +-10 %, kept in [0, 1].
     const torch::Tensor x = images_to_input(data.train.images.index_select(0, idx), c.channels_last).mul_(factor).clamp_(0, 1);
     const torch::Tensor y = data.train_targets.index_select(0, idx);
-    const torch::Tensor out = state.actor->forward(x);
+    torch::Tensor out;
+    {
+      const AutocastScope autocast(precision);
+      out = state.actor->forward(x);
+    }
+    out = out.to(torch::kFloat32);  // the loss in fp32 whatever the passes ran in
     const torch::Tensor loss = torch::nn::functional::l1_loss(out, y);  // SPEC §4: mean absolute error
     state.optimizer->zero_grad();
     loss.backward();

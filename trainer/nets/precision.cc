@@ -1,0 +1,33 @@
+#include "trainer/nets/precision.h"
+
+#include <ATen/autocast_mode.h>
+
+#include "pipeline/errors.h"
+
+namespace vpf::trainer {
+
+Precision parse_precision(const std::string& text, const std::string& option) {
+  if (text == "fp32") return Precision::fp32;
+  if (text == "bf16") return Precision::bf16;
+  throw UsageError("option '--" + option + "' must be fp32 or bf16, got '" + text + "'");
+}
+
+std::string precision_name(Precision p) { return p == Precision::bf16 ? "bf16" : "fp32"; }
+
+AutocastScope::AutocastScope(Precision p) {
+  if (p != Precision::bf16) return;
+  active_ = true;
+  was_enabled_ = at::autocast::is_cpu_enabled();
+  at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+  at::autocast::set_cpu_enabled(true);
+  at::autocast::increment_nesting();
+}
+
+AutocastScope::~AutocastScope() {
+  if (!active_) return;
+  // The cache holds bf16 copies of the weights; they are stale after an optimiser step.
+  if (at::autocast::decrement_nesting() == 0) at::autocast::clear_cache();
+  at::autocast::set_cpu_enabled(was_enabled_);
+}
+
+}  // namespace vpf::trainer
