@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
     args.add_option("out", "DIR", "run folder: recordings/, checkpoints/, metrics/, plots/, logs/, report.md",
                     "out/demo");
     args.add_option("profile", "quick|study|paper",
-                    "budgets: quick (~15 min, 1 seed), study (quick's budgets, 5 seeds per arm, ~70 min) or the "
+                    "budgets: quick (~15 min, 1 seed), study (quick's budgets, 5 seeds per arm, also on unseen paths and workbenches; ~75 min) or the "
                     "paper's (500 / 250 + 250)", "quick");
     args.add_option("seeds", "K", "training seeds per arm (0: the profile's); 2 or more add metrics/seeds_table.md",
                     "0");
@@ -60,9 +60,7 @@ int main(int argc, char** argv) {
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
     vpf::demo::override_seeds(options.profile, args.get_int("seeds"));
     vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
-    options.profile.precision = args.get("precision");
-    if (options.profile.precision != "fp32" && options.profile.precision != "bf16")
-      throw vpf::UsageError("option '--precision' must be fp32 or bf16, got '" + options.profile.precision + "'");
+    vpf::demo::set_precision(options.profile, args.get("precision"));
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)
       throw vpf::UsageError("option '--domain' must be in [0, 232], got '" + args.get("domain") + "'");

@@ -6,6 +6,18 @@
 
 namespace vpf::demo {
 
+std::vector<DemoProfile::EvalCell> generalisation_cells(const std::vector<std::string>& paths) {
+  // Training episodes (collection, PPO envs) use seeds below 1000 * (seeds + 1); 1001 and up
+  // with --randomise are workbenches none of them saw (as scripts/variants.sh).
+  const std::vector<std::string> unseen = {"--randomise", "--noise", "8", "--seed", "100001"};
+  std::vector<DemoProfile::EvalCell> cells;
+  for (const std::string& path : paths) {
+    if (path != "test") cells.push_back({path + "_drawn", path, {}});
+    cells.push_back({path + "_unseen", path, unseen});
+  }
+  return cells;
+}
+
 DemoProfile profile_named(const std::string& name) {
   DemoProfile p;
   p.name = name;
@@ -32,8 +44,12 @@ DemoProfile profile_named(const std::string& name) {
     p.ppo_epochs = 12;
     p.eval_runs = 10;
     p.collect_s = 10, p.sl_s = 24 * 20.0, p.ppo_s = 360, p.eval_s = 20;
-    // study: the same per seed, 5 seeds per arm, so the arms compare across seeds.
-    if (name == "study") p.seeds = 5;
+    // study: the same per seed, 5 seeds per arm, so the arms compare across seeds, and every
+    // policy also on three paths and a workbench that no training episode used.
+    if (name == "study") {
+      p.seeds = 5;
+      p.extra_cells = generalisation_cells({"test", "uturn", "sarcs", "corners"});
+    }
     return p;
   }
   if (name == "smoke") {
@@ -46,6 +62,8 @@ DemoProfile profile_named(const std::string& name) {
     p.env_count = 1;
     p.ppo_extra_args = {"--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1"};
     p.eval_runs = 2;
+    p.extra_cells = generalisation_cells({"test"});  // one unseen-workbench cell, on the smoke path
+    p.extra_cells[0] = {"smoke_unseen", "smoke", p.extra_cells[0].sim_args};
     p.collect_s = 10, p.sl_s = 15, p.ppo_s = 30, p.eval_s = 10;
     return p;
   }
@@ -81,6 +99,17 @@ void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs
   if (ppo_epochs > 0) {
     p.ppo_s *= static_cast<double>(ppo_epochs) / static_cast<double>(p.ppo_epochs);
     p.ppo_epochs = ppo_epochs;
+  }
+}
+
+void set_precision(DemoProfile& p, const std::string& precision) {
+  if (precision != "fp32" && precision != "bf16")
+    throw UsageError("option '--precision' must be fp32 or bf16, got '" + precision + "'");
+  p.precision = precision;
+  if (precision == "bf16") {
+    // Measured 2026-12-17 on 2 cores, kr6-rsi: an SL epoch of 723 pairs 9.4 s (fp32 ~18 s).
+    p.sl_s *= 0.52;
+    p.ppo_s *= 0.6;
   }
 }
 

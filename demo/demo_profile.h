@@ -3,7 +3,8 @@
 // SL-250 + PPO-250, 10 test runs. `quick` keeps the protocol (hybrid = SL-N + PPO-M
 // against SL-2N, both from the same collected set) at budgets that finish in about
 // 15 minutes on a 2-core machine; the figures behind them are in demo_profile.cc.
-// `study` is quick's budgets with 5 training seeds per arm (about 70 minutes).
+// `study` is quick's budgets with 5 training seeds per arm, every policy also evaluated on
+// paths and workbenches no training used (extra_cells).
 // `smoke` (hidden, for the test) is the smallest run that exercises every stage.
 
 #include <cstdint>
@@ -32,9 +33,22 @@ struct DemoProfile {
   // Evaluation (SPEC §7): the test path, both directions.
   std::string eval_path = "test";    // or "smoke"
   int eval_runs = 10;
+  // Further evaluation cells [ours]: paths and workbenches no training episode used (study:
+  // uturn, sarcs, corners x the drawn workbench and randomised ones with camera noise SD 8).
+  // Every policy runs on each; with 2 or more seeds each cell gets its across-seeds table.
+  struct EvalCell {
+    std::string name;                   // "uturn_unseen": in file names and headings
+    std::string path;                   // built-in name or "smoke"
+    std::vector<std::string> sim_args;  // e.g. --randomise --noise 8 --seed 1001
+  };
+  std::vector<EvalCell> extra_cells;
   // Expected wall time per stage on 2 cores (s), for the ETA; measured, see the .cc.
   double collect_s = 60, sl_s = 600, ppo_s = 600, eval_s = 180;
 };
+
+// Cells of the listed paths on the drawn workbench (except "test": the main cell) and on
+// randomised, noisy workbenches no training episode saw.
+std::vector<DemoProfile::EvalCell> generalisation_cells(const std::vector<std::string>& paths);
 
 // "quick", "study", "paper" or "smoke"; throws UsageError for anything else.
 DemoProfile profile_named(const std::string& name);
@@ -52,6 +66,10 @@ void override_seeds(DemoProfile& p, int64_t seeds);
 // SL-only then trains 2N epochs and the hybrid is SL-N + PPO-M. The stage estimates
 // scale with the budgets. Throws UsageError beyond 100 000.
 void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs);
+
+// `--precision fp32|bf16` on top of a profile: bf16 also shortens the SL and PPO stage
+// estimates by the factors measured here. Throws UsageError for anything else.
+void set_precision(DemoProfile& p, const std::string& precision);
 
 // Names for people: "sl500" / "hybrid_sl250_ppo250".
 std::string sl_only_name(const DemoProfile& p);

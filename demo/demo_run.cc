@@ -93,14 +93,19 @@ void DemoRun::begin_stage(const std::string& name, double expected_s) {
   expected_after_s_ = 0;
   bool after = false;
   const double ppo_s = options_.skip_ppo ? 0 : p.ppo_s;
-  for (const auto& [stage, s] : std::vector<std::pair<std::string, double>>{
-           {"preflight", 2.0}, {"collect", p.collect_s}, {"sl", p.sl_s}, {"ppo", ppo_s}, {"eval", p.eval_s}}) {
+  const double cells_s = p.eval_s * static_cast<double>(p.extra_cells.size());
+  for (const auto& [stage, s] : std::vector<std::pair<std::string, double>>{{"preflight", 2.0},
+                                                                             {"collect", p.collect_s},
+                                                                             {"sl", p.sl_s},
+                                                                             {"ppo", ppo_s},
+                                                                             {"eval", p.eval_s},
+                                                                             {"eval-cells", cells_s}}) {
     if (after) expected_after_s_ += s;
     after = after || stage == name;
     if (after) remaining += s;
   }
   // The seeds still to come after this one.
-  const double later_seeds_s = std::max(0, p.seeds - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s);
+  const double later_seeds_s = std::max(0, p.seeds - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s + cells_s);
   expected_after_s_ += later_seeds_s;
   remaining += later_seeds_s;
   std::printf("vpf demo [%s] stage %s (expected ~%s, demo ETA ~%s)\n", duration_text(elapsed_s()).c_str(), name.c_str(),

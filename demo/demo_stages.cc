@@ -247,12 +247,50 @@ void DemoRun::evaluate() {
   }
   sl_only_json_ = jobs[0].json;
   sl_only_jsons_.push_back(sl_only_json_);
+  start_jsons_.push_back(jobs.back().json);
   if (!options_.skip_ppo) {
     hybrid_json_ = jobs[1].json;
     hybrid_jsons_.push_back(hybrid_json_);
   }
   end_stage(std::to_string(jobs.size()) + " policies x " +
             std::to_string(p.eval_runs) + " runs on " + p.eval_path);
+  if (!p.extra_cells.empty()) evaluate_extra_cells();
+}
+
+void DemoRun::evaluate_extra_cells() {
+  const DemoProfile& p = options_.profile;
+  begin_stage("eval-cells", p.eval_s * static_cast<double>(p.extra_cells.size()));
+  struct Job {
+    std::string cell, json;
+    std::vector<std::string>* files;
+    ChildProcesses::Handle h = -1;
+  };
+  const std::string tag = seed_tag();
+  std::vector<Job> jobs;
+  for (const DemoProfile::EvalCell& cell : p.extra_cells) {
+    const auto add = [&](const std::string& name, const std::string& checkpoint, std::vector<std::string>& files) {
+      Job job{cell.name, dir("metrics/eval_" + name + tag + "__" + cell.name + ".json"), &files};
+      std::vector<std::string> args = {"--policy", checkpoint, "--path", path_arg(cell.path), "--runs",
+                                       std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
+                                       "--threads", "1", "--realism", options_.realism};
+      args.insert(args.end(), cell.sim_args.begin(), cell.sim_args.end());
+      job.h = start("eval_" + name + tag + "__" + cell.name, "vpf-eval", args);
+      jobs.push_back(job);
+    };
+    add(sl_only_name(p), sl_only_ckpt_, cell_sl_only_jsons_[cell.name]);
+    if (!options_.skip_ppo) add(hybrid_name(p), hybrid_ckpt_, cell_hybrid_jsons_[cell.name]);
+    add("sl" + std::to_string(p.sl_half_epochs) + "_hybrid_start", hybrid_start_ckpt_, cell_start_jsons_[cell.name]);
+    // One cell's policies at a time (each eval is one thread: two cores).
+    for (Job& job : jobs) {
+      wait_for(job.h, "run ", 1800 + 6 * p.eval_s);
+      require_success(job.h);
+      job.files->push_back(job.json);
+    }
+    jobs.clear();
+  }
+  report_.files.push_back({"metrics/eval_*__CELL.json", "every policy on the extra evaluation cells (paths and "
+                                                        "workbenches no training used)"});
+  end_stage(std::to_string(p.extra_cells.size()) + " more cells x " + std::to_string(p.eval_runs) + " runs");
 }
 
 void DemoRun::compare() {
@@ -278,27 +316,44 @@ std::string DemoRun::seed_tag() const {
   return options_.profile.seeds > 1 ? "_seed" + std::to_string(seed_) : "";
 }
 
-void DemoRun::compare_seeds() {
+std::string DemoRun::seeds_table(const std::string& cell, const std::vector<std::string>& sl_only,
+                                 const std::vector<std::string>& hybrid, const std::vector<std::string>& start_files) {
   const DemoProfile& p = options_.profile;
-  begin_stage("seeds", 1);
   const auto files = [](const std::vector<std::string>& jsons) {
     std::string list;
     for (const std::string& f : jsons) list += (list.empty() ? "" : ",") + f;
     return list;
   };
-  std::vector<std::string> args = {"--seeds", "--baseline", sl_only_label(p), "--markdown",
-                                   dir("metrics/seeds_table.md"), "--json", dir("metrics/seeds_table.json"),
-                                   sl_only_label(p) + "=" + files(sl_only_jsons_)};
-  if (!options_.skip_ppo) args.push_back(hybrid_label(p) + "=" + files(hybrid_jsons_));
-  const auto h = start("seeds", "vpf-eval", args, dir("metrics/seeds_table.txt"));
+  const std::string stem = cell.empty() ? "metrics/seeds_table" : "metrics/seeds_table__" + cell;
+  std::vector<std::string> args = {"--seeds", "--baseline", sl_only_label(p), "--markdown", dir(stem + ".md"),
+                                   "--json", dir(stem + ".json"), sl_only_label(p) + "=" + files(sl_only)};
+  if (!options_.skip_ppo) args.push_back(hybrid_label(p) + "=" + files(hybrid));
+  // The hybrid's own SL start as a third arm: what PPO added, beside what SL's second half added.
+  args.push_back("SL-" + std::to_string(p.sl_half_epochs) + " (start)=" + files(start_files));
+  const auto h = start(cell.empty() ? "seeds" : "seeds__" + cell, "vpf-eval", args, dir(stem + ".txt"));
   wait_for(h, "", 120);
   require_success(h);
-  report_.seeds_table = read_text(dir("metrics/seeds_table.md"));
+  report_.files.push_back({stem + ".md", "arms across training seeds (mean ± 95 % CI)" +
+                                             (cell.empty() ? std::string() : " on cell " + cell)});
+  report_.files.push_back({stem + ".json", "the same, as JSON"});
+  return read_text(dir(stem + ".md"));
+}
+
+void DemoRun::compare_seeds() {
+  const DemoProfile& p = options_.profile;
+  begin_stage("seeds", 1);
+  report_.seeds_table = seeds_table("", sl_only_jsons_, hybrid_jsons_, start_jsons_);
   std::printf("\nAcross %d training seeds (%s, %d runs per seed on %s):\n%s\n", p.seeds, p.name.c_str(), p.eval_runs,
               p.eval_path.c_str(), report_.seeds_table.c_str());
-  report_.files.push_back({"metrics/seeds_table.md", "SL-only against hybrid across training seeds (mean ± 95 % CI)"});
-  report_.files.push_back({"metrics/seeds_table.json", "the same, as JSON"});
-  end_stage("across-seeds table in metrics/seeds_table.md");
+  for (const DemoProfile::EvalCell& cell : p.extra_cells) {
+    const std::string table = seeds_table(cell.name, cell_sl_only_jsons_[cell.name], cell_hybrid_jsons_[cell.name],
+                                          cell_start_jsons_[cell.name]);
+    report_.seeds_table += "\n#### Cell " + cell.name + " (path " + cell.path +
+                           (cell.sim_args.empty() ? ", drawn workbench" : ", randomised workbench, camera noise SD 8") +
+                           ")\n\n" + table;
+    std::printf("\nCell %s:\n%s\n", cell.name.c_str(), table.c_str());
+  }
+  end_stage("across-seeds tables in metrics/seeds_table*.md");
 }
 
 }  // namespace vpf::demo

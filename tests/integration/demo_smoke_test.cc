@@ -76,7 +76,7 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   const fs::path out = temp_dir("seeds");
   std::string err, stdout_text;
   ASSERT_EQ(run_to_end("vpf", {"demo", "--out", out.string(), "--profile", "smoke", "--seeds", "2", "--realism",
-                               "kr6-rsi", "--domain", "177"},
+                               "kr6-rsi", "--precision", "bf16", "--domain", "177"},
                        &err, &stdout_text, std::chrono::seconds(300)),
             0)
       << err << stdout_text;
@@ -91,11 +91,18 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   const std::string table = read_text(out / "metrics/seeds_table.md");
   EXPECT_NE(table.find("| SL-2 (baseline) | 2 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| Hybrid-1+1 | 2 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| SL-1 (start) | 2 |"), std::string::npos) << table;  // what PPO added
+  // The profile's extra cell (an unseen workbench): every policy there, with its own table.
+  EXPECT_TRUE(fs::exists(out / "metrics/eval_hybrid_sl1_ppo1_seed2__smoke_unseen.json"));
+  const std::string cell = read_text(out / "metrics/seeds_table__smoke_unseen.md");
+  EXPECT_NE(cell.find("| Hybrid-1+1 | 2 |"), std::string::npos) << cell;
   EXPECT_TRUE(fs::exists(out / "metrics/seeds_table.json"));
   const std::string report = read_text(out / "report.md");
   EXPECT_NE(report.find("across training seeds"), std::string::npos) << report;
   EXPECT_NE(report.find("--realism kr6-rsi"), std::string::npos) << report;  // every child got it
   EXPECT_NE(report.find("--seed 2"), std::string::npos) << report;
+  EXPECT_NE(report.find("training precision: bf16"), std::string::npos) << report;
+  EXPECT_NE(read_text(out / "logs/train_ppo_seed2.log").find("precision = bf16"), std::string::npos);
   fs::remove_all(out);
 }
 

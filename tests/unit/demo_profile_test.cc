@@ -38,6 +38,14 @@ TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
   EXPECT_EQ(study.seeds, 5);
   EXPECT_EQ(quick.seeds, 1);
   EXPECT_EQ(study.sl_half_epochs, quick.sl_half_epochs);  // quick's budgets per seed
+  // ... and every policy on 3 unseen paths x 2 workbenches + the test path on unseen benches.
+  ASSERT_EQ(study.extra_cells.size(), 7u);
+  EXPECT_TRUE(quick.extra_cells.empty());
+  EXPECT_EQ(study.extra_cells[0].name, "test_unseen");
+  EXPECT_EQ(study.extra_cells[1].name, "uturn_drawn");
+  EXPECT_TRUE(study.extra_cells[1].sim_args.empty());
+  EXPECT_EQ(study.extra_cells[2].sim_args,
+            (std::vector<std::string>{"--randomise", "--noise", "8", "--seed", "100001"}));
   override_seeds(study, 3);
   EXPECT_EQ(study.seeds, 3);
   override_seeds(study, 0);  // 0 keeps the profile's
@@ -50,6 +58,17 @@ TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
   EXPECT_EQ(tail, (std::vector<std::string>{"--noise-m", "0.005", "--actor-lr", "1e-5"}));  // after the profile's
   EXPECT_THROW(add_ppo_args(smoke, "--epochs 3"), UsageError);  // the demo sets it
   EXPECT_THROW(add_ppo_args(smoke, "--seed=4"), UsageError);
+}
+
+TEST(DemoProfile, Bf16IsPassedOnAndShortensTheEstimates) {
+  DemoProfile p = profile_named("quick");
+  EXPECT_EQ(p.precision, "fp32");
+  const double sl_s = p.sl_s, ppo_s = p.ppo_s;
+  set_precision(p, "bf16");
+  EXPECT_EQ(p.precision, "bf16");
+  EXPECT_LT(p.sl_s, sl_s);
+  EXPECT_LT(p.ppo_s, ppo_s);
+  EXPECT_THROW(set_precision(p, "fp16"), UsageError);
 }
 
 }  // namespace
