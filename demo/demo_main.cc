@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
+    args.add_option("recipe", "paper|general",
+                    "training data: paper (drawn workbench, SPEC §4) or general [ours]: randomised workbenches and "
+                    "corrective samples (generalises to unseen workbenches; README, Variants)",
+                    "paper");
     args.add_option("precision", "fp32|bf16",
                     "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (2.5x faster here)", "fp32");
     args.add_option("realism", "NAME[:KEY=V,..]",
@@ -60,6 +64,7 @@ int main(int argc, char** argv) {
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
     vpf::demo::override_seeds(options.profile, args.get_int("seeds"));
     vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
+    vpf::demo::set_recipe(options.profile, args.get("recipe"));
     vpf::demo::set_precision(options.profile, args.get("precision"));
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)

@@ -113,6 +113,22 @@ void set_precision(DemoProfile& p, const std::string& precision) {
   }
 }
 
+void set_recipe(DemoProfile& p, const std::string& recipe) {
+  if (recipe != "paper" && recipe != "general")
+    throw UsageError("option '--recipe' must be paper or general, got '" + recipe + "'");
+  p.recipe = recipe;
+  p.collect_sim_args.clear();
+  p.env_sim_args.clear();
+  if (recipe == "general") {
+    // Measured (README, Variants; one seed, ideal cell): randomised + corrective SL-16 completed
+    // 38/40 runs on unseen workbenches against 24/40 for the drawn-bench recipe, and matched
+    // SL-48 on the drawn bench. The corrective samples double the pairs (and SL's time).
+    p.collect_sim_args = {"--randomise", "--corrective", "1"};
+    p.env_sim_args = {"--randomise"};
+    p.sl_s *= 2;
+  }
+}
+
 std::string sl_only_name(const DemoProfile& p) { return "sl" + std::to_string(2 * p.sl_half_epochs); }
 std::string hybrid_name(const DemoProfile& p) {
   return "hybrid_sl" + std::to_string(p.sl_half_epochs) + "_ppo" + std::to_string(p.ppo_epochs);

@@ -19,6 +19,11 @@ struct DemoProfile {
   std::string train_path = "train";  // "train", or "smoke": a short CSV the demo writes
   uint32_t collect_episodes = 2;
   uint64_t max_samples = 0;          // 0: every pair of those episodes
+  // The training recipe (set_recipe): "paper" collects on the drawn workbench alone (SPEC §4);
+  // "general" [ours] randomises the workbench per episode and adds a corrective sample per
+  // step (both for the expert's collection, the workbench also for PPO's env sims).
+  std::string recipe = "paper";
+  std::vector<std::string> collect_sim_args, env_sim_args;
   // SL-only trains 2 N epochs; its epoch-N checkpoint is where PPO starts (SPEC §6).
   int64_t sl_half_epochs = 250;
   int64_t ppo_epochs = 250;          // `vpf train ppo --epochs`
@@ -70,6 +75,9 @@ void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs
 // `--precision fp32|bf16` on top of a profile: bf16 also shortens the SL and PPO stage
 // estimates by the factors measured here. Throws UsageError for anything else.
 void set_precision(DemoProfile& p, const std::string& precision);
+
+// `--recipe paper|general` (above); throws UsageError for anything else.
+void set_recipe(DemoProfile& p, const std::string& recipe);
 
 // Names for people: "sl500" / "hybrid_sl250_ppo250".
 std::string sl_only_name(const DemoProfile& p);

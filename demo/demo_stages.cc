@@ -112,11 +112,12 @@ void DemoRun::collect_and_train_sl() {
                                          "--seed", seed, "--precision", p.precision};
   if (p.max_samples) train_args.insert(train_args.end(), {"--samples", std::to_string(p.max_samples)});
   const auto trainer = start("train_sl" + tag, "vpf-train", train_args);
-  const auto sim = start("sim_expert" + tag, "vpf-sim",
-                         {"--mode", "expert", "--path", path_arg(p.train_path), "--episodes",
-                          std::to_string(p.collect_episodes), "--direction", "both", "--domain", d,
-                          "--wait-subscribers", "2", "--wait-timeout", "120", "--realism", options_.realism,
-                          "--seed", seed});
+  std::vector<std::string> expert_args = {"--mode", "expert", "--path", path_arg(p.train_path), "--episodes",
+                                          std::to_string(p.collect_episodes), "--direction", "both", "--domain", d,
+                                          "--wait-subscribers", "2", "--wait-timeout", "120", "--realism",
+                                          options_.realism, "--seed", seed};
+  expert_args.insert(expert_args.end(), p.collect_sim_args.begin(), p.collect_sim_args.end());
+  const auto sim = start("sim_expert" + tag, "vpf-sim", expert_args);
   wait_for(sim, "", 600 + 4 * p.collect_s);
   require_success(sim);
   // Collection is over when the trainer says so; the recorder has had the same samples.
@@ -168,10 +169,11 @@ void DemoRun::train_ppo() {
   std::vector<ChildProcesses::Handle> sims;
   std::string env_ids;
   for (int k = 0; k < p.env_count; ++k) {
-    sims.push_back(start("sim_env" + std::to_string(k) + seed_tag(), "vpf-sim",
-                         {"--mode", "env", "--env-id", std::to_string(k), "--path", path_arg(p.train_path),
-                          "--domain", d, "--quiet", "--realism", options_.realism, "--seed",
-                          std::to_string(1000 * seed_ + k)}));
+    std::vector<std::string> env_args = {"--mode", "env", "--env-id", std::to_string(k), "--path",
+                                         path_arg(p.train_path), "--domain", d, "--quiet", "--realism",
+                                         options_.realism, "--seed", std::to_string(1000 * seed_ + k)};
+    env_args.insert(env_args.end(), p.env_sim_args.begin(), p.env_sim_args.end());
+    sims.push_back(start("sim_env" + std::to_string(k) + seed_tag(), "vpf-sim", env_args));
     env_ids += (k ? "," : "") + std::to_string(k);
   }
   std::vector<std::string> args = {"ppo", "--init", hybrid_start_ckpt_, "--out", ppo_dir, "--env-ids", env_ids,

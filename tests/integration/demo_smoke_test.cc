@@ -76,7 +76,7 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   const fs::path out = temp_dir("seeds");
   std::string err, stdout_text;
   ASSERT_EQ(run_to_end("vpf", {"demo", "--out", out.string(), "--profile", "smoke", "--seeds", "2", "--realism",
-                               "kr6-rsi", "--precision", "bf16", "--domain", "177"},
+                               "kr6-rsi", "--precision", "bf16", "--recipe", "general", "--domain", "177"},
                        &err, &stdout_text, std::chrono::seconds(300)),
             0)
       << err << stdout_text;
@@ -102,6 +102,9 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   EXPECT_NE(report.find("--realism kr6-rsi"), std::string::npos) << report;  // every child got it
   EXPECT_NE(report.find("--seed 2"), std::string::npos) << report;
   EXPECT_NE(report.find("training precision: bf16"), std::string::npos) << report;
+  EXPECT_NE(report.find("recipe `general`"), std::string::npos) << report;
+  EXPECT_NE(read_text(out / "logs/sim_expert_seed1.log").find("--randomise --corrective 1"), std::string::npos);
+  EXPECT_NE(read_text(out / "logs/sim_env0_seed2.log").find("--randomise"), std::string::npos);
   EXPECT_NE(read_text(out / "logs/train_ppo_seed2.log").find("precision = bf16"), std::string::npos);
   fs::remove_all(out);
 }

@@ -60,6 +60,18 @@ TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
   EXPECT_THROW(add_ppo_args(smoke, "--seed=4"), UsageError);
 }
 
+TEST(DemoProfile, GeneralRecipeRandomisesAndAddsCorrectiveSamples) {
+  DemoProfile p = profile_named("quick");
+  EXPECT_EQ(p.recipe, "paper");
+  EXPECT_TRUE(p.collect_sim_args.empty());
+  set_recipe(p, "general");
+  EXPECT_EQ(p.collect_sim_args, (std::vector<std::string>{"--randomise", "--corrective", "1"}));
+  EXPECT_EQ(p.env_sim_args, (std::vector<std::string>{"--randomise"}));
+  set_recipe(p, "paper");
+  EXPECT_TRUE(p.collect_sim_args.empty() && p.env_sim_args.empty());
+  EXPECT_THROW(set_recipe(p, "fancy"), UsageError);
+}
+
 TEST(DemoProfile, Bf16IsPassedOnAndShortensTheEstimates) {
   DemoProfile p = profile_named("quick");
   EXPECT_EQ(p.precision, "fp32");
