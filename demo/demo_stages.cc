@@ -271,17 +271,19 @@ void DemoRun::evaluate_extra_cells() {
   std::vector<Job> jobs;
   for (const DemoProfile::EvalCell& cell : p.extra_cells) {
     const auto add = [&](const std::string& name, const std::string& checkpoint, std::vector<std::string>& files) {
-      Job job{cell.name, dir("metrics/eval_" + name + tag + "__" + cell.name + ".json"), &files};
+      Job job{cell.name, dir("metrics/eval_" + name + "__" + cell.name + ".json"), &files};
       std::vector<std::string> args = {"--policy", checkpoint, "--path", path_arg(cell.path), "--runs",
                                        std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
                                        "--threads", "1", "--realism", options_.realism};
       args.insert(args.end(), cell.sim_args.begin(), cell.sim_args.end());
-      job.h = start("eval_" + name + tag + "__" + cell.name, "vpf-eval", args);
+      job.h = start("eval_" + name + "__" + cell.name, "vpf-eval", args);
       jobs.push_back(job);
     };
-    add(sl_only_name(p), sl_only_ckpt_, cell_sl_only_jsons_[cell.name]);
-    if (!options_.skip_ppo) add(hybrid_name(p), hybrid_ckpt_, cell_hybrid_jsons_[cell.name]);
-    add("sl" + std::to_string(p.sl_half_epochs) + "_hybrid_start", hybrid_start_ckpt_, cell_start_jsons_[cell.name]);
+    // The names of the main cell's files, then "__CELL".
+    add(sl_only_name(p) + tag, sl_only_ckpt_, cell_sl_only_jsons_[cell.name]);
+    if (!options_.skip_ppo) add(hybrid_name(p) + tag, hybrid_ckpt_, cell_hybrid_jsons_[cell.name]);
+    add("sl" + std::to_string(p.sl_half_epochs) + tag + "_hybrid_start", hybrid_start_ckpt_,
+        cell_start_jsons_[cell.name]);
     // One cell's policies at a time (each eval is one thread: two cores).
     for (Job& job : jobs) {
       wait_for(job.h, "run ", 1800 + 6 * p.eval_s);
