@@ -71,8 +71,11 @@ bool GatewayNode::for_me(std::uint32_t env_id) const {
 
 void GatewayNode::poll() {
   handle_commands(phase_ == Phase::kIdle ? kActionWait : std::chrono::milliseconds(0));
+  // Actions are taken in every phase (those not awaited are dropped): every env reads every
+  // env's actions, and a reader that stops taking fills up and blocks the trainer's writer.
+  if (phase_ != Phase::kAwaitAction) handle_actions(std::chrono::nanoseconds(0));
   switch (phase_) {
-    case Phase::kAwaitAction: handle_actions(); break;
+    case Phase::kAwaitAction: handle_actions(kActionWait); break;
     case Phase::kMoving: check_motion(); break;
     case Phase::kAwaitFrame:
       if (!publish_observation()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -140,7 +143,7 @@ msg::Episode GatewayNode::episode_message(msg::EpisodeEvent event) const {
   return e;
 }
 
-void GatewayNode::handle_actions() {
+void GatewayNode::handle_actions(std::chrono::nanoseconds timeout) {
   actions_.take_each(
       [&](const Sample<msg::Action>& sample) {
         const msg::Action& a = sample.data;
@@ -168,7 +171,7 @@ void GatewayNode::handle_actions() {
         move_start_ns_ = steady_clock_ns();
         phase_ = Phase::kMoving;
       },
-      kActionWait);
+      timeout);
 }
 
 void GatewayNode::check_motion() {

@@ -52,7 +52,7 @@ class GatewayNode {
   bool for_me(std::uint32_t env_id) const;
   void handle_commands(std::chrono::nanoseconds timeout);
   void begin_episode(const msg::EnvCommand& reset);
-  void handle_actions();
+  void handle_actions(std::chrono::nanoseconds timeout);
   void check_motion();
   void finish_step(const CycleSnapshot& pose);
   bool publish_observation();

@@ -35,7 +35,9 @@ class EnvSession {
                    running_ ? "actions on vpf/action or a reset" : "a reset");
     while (!stop_requested() && !closed_) {
       handle_commands();
-      if (running_) handle_actions();
+      // Also while idle: every env reads every env's actions, and a reader that stops taking
+      // fills its history and blocks the trainer's reliable writer for all envs.
+      handle_actions(running_ ? std::chrono::milliseconds(5) : std::chrono::milliseconds(0));
     }
     if (running_) end_episode(true);
     summary_.wall_s = (steady_clock_ns() - start_ns) * 1e-9;
@@ -69,7 +71,7 @@ class EnvSession {
         timeout);
   }
 
-  void handle_actions() {
+  void handle_actions(std::chrono::milliseconds timeout) {
     actions_.take_each(
         [&](const Sample<msg::Action>& s) {
           const msg::Action& a = s.data;
@@ -86,7 +88,7 @@ class EnvSession {
           }
           apply(a);
         },
-        std::chrono::milliseconds(5));
+        timeout);
   }
 
   void begin(const Reset& reset) {

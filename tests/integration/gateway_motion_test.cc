@@ -1,7 +1,8 @@
 // The real gateway process between the RSI controller emulator (UDP) and a trainer (DDS):
 // actions move the TCP by what they ask and never faster than the limits; the workspace
 // box, the watchdog and shutdown bring it to rest; malformed datagrams are dropped and
-// counted while valid cycles keep being answered. DDS domains 150-154.
+// counted while valid cycles keep being answered; an idle gateway drains other envs'
+// actions so the trainer's writer never blocks. DDS domains 150-155, 158.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -211,6 +212,33 @@ TEST(GatewayBuild, LinksWithoutLibtorch) {
   EXPECT_NE(libraries.find("libfastrtps"), std::string::npos) << libraries;  // the listing is real
   EXPECT_EQ(libraries.find("libtorch"), std::string::npos) << libraries;
   EXPECT_EQ(libraries.find("libc10"), std::string::npos) << libraries;
+}
+
+// Every env reads every env's actions: a gateway that took them only while awaiting its own
+// filled its reader (256) and then blocked the trainer's reliable writer for every env.
+TEST(GatewayMotion, ActionsForOtherEnvsNeverBlockTheTrainer) {
+  const int port = 49657;
+  auto gateway = start_gateway(write_gateway_config("drain", port, camera_section()), 158,
+                               gateway_temp_file("drain.json"));
+  EmulatorThread emulator(emulator_for(port), 100000);
+  Participant trainer(test_dds(158));
+  EnvDriver driver(trainer);
+  ASSERT_TRUE(driver.wait_for_gateway(std::chrono::seconds(10)));
+  Writer<msg::Action> actions(trainer);
+  ASSERT_TRUE(actions.wait_for_readers(1, std::chrono::seconds(10)));
+  msg::Action a;
+  a.key().env_id(7);  // not the gateway's env; the gateway is idle (no reset)
+  a.frame(msg::FRAME_WORKBENCH);
+  for (uint32_t step = 0; step < 1500; ++step) {
+    a.key().step(step);
+    bool written = false;
+    ASSERT_NO_THROW(written = actions.write(a)) << "blocked at action " << step;
+    ASSERT_TRUE(written);
+  }
+  EXPECT_TRUE(actions.wait_acknowledged(std::chrono::seconds(10)));
+  drive(driver, 2, 0.01, 0.0);  // and it still serves its own env
+  emulator.stop();
+  emulator.join();
 }
 
 }  // namespace

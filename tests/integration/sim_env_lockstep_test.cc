@@ -1,7 +1,9 @@
 // `vpf sim --mode env` answers actions in lock step: one StepResult per Action of the
 // current step, then the next Observation; actions for other steps or other env ids
 // are ignored; a reset targets one env id; CLOSE ends the process.
-// DDS domains: 111.
+// An idle env (no episode running) still drains vpf/action, so one env running long
+// episodes never blocks the trainer's action writer through another env's full reader.
+// DDS domains: 111, 116.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,6 +118,26 @@ TEST(SimEnvLockstep, DrivenStepByStepToThePathEnd) {
   EXPECT_NE(env2.stdout_text().find("non-finite actions ignored 1"), std::string::npos) << env2.stdout_text();
   EXPECT_NE(env2.stdout_text().find("resets refused 1"), std::string::npos) << env2.stdout_text();
   EXPECT_NE(env2.stderr_text().find("/nonexistent/path.csv"), std::string::npos) << env2.stderr_text();
+}
+
+// PPO's last episode ran on env 1 for > 256 steps while env 0 waited for a reset that the
+// finished budget never sent: env 0's reader (KEEP_ALL, 256 samples) filled with env 1's
+// actions and the reliable writer blocked until the trainer gave up (30 s).
+TEST(SimEnvLockstep, IdleEnvsDrainActionsMeantForOthers) {
+  Participant participant(test_dds(116));
+  Writer<msg::Action> actions(participant);
+  ChildProcess idle("vpf-sim", {"--mode", "env", "--env-id", "0", "--path", "test", "--domain", domain_arg(116)});
+  ASSERT_TRUE(actions.wait_for_readers(1, std::chrono::seconds(20)));
+  msg::StepKey key;
+  key.env_id(1);  // another env: the idle one must take these and drop them
+  for (uint32_t step = 0; step < 1500; ++step) {
+    key.step(step);
+    bool written = false;
+    ASSERT_NO_THROW(written = actions.write(action_for(key, {0.01, 0.0}))) << "blocked at action " << step;
+    ASSERT_TRUE(written);
+  }
+  EXPECT_TRUE(actions.wait_acknowledged(std::chrono::seconds(10)));
+  EXPECT_TRUE(idle.running()) << idle.stderr_text();
 }
 
 }  // namespace
