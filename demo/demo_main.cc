@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
                     "paper's (500 / 250 + 250)", "quick");
     args.add_option("seeds", "K", "training seeds per arm (0: the profile's); 2 or more add metrics/seeds_table.md",
                     "0");
+    args.add_option("first-seed", "S",
+                    "first training seed: seeds S .. S+K-1, to extend a study without redoing its first seeds", "1");
     args.add_option("domain", "N", "DDS domain of every child (or VPF_DOMAIN)", env_domain ? env_domain : "42");
     args.add_option("threads", "N", "libtorch threads of the trainers (default: all cores)",
                     std::to_string(std::max(1u, std::thread::hardware_concurrency())));
@@ -62,7 +64,7 @@ int main(int argc, char** argv) {
     options.out_dir = args.get("out");
     options.profile = vpf::demo::profile_named(args.get("profile"));
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
-    vpf::demo::override_seeds(options.profile, args.get_int("seeds"));
+    vpf::demo::override_seeds(options.profile, args.get_int("seeds"), args.get_int("first-seed"));
     vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
     vpf::demo::set_recipe(options.profile, args.get("recipe"));
     vpf::demo::set_precision(options.profile, args.get("precision"));

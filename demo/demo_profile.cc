@@ -81,9 +81,12 @@ void add_ppo_args(DemoProfile& p, const std::string& text) {
   }
 }
 
-void override_seeds(DemoProfile& p, int64_t seeds) {
+void override_seeds(DemoProfile& p, int64_t seeds, int64_t first_seed) {
   if (seeds < 0 || seeds > 50) throw UsageError("option '--seeds' must be in [1, 50], got " + std::to_string(seeds));
+  if (first_seed < 1 || first_seed > 10000)
+    throw UsageError("option '--first-seed' must be in [1, 10000], got " + std::to_string(first_seed));
   if (seeds > 0) p.seeds = static_cast<int>(seeds);
+  p.first_seed = static_cast<int>(first_seed);
 }
 
 void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs) {

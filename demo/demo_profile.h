@@ -32,6 +32,9 @@ struct DemoProfile {
   // start) and is evaluated; with 2 or more, metrics/seeds_table.md compares the arms on
   // one outcome per seed (mean ± 95 % CI, tests across seeds: vpf eval --seeds).
   int seeds = 1;
+  // The first training seed [ours]: seeds first_seed .. first_seed + seeds - 1, so a study can
+  // be extended (--first-seed 6 --seeds 5 after seeds 1-5) without redoing the first ones.
+  int first_seed = 1;
   // Training passes of SL and PPO: fp32, or bf16 by CPU autocast (vpf train --precision) [ours].
   std::string precision = "fp32";
   std::vector<std::string> ppo_extra_args;  // e.g. a tiny buffer for the smoke run
@@ -65,7 +68,8 @@ DemoProfile profile_named(const std::string& name);
 void add_ppo_args(DemoProfile& p, const std::string& text);
 
 // `--seeds K` on top of a profile (0 keeps the profile's); throws UsageError beyond 1..50.
-void override_seeds(DemoProfile& p, int64_t seeds);
+// `--first-seed S` (1..10000) sets first_seed.
+void override_seeds(DemoProfile& p, int64_t seeds, int64_t first_seed = 1);
 
 // `--sl-half-epochs N` / `--ppo-epochs M` on top of a profile (0 keeps the profile's):
 // SL-only then trains 2N epochs and the hybrid is SL-N + PPO-M. The stage estimates

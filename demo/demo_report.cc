@@ -40,6 +40,9 @@ std::string budgets_text(const DemoProfile& p) {
       << "\n- evaluation: " << p.eval_runs << " closed-loop runs per policy on path `" << p.eval_path
       << "`, alternating +x / -x, no exploration noise\n"
       << "- training seeds per arm: " << p.seeds
+      << (p.seeds > 1 || p.first_seed != 1
+              ? " (seeds " + std::to_string(p.first_seed) + "–" + std::to_string(p.first_seed + p.seeds - 1) + ")"
+              : std::string())
       << (p.seeds > 1 ? " (each seed collects, trains and is evaluated on its own; compared across seeds)\n"
                       : " (no confidence interval across seeds: give --seeds K or --profile study)\n");
   return out.str();

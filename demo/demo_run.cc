@@ -51,8 +51,9 @@ void DemoRun::run() {
   try {
     preflight();
     // Each training seed runs the whole protocol; the arms are then compared across seeds.
-    for (seed_ = 1; seed_ <= p.seeds; ++seed_) {
-      if (p.seeds > 1) std::printf("vpf demo: training seed %d of %d\n", seed_, p.seeds);
+    for (seed_ = p.first_seed; seed_ < p.first_seed + p.seeds; ++seed_) {
+      if (p.seeds > 1)
+        std::printf("vpf demo: training seed %d (%d of %d)\n", seed_, seed_ - p.first_seed + 1, p.seeds);
       collect_and_train_sl();
       if (options_.skip_ppo) {
         report_.stages.push_back({"ppo", p.ppo_s, 0, "skipped", "--skip-ppo: no hybrid policy"});
@@ -105,7 +106,7 @@ void DemoRun::begin_stage(const std::string& name, double expected_s) {
     if (after) remaining += s;
   }
   // The seeds still to come after this one.
-  const double later_seeds_s = std::max(0, p.seeds - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s + cells_s);
+  const double later_seeds_s = std::max(0, p.first_seed + p.seeds - 1 - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s + cells_s);
   expected_after_s_ += later_seeds_s;
   remaining += later_seeds_s;
   std::printf("vpf demo [%s] stage %s (expected ~%s, demo ETA ~%s)\n", duration_text(elapsed_s()).c_str(), name.c_str(),

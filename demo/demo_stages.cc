@@ -317,7 +317,8 @@ void DemoRun::compare() {
 }
 
 std::string DemoRun::seed_tag() const {
-  return options_.profile.seeds > 1 ? "_seed" + std::to_string(seed_) : "";
+  const DemoProfile& p = options_.profile;
+  return p.seeds > 1 || p.first_seed != 1 ? "_seed" + std::to_string(seed_) : "";
 }
 
 std::string DemoRun::seeds_table(const std::string& cell, const std::vector<std::string>& sl_only,

@@ -1,7 +1,7 @@
 // `vpf demo` end to end at the hidden `smoke` profile: real child processes over real DDS
 // (recorder, expert sim, SL trainer, env sims + PPO trainer, two evaluations, Table IV),
 // leaving the run folder's layout and report.md; Ctrl-C stops every stage cleanly.
-// DDS domains: 175, 176.
+// DDS domains: 175-179.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -106,6 +106,22 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   EXPECT_NE(read_text(out / "logs/sim_expert_seed1.log").find("--randomise --corrective 1"), std::string::npos);
   EXPECT_NE(read_text(out / "logs/sim_env0_seed2.log").find("--randomise"), std::string::npos);
   EXPECT_NE(read_text(out / "logs/train_ppo_seed2.log").find("precision = bf16"), std::string::npos);
+  fs::remove_all(out);
+}
+
+// --first-seed extends a study: seed 3 alone still carries its tag, so it joins seeds 1-2.
+TEST(DemoSmoke, FirstSeedRunsThatSeedAndTagsItsFiles) {
+  const fs::path out = temp_dir("first_seed");
+  std::string err, stdout_text;
+  ASSERT_EQ(run_to_end("vpf", {"demo", "--out", out.string(), "--profile", "smoke", "--first-seed", "3", "--skip-ppo",
+                               "--domain", "179"},
+                       &err, &stdout_text, std::chrono::seconds(240)),
+            0)
+      << err << stdout_text;
+  EXPECT_TRUE(fs::exists(out / "checkpoints/sl2_seed3_final.ckpt"));
+  EXPECT_TRUE(fs::exists(out / "metrics/eval_sl2_seed3.json"));
+  EXPECT_NE(read_text(out / "logs/sim_expert_seed3.log").find("--seed 3"), std::string::npos);
+  EXPECT_NE(read_text(out / "report.md").find("(seeds 3–3)"), std::string::npos);
   fs::remove_all(out);
 }
 

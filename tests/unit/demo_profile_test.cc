@@ -51,6 +51,10 @@ TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
   override_seeds(study, 0);  // 0 keeps the profile's
   EXPECT_EQ(study.seeds, 3);
   EXPECT_THROW(override_seeds(study, 51), UsageError);
+  override_seeds(study, 4, 6);  // extend a study: seeds 6..9
+  EXPECT_EQ(study.seeds, 4);
+  EXPECT_EQ(study.first_seed, 6);
+  EXPECT_THROW(override_seeds(study, 2, 0), UsageError);
   DemoProfile smoke = profile_named("smoke");
   add_ppo_args(smoke, " --noise-m 0.005  --actor-lr 1e-5 ");
   ASSERT_GE(smoke.ppo_extra_args.size(), 4u);
