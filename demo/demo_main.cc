@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
     args.add_option("recipe", "paper|general",
-                    "training data: paper (drawn workbench, SPEC §4) or general [ours]: randomised workbenches and "
+                    "training data: paper (drawn workbench, docs/paper.md §4) or general [ours]: randomised workbenches and "
                     "corrective samples (generalises to unseen workbenches; README, Variants)",
                     "paper");
     args.add_option("precision", "fp32|bf16",

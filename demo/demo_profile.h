@@ -19,7 +19,8 @@ struct DemoProfile {
   std::string train_path = "train";  // "train", or "smoke": a short CSV the demo writes
   uint32_t collect_episodes = 2;
   uint64_t max_samples = 0;          // 0: every pair of those episodes
-  // The training recipe (set_recipe): "paper" collects on the drawn workbench alone (SPEC §4);
+  // The training recipe (set_recipe): "paper" collects on the drawn workbench alone
+  // (docs/paper.md §4);
   // "general" [ours] randomises the workbench per episode and adds a corrective sample per
   // step (both for the expert's collection, the workbench also for PPO's env sims).
   std::string recipe = "paper";

@@ -118,7 +118,7 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
       --room;
     }
   if (ready.empty()) return;
-  // One batched inference over every env waiting (issue 4: batch across envs).
+  // One batched inference over every env waiting (batched across envs).
   batch_pixels_.resize(ready.size() * kImageBytes);
   for (size_t k = 0; k < ready.size(); ++k)
     std::memcpy(batch_pixels_.data() + k * kImageBytes, slots_[ready[k]].obs_pixels.data(), kImageBytes);

@@ -1,6 +1,6 @@
 #pragma once
-// Fills a PPO rollout buffer from several lock-step envs at once (SPEC §5; issue 4:
-// "several sims fill the buffer in parallel"). Per env the cycle is
+// Fills a PPO rollout buffer from several lock-step envs at once (SPEC §5): several sims
+// fill the buffer in parallel. Per env the cycle is
 //   RESET -> Observation(step 0) -> Action -> StepResult -> Observation(step 1) -> ...
 // and a StepResult with done / truncated ends the episode, after which the env is reset
 // at once while the episode budget lasts. Observations and results are paired with the
