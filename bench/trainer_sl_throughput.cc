@@ -148,9 +148,8 @@ int main(int argc, char** argv) {
     std::map<std::string, double> vpf_rate;
     for (const Variant& v : {Variant{"NCHW", false, "fp32"}, Variant{"channels-last", true, "fp32"},
                              Variant{"channels-last-bf16", true, "bf16"}}) {
-      const bool channels_last = v.channels_last;
       SlConfig config;
-      config.channels_last = channels_last;
+      config.channels_last = v.channels_last;
       config.precision = v.precision;
       config.epochs = epochs + 1;
       SlState state(config, vpf::trainer::fit_output_scaling(train));

@@ -53,9 +53,8 @@ class DemoRun {
   void compare();
   void evaluate_extra_cells();  // every policy on profile.extra_cells
   void compare_seeds();  // after every seed: vpf eval --seeds (2 or more seeds)
-  // vpf eval --seeds over the arms' files; returns its Markdown table.
-  std::string seeds_table(const std::string& cell, const std::vector<std::string>& sl_only,
-                          const std::vector<std::string>& hybrid, const std::vector<std::string>& start);
+  // vpf eval --seeds over the arms' files of `cell` ("" = the main one); returns its Markdown.
+  std::string seeds_table(const std::string& cell);
   // "" with one seed, else "_seedK": every file of seed K carries it.
   std::string seed_tag() const;
 
@@ -83,9 +82,11 @@ class DemoRun {
   std::string sl_only_ckpt_, hybrid_start_ckpt_, hybrid_ckpt_;
   std::string sl_only_json_, hybrid_json_;
   int seed_ = 1;                                      // the training seed being run
-  std::vector<std::string> sl_only_jsons_, hybrid_jsons_, start_jsons_;  // one eval file per seed
-  // The same per extra evaluation cell (profile.extra_cells), by cell name.
-  std::map<std::string, std::vector<std::string>> cell_sl_only_jsons_, cell_hybrid_jsons_, cell_start_jsons_;
+  // One eval file per seed and arm, by cell: "" is the main cell, then profile.extra_cells.
+  struct ArmFiles {
+    std::vector<std::string> sl_only, hybrid, start;
+  };
+  std::map<std::string, ArmFiles> eval_files_;
 };
 
 }  // namespace vpf::demo

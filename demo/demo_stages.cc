@@ -247,12 +247,13 @@ void DemoRun::evaluate() {
     report_.files.push_back({"plots/fig8_9_" + job.name + "_power_+x.png / _power_-x.png",
                              "Fig. 9: " + job.label + " axis power over time"});
   }
+  ArmFiles& files = eval_files_[""];
   sl_only_json_ = jobs[0].json;
-  sl_only_jsons_.push_back(sl_only_json_);
-  start_jsons_.push_back(jobs.back().json);
+  files.sl_only.push_back(sl_only_json_);
+  files.start.push_back(jobs.back().json);
   if (!options_.skip_ppo) {
     hybrid_json_ = jobs[1].json;
-    hybrid_jsons_.push_back(hybrid_json_);
+    files.hybrid.push_back(hybrid_json_);
   }
   end_stage(std::to_string(jobs.size()) + " policies x " +
             std::to_string(p.eval_runs) + " runs on " + p.eval_path);
@@ -280,10 +281,10 @@ void DemoRun::evaluate_extra_cells() {
       jobs.push_back(job);
     };
     // The names of the main cell's files, then "__CELL".
-    add(sl_only_name(p) + tag, sl_only_ckpt_, cell_sl_only_jsons_[cell.name]);
-    if (!options_.skip_ppo) add(hybrid_name(p) + tag, hybrid_ckpt_, cell_hybrid_jsons_[cell.name]);
-    add("sl" + std::to_string(p.sl_half_epochs) + tag + "_hybrid_start", hybrid_start_ckpt_,
-        cell_start_jsons_[cell.name]);
+    ArmFiles& files = eval_files_[cell.name];
+    add(sl_only_name(p) + tag, sl_only_ckpt_, files.sl_only);
+    if (!options_.skip_ppo) add(hybrid_name(p) + tag, hybrid_ckpt_, files.hybrid);
+    add("sl" + std::to_string(p.sl_half_epochs) + tag + "_hybrid_start", hybrid_start_ckpt_, files.start);
     // One cell's policies at a time (each eval is one thread: two cores).
     for (Job& job : jobs) {
       wait_for(job.h, "run ", 1800 + 6 * p.eval_s);
@@ -321,9 +322,9 @@ std::string DemoRun::seed_tag() const {
   return p.seeds > 1 || p.first_seed != 1 ? "_seed" + std::to_string(seed_) : "";
 }
 
-std::string DemoRun::seeds_table(const std::string& cell, const std::vector<std::string>& sl_only,
-                                 const std::vector<std::string>& hybrid, const std::vector<std::string>& start_files) {
+std::string DemoRun::seeds_table(const std::string& cell) {
   const DemoProfile& p = options_.profile;
+  const ArmFiles& arms = eval_files_[cell];
   const auto files = [](const std::vector<std::string>& jsons) {
     std::string list;
     for (const std::string& f : jsons) list += (list.empty() ? "" : ",") + f;
@@ -331,10 +332,10 @@ std::string DemoRun::seeds_table(const std::string& cell, const std::vector<std:
   };
   const std::string stem = cell.empty() ? "metrics/seeds_table" : "metrics/seeds_table__" + cell;
   std::vector<std::string> args = {"--seeds", "--baseline", sl_only_label(p), "--markdown", dir(stem + ".md"),
-                                   "--json", dir(stem + ".json"), sl_only_label(p) + "=" + files(sl_only)};
-  if (!options_.skip_ppo) args.push_back(hybrid_label(p) + "=" + files(hybrid));
+                                   "--json", dir(stem + ".json"), sl_only_label(p) + "=" + files(arms.sl_only)};
+  if (!options_.skip_ppo) args.push_back(hybrid_label(p) + "=" + files(arms.hybrid));
   // The hybrid's own SL start as a third arm: what PPO added, beside what SL's second half added.
-  args.push_back("SL-" + std::to_string(p.sl_half_epochs) + " (start)=" + files(start_files));
+  args.push_back("SL-" + std::to_string(p.sl_half_epochs) + " (start)=" + files(arms.start));
   const auto h = start(cell.empty() ? "seeds" : "seeds__" + cell, "vpf-eval", args, dir(stem + ".txt"));
   wait_for(h, "", 120);
   require_success(h);
@@ -347,12 +348,11 @@ std::string DemoRun::seeds_table(const std::string& cell, const std::vector<std:
 void DemoRun::compare_seeds() {
   const DemoProfile& p = options_.profile;
   begin_stage("seeds", 1);
-  report_.seeds_table = seeds_table("", sl_only_jsons_, hybrid_jsons_, start_jsons_);
+  report_.seeds_table = seeds_table("");
   std::printf("\nAcross %d training seeds (%s, %d runs per seed on %s):\n%s\n", p.seeds, p.name.c_str(), p.eval_runs,
               p.eval_path.c_str(), report_.seeds_table.c_str());
   for (const DemoProfile::EvalCell& cell : p.extra_cells) {
-    const std::string table = seeds_table(cell.name, cell_sl_only_jsons_[cell.name], cell_hybrid_jsons_[cell.name],
-                                          cell_start_jsons_[cell.name]);
+    const std::string table = seeds_table(cell.name);
     report_.seeds_table += "\n#### Cell " + cell.name + " (path " + cell.path +
                            (cell.sim_args.empty() ? ", drawn workbench" : ", randomised workbench, camera noise SD 8") +
                            ")\n\n" + table;

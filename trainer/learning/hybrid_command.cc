@@ -21,9 +21,14 @@ bool is_switch(const std::string& name) {
   const auto& ppo = ppo_switch_names();
   return name == "quiet" || name == "no-status" || std::find(ppo.begin(), ppo.end(), name) != ppo.end();
 }
-// Options both trainers take (PPO's table marks them shared_with_sl; --epochs is split above).
-const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "threads", "seed", "wait-timeout",
-                                     "quiet", "no-status", "realism", "precision"};
+// Options both trainers take: the DDS and process ones, and every PPO option its table marks
+// shared_with_sl (--seed, --realism, --precision; --epochs is split into --sl/--ppo-epochs).
+const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "threads", "wait-timeout", "quiet",
+                                     "no-status"};
+bool for_both(const std::string& name) {
+  const auto& shared = ppo_shared_option_names();
+  return kBoth.count(name) || std::find(shared.begin(), shared.end(), name) != shared.end();
+}
 
 int run_with(const std::vector<std::string>& args, int (*command)(int, const char* const*)) {
   std::vector<const char*> argv;
@@ -75,7 +80,7 @@ HybridPlan plan_hybrid(int argc, const char* const* argv) {
     else if (name == "ppo-epochs") ppo_epochs = value;
     else if (name == "epochs" || name == "init" || name == "resume" || name == "checkpoint-at")
       throw UsageError("option '--" + name + "' is set by the hybrid command: use --sl-epochs / --ppo-epochs");
-    else if (kBoth.count(name)) { add(sl); add(ppo); }
+    else if (for_both(name)) { add(sl); add(ppo); }
     else if (std::find(ppo_only.begin(), ppo_only.end(), name) != ppo_only.end()) add(ppo);
     else add(sl);
   }

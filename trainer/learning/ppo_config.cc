@@ -228,6 +228,16 @@ const std::vector<std::string>& ppo_only_option_names() {
   return names;
 }
 
+const std::vector<std::string>& ppo_shared_option_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const Field& f : fields())
+      if (f.shared_with_sl) n.push_back(f.flag);
+    return n;
+  }();
+  return names;
+}
+
 const std::vector<std::string>& ppo_switch_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = {"close-envs"};
