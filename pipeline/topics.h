@@ -30,6 +30,7 @@ struct TopicTraits;  // specialised below, one per topic
 
 VPF_TOPIC(Observation, "vpf/observation", TrafficClass::stream)
 VPF_TOPIC(Action, "vpf/action", TrafficClass::stream)
+VPF_TOPIC(PathState, "vpf/path_state", TrafficClass::stream)
 VPF_TOPIC(StepResult, "vpf/step_result", TrafficClass::stream)
 VPF_TOPIC(RobotState, "vpf/robot_state", TrafficClass::stream)
 VPF_TOPIC(Episode, "vpf/episode", TrafficClass::event)

@@ -45,6 +45,7 @@ const std::vector<TopicInfo>& vpf_topics() {
   static const std::vector<TopicInfo> topics = {
       info<msg::Observation>(episode_from_key<msg::Observation>),
       info<msg::Action>(episode_from_key<msg::Action>),
+      info<msg::PathState>(episode_from_key<msg::PathState>),
       info<msg::StepResult>(episode_from_key<msg::StepResult>),
       info<msg::RobotState>(episode_from_key<msg::RobotState>),
       info<msg::Episode>(episode_from_episode),

@@ -38,6 +38,7 @@ GatewayNode::GatewayNode(const GatewayConfig& config, Participant& participant, 
       camera_(camera),
       observation_writer_(participant),
       step_result_writer_(participant),
+      path_state_writer_(participant),
       robot_state_writer_(participant),
       episode_writer_(participant),
       actions_(participant),
@@ -240,10 +241,24 @@ bool GatewayNode::publish_observation() {
   observation_->key(key_of(config_.env.env_id, episode_, step_));
   observation_->stamp_ns(frame.grab_ns);
   observation_->tcp(tcp_message(frame.pose));
+  if (score_) publish_path_state(observation_->key(), frame.grab_ns, observation_->tcp());
   std::memcpy(observation_->pixels().data(), frame.rgb.data(), kImageBytes);
   observation_writer_.write(*observation_);
   phase_ = Phase::kAwaitAction;
   return true;
+}
+
+// Before the observation (as vpf sim does), at the pose the frame was grabbed with.
+void GatewayNode::publish_path_state(const msg::StepKey& key, int64_t stamp_ns, const msg::TcpPose& tcp) {
+  const sim::PathRelativePose rel = score_->relative({tcp.x_m(), tcp.y_m()}, tcp.yaw_rad());
+  msg::PathState state;
+  state.key(key);
+  state.stamp_ns(stamp_ns);
+  state.lateral_offset_m(rel.lateral_offset_m);
+  state.heading_error_rad(rel.heading_error_rad);
+  state.to_go_m(rel.to_go_m);
+  state.progress(rel.progress);
+  path_state_writer_.write(state);
 }
 
 msg::TcpPose GatewayNode::tcp_message(const CycleSnapshot& s) const {
@@ -303,6 +318,7 @@ void GatewayNode::flush() {
   const auto t = std::chrono::seconds(3);
   observation_writer_.wait_acknowledged(t);
   step_result_writer_.wait_acknowledged(t);
+  path_state_writer_.wait_acknowledged(t);
   robot_state_writer_.wait_acknowledged(t);
   episode_writer_.wait_acknowledged(t);
 }

@@ -61,6 +61,7 @@ class GatewayNode {
   void end_episode(msg::EndReason reason);
   msg::Episode episode_message(msg::EpisodeEvent event) const;  // the fields BEGIN and END share
   msg::TcpPose tcp_message(const CycleSnapshot& s) const;
+  void publish_path_state(const msg::StepKey& key, int64_t stamp_ns, const msg::TcpPose& tcp);
   Eigen::Vector2d to_workbench_m(const CartesianPose& p) const;
 
   GatewayConfig config_;
@@ -68,6 +69,7 @@ class GatewayNode {
   CameraSource* camera_;  // null: no camera, so no episodes (robot state only)
   Writer<msg::Observation> observation_writer_;
   Writer<msg::StepResult> step_result_writer_;
+  Writer<msg::PathState> path_state_writer_;  // only with a path (env.path or the reset's)
   Writer<msg::RobotState> robot_state_writer_;
   Writer<msg::Episode> episode_writer_;
   Reader<msg::Action> actions_;

@@ -27,6 +27,10 @@ StepScore PathScore::score(const Eigen::Vector2d& tcp_workbench_m) {
   return s;
 }
 
+sim::PathRelativePose PathScore::relative(const Eigen::Vector2d& tcp_workbench_m, double heading_rad) const {
+  return sim::relative_to_path(index_, tcp_workbench_m, heading_rad, arc_length_m_, kProgressWindowM);
+}
+
 sim::Path load_gateway_path(const std::string& spec, int direction) {
   sim::Path path;
   try {

@@ -23,6 +23,8 @@ class PathScore {
   // `path` in travel order, workbench metres.
   PathScore(const sim::Path& path, double off_track_m);
   StepScore score(const Eigen::Vector2d& tcp_workbench_m);
+  // Where a pose stands relative to the path, around the progress reached (vpf/path_state).
+  sim::PathRelativePose relative(const Eigen::Vector2d& tcp_workbench_m, double heading_rad) const;
   void restart() { arc_length_m_ = 0; }
 
  private:

@@ -105,7 +105,10 @@ class EnvSession {
   }
 
   void publish_observation() {
-    fill_observation(world_, step_key(config_.env_id, episode_, step_), observation_);
+    const msg::StepKey key = step_key(config_.env_id, episode_, step_);
+    // First, so a trainer that waits for both usually has it when the image arrives.
+    writers_.path_state.write(path_state_message(world_, key));
+    fill_observation(world_, key, observation_);
     writers_.observation.write(observation_);
   }
 

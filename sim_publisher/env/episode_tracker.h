@@ -48,6 +48,7 @@ class EpisodeTracker {
   msg::EndReason end_reason() const { return reason_; }
   bool ended() const { return reason_ != msg::END_NONE; }
   const PathIndex& path_index() const { return *index_; }
+  double progress_window_m() const { return rules_.progress_window_m; }
 
  private:
   std::unique_ptr<PathIndex> index_;

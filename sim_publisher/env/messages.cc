@@ -40,6 +40,20 @@ msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& k
   return result;
 }
 
+msg::PathState path_state_message(const SimWorld& world, const msg::StepKey& key) {
+  const EpisodeTracker& episode = world.episode();
+  const PathRelativePose rel = relative_to_path(episode.path_index(), world.tcp().position_m(), world.tcp().yaw_rad,
+                                                episode.arc_length_m(), episode.progress_window_m());
+  msg::PathState state;
+  state.key(key);
+  state.stamp_ns(world.sim_time_ns());
+  state.lateral_offset_m(rel.lateral_offset_m);
+  state.heading_error_rad(rel.heading_error_rad);
+  state.to_go_m(rel.to_go_m);
+  state.progress(rel.progress);
+  return state;
+}
+
 msg::RobotState robot_state_message(const SimWorld& world, const msg::StepKey& key) {
   msg::RobotState state;
   state.key(key);

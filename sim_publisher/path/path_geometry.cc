@@ -124,6 +124,20 @@ Eigen::Vector2d PathIndex::tangent_at(double arc_length_m) const {
   return tangents_[segment_at(std::clamp(arc_length_m, 0.0, length_m()))];
 }
 
+PathRelativePose relative_to_path(const PathIndex& index, const Eigen::Vector2d& position_m, double heading_rad,
+                                  double reached_arc_length_m, double window_m) {
+  const PathProjection near = index.project_near(position_m, reached_arc_length_m, window_m);
+  const Eigen::Vector2d t = near.tangent, d = position_m - near.closest_point_m;
+  PathRelativePose out;
+  out.lateral_offset_m = t.x() * d.y() - t.y() * d.x();  // z of t x d: + when d points left of t
+  const double e = std::remainder(heading_rad - std::atan2(t.y(), t.x()), 2 * M_PI);  // [-pi, pi]
+  out.heading_error_rad = e == -M_PI ? M_PI : e;
+  const double reached_m = std::clamp(reached_arc_length_m, 0.0, index.length_m());
+  out.to_go_m = index.length_m() - reached_m;
+  out.progress = index.length_m() > 0 ? reached_m / index.length_m() : 1.0;
+  return out;
+}
+
 PathProjection project_onto_path(const Path& path, const Eigen::Vector2d& point_m) {
   return PathIndex(path).project(point_m);
 }

@@ -70,6 +70,18 @@ class PathIndex {
   std::vector<Eigen::Vector2d> tangents_;
 };
 
+// Where a pose is relative to the path [ours: the state an asymmetric critic sees, vpf/path_state].
+// The nearest point is searched around the arc length reached so far (as progress is), so the
+// offset on a path that comes back near itself belongs to the stretch being followed.
+struct PathRelativePose {
+  double lateral_offset_m = 0;   // signed distance to that point: + left of the direction of travel
+  double heading_error_rad = 0;  // heading - direction of travel there, wrapped to (-pi, pi]
+  double to_go_m = 0;            // path length - reached arc length
+  double progress = 0;           // reached arc length / path length (1 for a zero-length path)
+};
+PathRelativePose relative_to_path(const PathIndex& index, const Eigen::Vector2d& position_m, double heading_rad,
+                                  double reached_arc_length_m, double window_m);
+
 // One-off queries; build a PathIndex instead when projecting onto the same path repeatedly.
 PathProjection project_onto_path(const Path& path, const Eigen::Vector2d& point_m);
 PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& point_m,

@@ -2,7 +2,8 @@
 // tiny SL checkpoint (made here by `vpf train sl` on a short expert run): it completes,
 // writes both CSV logs, the Fig. 6b PNG and checkpoints, and the actor's weights move.
 // No env answering and a bad checkpoint fail with one clear line.
-// DDS domains: 160 (SL), 161 (PPO), 162 (no env), 163 (the critic learns).
+// DDS domains: 160 (SL), 161 (PPO), 162 (no env), 163 (the critic learns), 164 (the
+// asymmetric critic: vpf/path_state from the sim, paired with each observation).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -179,6 +180,38 @@ TEST_F(TrainPpoDds, TheCriticLearnsWithinAFewUpdates) {
   EXPECT_LT(std::stod(first[loss_after]), std::stod(first[loss_before])) << rows[1];
   EXPECT_TRUE(fs::exists(out / "ppo_diagnostics.png"));
   EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << env.stderr_text();
+}
+
+// --critic-input image+state: the trainer pairs each observation with the sim's vpf/path_state
+// (a run that did not would wait and fail), the critic learns the returns, and a checkpoint
+// with such a critic refuses to start a run whose critic would see the image alone.
+TEST_F(TrainPpoDds, TheAsymmetricCriticSeesThePathState) {
+  ChildProcess env("vpf-sim", {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track", "0.3",
+                               "--domain", "164", "--quiet", "--env-id", "4"});
+  const fs::path out = dir_ / "asymmetric";
+  std::string err;
+  ASSERT_EQ(run_to_end("vpf", {"train", "ppo", "--init", checkpoint_, "--env-ids", "4", "--epochs", "12",
+                               "--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1", "--path",
+                               path_, "--max-steps", "20", "--critic-input", "image+state", "--threads", "2",
+                               "--domain", "164", "--wait-timeout", "20", "--out", out.string(), "--close-envs"},
+                       &err, nullptr, std::chrono::seconds(200)),
+            0)
+      << err;
+  EXPECT_NE(err.find("fresh critic (sees image+state)"), std::string::npos) << err;
+  const std::vector<std::string> rows = lines_of(out / "ppo_log.csv");
+  ASSERT_GE(rows.size(), 6u) << err;
+  const std::vector<std::string> header = fields_of(rows[0]);
+  const size_t ev = static_cast<size_t>(std::find(header.begin(), header.end(), "explained_variance") - header.begin());
+  ASSERT_LT(ev, header.size());
+  EXPECT_LT(std::stod(fields_of(rows[1])[ev]), 0.2) << rows[1];
+  EXPECT_GT(std::stod(fields_of(rows.back())[ev]), 0.5) << rows.back();
+  EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << env.stderr_text();
+
+  EXPECT_EQ(run_to_end("vpf-train", {"ppo", "--init", (out / "actor_hybrid_final.ckpt").string(), "--env-ids", "4",
+                                     "--domain", "164", "--out", (dir_ / "mismatch").string(), "--quiet"},
+                       &err, nullptr, std::chrono::seconds(60)),
+            1);
+  EXPECT_NE(err.find("its critic sees 'image+state', not 'image' (--critic-input)"), std::string::npos) << err;
 }
 
 TEST_F(TrainPpoDds, NoEnvAnsweringNamesTheEnvsAndTheDomain) {

@@ -93,6 +93,35 @@ TEST(PathGeometry, WindowIsClippedWithinASegment) {
   EXPECT_THROW(index.project_near({0, 0}, NAN, 0.1), std::invalid_argument);
 }
 
+// vpf/path_state's numbers, by hand on the straight line and the hairpin.
+TEST(PathGeometry, PoseRelativeToThePath) {
+  const PathIndex line(kLine);
+  PathRelativePose r = relative_to_path(line, {0.3, 0.02}, 0.1, 0.3, 0.1);
+  EXPECT_NEAR(r.lateral_offset_m, 0.02, 1e-12);  // left of +x travel
+  EXPECT_NEAR(r.heading_error_rad, 0.1, 1e-12);
+  EXPECT_NEAR(r.to_go_m, 0.7, 1e-12);
+  EXPECT_NEAR(r.progress, 0.3, 1e-12);
+  r = relative_to_path(line, {0.3, -0.005}, 2 * M_PI - 0.1, 0.25, 0.1);
+  EXPECT_NEAR(r.lateral_offset_m, -0.005, 1e-12);  // right
+  EXPECT_NEAR(r.heading_error_rad, -0.1, 1e-12);     // wrapped
+  EXPECT_NEAR(r.to_go_m, 0.75, 1e-12);               // from the arc length reached, not the nearest point
+  EXPECT_NEAR(relative_to_path(line, {0.5, 0}, -M_PI, 0.5, 0.1).heading_error_rad, M_PI, 1e-12);  // (-pi, pi]
+  EXPECT_NEAR(relative_to_path(line, {2, 0}, 0, 5.0, 0.1).to_go_m, 0.0, 1e-12);  // reached clamped to the length
+  // Reversed travel: left of -x is -y.
+  const PathIndex back(Path{"back", {{1.0, 0.0}, {0.0, 0.0}}});
+  r = relative_to_path(back, {0.3, 0.02}, M_PI - 0.05, 0.7, 0.1);
+  EXPECT_NEAR(r.lateral_offset_m, -0.02, 1e-12);
+  EXPECT_NEAR(r.heading_error_rad, -0.05, 1e-12);
+  EXPECT_NEAR(r.to_go_m, 0.3, 1e-12);
+  // On the hairpin's way back, 4 cm above the outbound branch: the branch being followed
+  // (around the arc length reached) is the one 6 cm away, and the TCP is to its left.
+  const PathIndex hairpin(kHairpin);
+  r = relative_to_path(hairpin, {0.5, 0.04}, M_PI, 1.6, 0.1);
+  EXPECT_NEAR(r.lateral_offset_m, 0.06, 1e-12);
+  EXPECT_NEAR(r.heading_error_rad, 0.0, 1e-12);
+  EXPECT_NEAR(r.progress, 1.6 / 2.1, 1e-12);
+}
+
 TEST(PathGeometry, PointAtArcLength) {
   const PathIndex index(kCorner);
   EXPECT_NEAR((index.point_at(1.3) - Eigen::Vector2d(1.0, 0.3)).norm(), 0.0, 1e-15);

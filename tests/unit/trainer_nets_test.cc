@@ -131,5 +131,35 @@ TEST(TrainerNets, CriticGivesOneValuePerImage) {
   EXPECT_EQ(out.sizes(), (std::vector<int64_t>{3, 1}));
 }
 
+// The asymmetric critic [ours]: Table III with the state joined after "flatten", so only
+// dense1 grows (4 inputs more) and the parameter names stay those image-only checkpoints hold.
+TEST(TrainerNets, AsymmetricCriticJoinsTheStateBeforeDense1) {
+  torch::manual_seed(3);
+  Critic critic(4);
+  Critic image_only;
+  const auto names = [](torch::nn::Module& m) {
+    std::vector<std::string> out;
+    for (const auto& p : m.named_parameters()) out.push_back(p.key());
+    return out;
+  };
+  EXPECT_EQ(names(*critic), names(*image_only));
+  EXPECT_EQ(critic->named_parameters()["layers.dense1.weight"].sizes(), (std::vector<int64_t>{128, 1152 + 4}));
+  int64_t total = 0;
+  for (const auto& p : critic->parameters()) total += p.numel();
+  EXPECT_EQ(total, 167'105 + 4 * 128);
+
+  torch::NoGradGuard no_grad;
+  const torch::Tensor images = torch::rand({3, 3, 64, 64});
+  const torch::Tensor state = torch::zeros({3, 4});
+  const torch::Tensor v = critic->forward(images, state);
+  EXPECT_EQ(v.sizes(), (std::vector<int64_t>{3, 1}));
+  const torch::Tensor moved = critic->forward(images, state + torch::tensor({1.0f, 0.0f, 0.0f, 0.0f}));
+  EXPECT_GT((moved - v).abs().max().item<float>(), 1e-6f);  // the state reaches the output
+  {
+    const AutocastScope bf16(Precision::bf16);  // the state joins in the image features' dtype
+    EXPECT_EQ(critic->forward(images, state).sizes(), (std::vector<int64_t>{3, 1}));
+  }
+}
+
 }  // namespace
 }  // namespace vpf::trainer

@@ -1,21 +1,28 @@
 #include "trainer/data/env_driver.h"
 
+#include <optional>
+
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
 
 namespace vpf::trainer {
 
 struct EnvDriver::Impl {
-  explicit Impl(Participant& p) : commands(p), actions(p), observations(p), results(p) {}
+  Impl(Participant& p, bool read_path_state) : commands(p), actions(p), observations(p), results(p) {
+    if (read_path_state) path_states.emplace(p);
+  }
   Writer<msg::EnvCommand> commands;
   Writer<msg::Action> actions;
   Reader<msg::Observation> observations;
   Reader<msg::StepResult> results;
+  std::optional<Reader<msg::PathState>> path_states;
 };
 
-EnvDriver::EnvDriver(Participant& participant, std::vector<uint32_t> env_ids)
+EnvDriver::EnvDriver(Participant& participant, std::vector<uint32_t> env_ids, bool read_path_state)
     : env_ids_(std::move(env_ids)), domain_id_(participant.options().domain_id),
-      impl_(std::make_unique<Impl>(participant)) {}
+      impl_(std::make_unique<Impl>(participant, read_path_state)) {}
+
+bool EnvDriver::reads_path_state() const { return impl_->path_states.has_value(); }
 
 EnvDriver::~EnvDriver() = default;
 
@@ -57,7 +64,8 @@ int EnvDriver::index_of(uint32_t env_id) const {
 
 size_t EnvDriver::poll(const std::function<void(size_t, const msg::Observation&)>& on_observation,
                        const std::function<void(size_t, const msg::StepResult&)>& on_result,
-                       std::chrono::nanoseconds timeout) {
+                       std::chrono::nanoseconds timeout,
+                       const std::function<void(size_t, const msg::PathState&)>& on_path_state) {
   // Results first: a step's result is published before the next observation, and
   // taking it first lets the collector close the step before it sees the successor.
   size_t got = impl_->results.take_each(
@@ -67,6 +75,17 @@ size_t EnvDriver::poll(const std::function<void(size_t, const msg::Observation&)
         else on_result(static_cast<size_t>(i), s.data);
       },
       std::chrono::nanoseconds(0));
+  const auto take_path_states = [&] {
+    if (!impl_->path_states) return size_t{0};
+    return impl_->path_states->take_each(
+        [&](const Sample<msg::PathState>& s) {
+          const int i = index_of(s.data.key().env_id());
+          if (i < 0) ++foreign_;
+          else if (on_path_state) on_path_state(static_cast<size_t>(i), s.data);
+        },
+        std::chrono::nanoseconds(0));
+  };
+  got += take_path_states();
   got += impl_->observations.take_each(
       [&](const Sample<msg::Observation>& s) {
         const int i = index_of(s.data.key().env_id());
@@ -74,6 +93,7 @@ size_t EnvDriver::poll(const std::function<void(size_t, const msg::Observation&)
         else on_observation(static_cast<size_t>(i), s.data);
       },
       got ? std::chrono::nanoseconds(0) : timeout);
+  got += take_path_states();  // those that came while we waited on the observations
   got += impl_->results.take_each(
       [&](const Sample<msg::StepResult>& s) {
         const int i = index_of(s.data.key().env_id());

@@ -1,7 +1,8 @@
 #pragma once
 // The DDS side of driving `vpf sim --mode env` processes (sim_publisher/env/env_loop.cc):
 // writes vpf/env_command (RESET / CLOSE) and vpf/action, reads vpf/observation and
-// vpf/step_result. Translation only; the lock-step bookkeeping is RolloutCollector's.
+// vpf/step_result, and vpf/path_state when asked to (an asymmetric critic's input: a reader
+// that is never taken from would block the sims' reliable writers). Translation only; the lock-step bookkeeping is RolloutCollector's.
 // Samples of env ids not in the list (another trainer's, an expert sim's) are dropped
 // and counted. Torch-free.
 
@@ -26,7 +27,7 @@ struct ResetSpec {
 
 class EnvDriver {
  public:
-  EnvDriver(Participant& participant, std::vector<uint32_t> env_ids);
+  EnvDriver(Participant& participant, std::vector<uint32_t> env_ids, bool read_path_state = false);
   ~EnvDriver();
   EnvDriver(const EnvDriver&) = delete;
   EnvDriver& operator=(const EnvDriver&) = delete;
@@ -39,8 +40,11 @@ class EnvDriver {
 
   // Delivers what arrived, waiting up to `timeout` for the first sample. The index is
   // the env's position in env_ids. Returns the number of samples delivered.
+  // Path states (when read) are delivered before the observations of the same poll.
   size_t poll(const std::function<void(size_t, const msg::Observation&)>& on_observation,
-              const std::function<void(size_t, const msg::StepResult&)>& on_result, std::chrono::nanoseconds timeout);
+              const std::function<void(size_t, const msg::StepResult&)>& on_result, std::chrono::nanoseconds timeout,
+              const std::function<void(size_t, const msg::PathState&)>& on_path_state = nullptr);
+  bool reads_path_state() const;
 
   const std::vector<uint32_t>& env_ids() const { return env_ids_; }
   uint32_t domain_id() const { return domain_id_; }

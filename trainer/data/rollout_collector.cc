@@ -5,6 +5,7 @@
 
 #include "pipeline/errors.h"
 #include "trainer/data/expert_samples.h"
+#include "trainer/data/path_state_features.h"
 
 namespace vpf::trainer {
 namespace {
@@ -72,6 +73,21 @@ void RolloutCollector::on_observation(size_t i, const msg::Observation& o, Rollo
   s.waiting_since = Clock::now();
 }
 
+void RolloutCollector::on_path_state(size_t i, const msg::PathState& p) {
+  Slot& s = slots_[i];
+  s.state = path_state_features(p);
+  s.has_state = true;
+  s.state_episode = p.key().episode();
+  s.state_step = p.key().step();
+}
+
+bool RolloutCollector::observation_ready(const Slot& s) const {
+  return s.has_obs &&
+         (!options_.path_state || (s.has_state && s.state_episode == s.episode && s.state_step == s.obs_step));
+}
+
+CriticState RolloutCollector::state_of(const Slot& s) const { return options_.path_state ? s.state : CriticState{}; }
+
 void RolloutCollector::on_result(size_t i, const msg::StepResult& r, RolloutBuffer& buffer,
                                  const std::function<void(const EpisodeRecord&)>& on_episode) {
   Slot& s = slots_[i];
@@ -113,21 +129,26 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   int64_t room = buffer.capacity() - buffer.size() - in_flight();
   std::vector<size_t> ready;
   for (size_t i = 0; i < slots_.size() && room > 0; ++i)
-    if (slots_[i].running && slots_[i].has_obs && !slots_[i].in_flight) {
+    if (slots_[i].running && observation_ready(slots_[i]) && !slots_[i].in_flight) {
       ready.push_back(i);
       --room;
     }
   if (ready.empty()) return;
   // One batched inference over every env waiting (batched across envs).
   batch_pixels_.resize(ready.size() * kImageBytes);
-  for (size_t k = 0; k < ready.size(); ++k)
+  batch_states_.resize(ready.size());
+  for (size_t k = 0; k < ready.size(); ++k) {
     std::memcpy(batch_pixels_.data() + k * kImageBytes, slots_[ready[k]].obs_pixels.data(), kImageBytes);
-  const std::vector<PolicyStep> steps = policy(batch_pixels_.data(), static_cast<int64_t>(ready.size()));
+    batch_states_[k] = state_of(slots_[ready[k]]);
+  }
+  const std::vector<PolicyStep> steps =
+      policy(batch_pixels_.data(), batch_states_.data(), static_cast<int64_t>(ready.size()));
   if (steps.size() != ready.size()) std::abort();  // the policy's contract
   for (size_t k = 0; k < ready.size(); ++k) {
     Slot& s = slots_[ready[k]];
     const PolicyStep& p = steps[k];
-    s.transition = {static_cast<uint32_t>(ready[k]), s.episode, s.obs_step, p.action, p.mean, p.log_prob, p.value};
+    s.transition = {static_cast<uint32_t>(ready[k]), s.episode, s.obs_step, p.action, p.mean, p.log_prob, p.value,
+                    batch_states_[k]};
     s.act_pixels.swap(s.obs_pixels);
     s.has_obs = false;
     s.in_flight = true;
@@ -148,9 +169,12 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
 
 void RolloutCollector::check_silence() {
   const auto now = Clock::now();
-  std::string silent;
+  std::string silent, stateless;
   for (size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
+    const bool no_state = s.running && s.has_obs && !observation_ready(s);
+    if (no_state && seconds(now - s.waiting_since) >= options_.wait_timeout_s)
+      stateless += (stateless.empty() ? "" : ", ") + std::to_string(driver_.env_ids()[i]);
     const bool waiting = s.reset_pending || s.in_flight || (s.running && !s.has_obs);
     if (!waiting) continue;
     if ((s.reset_pending || s.in_flight) && seconds(now - s.sent_at) >= options_.resend_s) {
@@ -161,6 +185,12 @@ void RolloutCollector::check_silence() {
     if (seconds(now - s.waiting_since) >= options_.wait_timeout_s)
       silent += (silent.empty() ? "" : ", ") + std::to_string(driver_.env_ids()[i]);
   }
+  if (!stateless.empty())
+    throw InputError("env id(s) " + stateless + " on DDS domain " + std::to_string(driver_.domain_id()) +
+                     " send observations but no vpf/path_state within " +
+                     std::to_string(static_cast<int>(options_.wait_timeout_s)) +
+                     " s: --critic-input image+state needs envs that publish it (vpf sim --mode env does; "
+                     "vpf gateway only when it knows the path: env.path or the reset's), or use --critic-input image");
   if (!silent.empty())
     throw InputError("no answer from env id(s) " + silent + " on DDS domain " + std::to_string(driver_.domain_id()) +
                      " within " + std::to_string(static_cast<int>(options_.wait_timeout_s)) +
@@ -173,6 +203,7 @@ void RolloutCollector::fill(RolloutBuffer& buffer, const PolicyFn& policy, const
                             const std::function<bool()>& should_stop) {
   const auto on_obs = [&](size_t i, const msg::Observation& o) { on_observation(i, o, buffer); };
   const auto on_res = [&](size_t i, const msg::StepResult& r) { on_result(i, r, buffer, on_episode); };
+  const auto on_state = [&](size_t i, const msg::PathState& p) { on_path_state(i, p); };
   // The update between two fills takes minutes: what waits in the readers since then
   // is not silence, so the clocks restart here (and nothing is resent before a poll).
   for (Slot& s : slots_) s.sent_at = s.waiting_since = Clock::now();
@@ -184,7 +215,7 @@ void RolloutCollector::fill(RolloutBuffer& buffer, const PolicyFn& policy, const
     bool busy = false;
     for (const Slot& s : slots_) busy = busy || s.running || s.reset_pending;
     if (!busy) break;  // budget spent, every env idle
-    driver_.poll(on_obs, on_res, std::chrono::milliseconds(5));
+    driver_.poll(on_obs, on_res, std::chrono::milliseconds(5), on_state);
     act(buffer, policy);
     check_silence();
   }
@@ -200,11 +231,12 @@ void RolloutCollector::bootstrap(RolloutBuffer& buffer, const ValueFn& value) {
   };
   const auto on_obs = [&](size_t i, const msg::Observation& o) { on_observation(i, o, buffer); };
   const auto on_res = [&](size_t, const msg::StepResult&) { ++stale_; };
+  const auto on_state = [&](size_t i, const msg::PathState& p) { on_path_state(i, p); };
   for (;;) {
     bool waiting = false;
-    for (size_t i = 0; i < slots_.size(); ++i) waiting = waiting || (needs(i) && !slots_[i].has_obs);
+    for (size_t i = 0; i < slots_.size(); ++i) waiting = waiting || (needs(i) && !observation_ready(slots_[i]));
     if (!waiting) break;
-    driver_.poll(on_obs, on_res, std::chrono::milliseconds(5));
+    driver_.poll(on_obs, on_res, std::chrono::milliseconds(5), on_state);
     check_silence();
   }
   std::vector<size_t> envs;
@@ -212,9 +244,12 @@ void RolloutCollector::bootstrap(RolloutBuffer& buffer, const ValueFn& value) {
     if (needs(i)) envs.push_back(i);
   if (envs.empty()) return;
   batch_pixels_.resize(envs.size() * kImageBytes);
-  for (size_t k = 0; k < envs.size(); ++k)
+  batch_states_.resize(envs.size());
+  for (size_t k = 0; k < envs.size(); ++k) {
     std::memcpy(batch_pixels_.data() + k * kImageBytes, slots_[envs[k]].obs_pixels.data(), kImageBytes);
-  const std::vector<float> v = value(batch_pixels_.data(), static_cast<int64_t>(envs.size()));
+    batch_states_[k] = state_of(slots_[envs[k]]);
+  }
+  const std::vector<float> v = value(batch_pixels_.data(), batch_states_.data(), static_cast<int64_t>(envs.size()));
   for (size_t k = 0; k < envs.size(); ++k) buffer.set_bootstrap(buffer.last_of_env(static_cast<uint32_t>(envs[k])), v[k]);
 }
 

@@ -33,9 +33,10 @@ struct PolicyStep {
   std::array<double, 2> action_m{};  // sent to the env
   float log_prob = 0, value = 0;
 };
-// Acts on n images (contiguous 64*64*3 RGB each).
-using PolicyFn = std::function<std::vector<PolicyStep>(const uint8_t* pixels, int64_t n)>;
-using ValueFn = std::function<std::vector<float>(const uint8_t* pixels, int64_t n)>;
+// Acts on n images (contiguous 64*64*3 RGB each) and their path states (zeros unless
+// CollectorOptions::path_state).
+using PolicyFn = std::function<std::vector<PolicyStep>(const uint8_t* pixels, const CriticState* states, int64_t n)>;
+using ValueFn = std::function<std::vector<float>(const uint8_t* pixels, const CriticState* states, int64_t n)>;
 
 struct EpisodeRecord {
   int64_t ppo_episode = 0;  // 0-based, in the order episodes ended
@@ -56,6 +57,9 @@ struct CollectorOptions {
   // A completed path: terminal (V(next) = 0), or treated like the step limit (bootstrap
   // from the critic), so the critic is not asked how far the end is [ours].
   bool completion_terminal = true;
+  // The critic sees vpf/path_state: an observation is acted on once its state has come
+  // too (the driver must read them). An env that sends none is an InputError [ours].
+  bool path_state = false;
 };
 
 class RolloutCollector {
@@ -83,6 +87,9 @@ class RolloutCollector {
     bool has_obs = false, in_flight = false;
     uint32_t obs_step = 0;
     std::vector<uint8_t> obs_pixels, act_pixels;
+    CriticState state{};           // the latest vpf/path_state of this env, for (state_episode, state_step)
+    bool has_state = false;
+    uint32_t state_episode = 0, state_step = 0;
     Transition transition;
     msg::Action action;          // last sent (resent when unanswered)
     ResetSpec reset_spec;        // last reset sent
@@ -96,6 +103,9 @@ class RolloutCollector {
   void on_observation(size_t i, const msg::Observation& o, RolloutBuffer& buffer);
   void on_result(size_t i, const msg::StepResult& r, RolloutBuffer& buffer,
                  const std::function<void(const EpisodeRecord&)>& on_episode);
+  void on_path_state(size_t i, const msg::PathState& p);
+  bool observation_ready(const Slot& s) const;  // has an observation and (if wanted) its path state
+  CriticState state_of(const Slot& s) const;
   void act(RolloutBuffer& buffer, const PolicyFn& policy);
   void check_silence();
   void bootstrap(RolloutBuffer& buffer, const ValueFn& value);
@@ -107,6 +117,7 @@ class RolloutCollector {
   int64_t episodes_started_ = 0, episodes_done_ = 0;
   uint64_t env_steps_ = 0, stale_ = 0;
   std::vector<uint8_t> batch_pixels_;
+  std::vector<CriticState> batch_states_;
 };
 
 }  // namespace vpf::trainer

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <torch/torch.h>
 
@@ -41,8 +42,15 @@ PpoAgent::PpoAgent(const std::string& file, bool resume, const PpoConfig& config
   }
   const PpoConfig& c = resume ? resumed_config : config;
   torch::manual_seed(c.seed);  // a fresh critic's weights follow from the seed
+  if (info.has_critic && !resume) {  // a PPO checkpoint as the start of a new run
+    const PpoConfig held = ppo_config_from_text(info.config_text, file + " (config)");
+    if (held.critic_input != c.critic_input)
+      throw InputError("checkpoint '" + file + "': its critic sees '" + held.critic_input + "', not '" +
+                       c.critic_input + "' (--critic-input): start from an SL checkpoint for a fresh critic, or use --critic-input " +
+                       held.critic_input);
+  }
   actor = Actor();
-  critic = Critic();
+  critic = Critic(critic_state_dims(c));
   set_channels_last(*actor, sl_config.channels_last);
   set_channels_last(*critic, sl_config.channels_last);
   const auto [actor_lr, critic_lr] = ppo_learning_rates(c, resume ? info.epoch : 0);  // SL epochs are not PPO episodes
@@ -63,8 +71,14 @@ PpoAgent::Sd PpoAgent::exploration_sd(const PpoConfig& c) const {
   return {c.noise_m / scaling.metres_per_unit(0), c.noise_m / scaling.metres_per_unit(1)};
 }
 
-torch::Tensor PpoAgent::value_of(const torch::Tensor& x) {
-  const torch::Tensor v = critic->forward(x).reshape({x.size(0)});
+torch::Tensor PpoAgent::state_input(const float* states, int64_t n) const {
+  if (critic->state_dims() == 0) return {};
+  if (!states) throw std::invalid_argument("PpoAgent: the critic sees the path state, but none was given");
+  return torch::from_blob(const_cast<float*>(states), {n, critic->state_dims()}, torch::kFloat32).clone();
+}
+
+torch::Tensor PpoAgent::value_of(const torch::Tensor& x, const torch::Tensor& state) {
+  const torch::Tensor v = critic->forward(x, state).reshape({x.size(0)});
   if (!value_norm) return v;
   return v * value_stats.sd() + value_stats.mean();
 }
@@ -90,11 +104,12 @@ torch::Tensor PpoAgent::input(const uint8_t* pixels, int64_t n) const {
   return images_to_input(raw, sl_config.channels_last);
 }
 
-ActBatch PpoAgent::act(const uint8_t* pixels, int64_t n, const Sd& noise_sd, std::mt19937_64& rng) {
+ActBatch PpoAgent::act(const uint8_t* pixels, const CriticState* states, int64_t n, const Sd& noise_sd,
+                       std::mt19937_64& rng) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = input(pixels, n);
   const torch::Tensor mean = actor->forward(x).to(torch::kFloat32).contiguous();
-  const torch::Tensor value = value_of(x).to(torch::kFloat32).contiguous();
+  const torch::Tensor value = value_of(x, state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
   // Exploration (SPEC §5): u = pi(s) + N(0, sd_d), normalised space; seeded host RNG.
   std::normal_distribution<float> noise(0.0f, 1.0f);
   torch::Tensor u = mean.clone();
@@ -115,9 +130,9 @@ ActBatch PpoAgent::act(const uint8_t* pixels, int64_t n, const Sd& noise_sd, std
   return out;
 }
 
-std::vector<float> PpoAgent::values(const uint8_t* pixels, int64_t n) {
+std::vector<float> PpoAgent::values(const uint8_t* pixels, const CriticState* states, int64_t n) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor v = value_of(input(pixels, n)).to(torch::kFloat32).contiguous();
+  const torch::Tensor v = value_of(input(pixels, n), state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
   return std::vector<float>(v.data_ptr<float>(), v.data_ptr<float>() + n);
 }
 

@@ -125,10 +125,10 @@ int run_ppo_command(int argc, const char* const* argv) {
   std::string config_line = ppo_config_text(c);
   for (char& ch : config_line) ch = ch == '\n' ? ';' : ch;
   const PpoAgent::Sd noise_sd = agent.exploration_sd(c);
-  std::fprintf(stderr, "vpf train ppo: %s %s: %s-frame actor, %s critic, episodes %lld..%lld, %d thread(s)\n  %s\n"
+  std::fprintf(stderr, "vpf train ppo: %s %s: %s-frame actor, %s critic (sees %s), episodes %lld..%lld, %d thread(s)\n  %s\n"
                "  exploration sd %.4g / %.4g normalised = %.2f / %.2f mm per step\n  config: %s\n",
                resume ? "resuming" : "starting from", start_file.c_str(), agent.sl_config.action_frame.c_str(),
-               agent.critic_loaded ? "its" : "a fresh", static_cast<long long>(first_episode),
+               agent.critic_loaded ? "its" : "a fresh", c.critic_input.c_str(), static_cast<long long>(first_episode),
                static_cast<long long>(c.epochs - 1), o.threads, agent.scaling.describe().c_str(), noise_sd[0],
                noise_sd[1], noise_sd[0] * agent.scaling.metres_per_unit(0) * 1e3,
                noise_sd[1] * agent.scaling.metres_per_unit(1) * 1e3, config_line.c_str());
@@ -137,7 +137,8 @@ int run_ppo_command(int argc, const char* const* argv) {
   Participant participant(dds_options_from(args, "vpf train"));
   std::unique_ptr<StatusPublisher> status;
   if (o.publish_status) status = std::make_unique<StatusPublisher>(participant);
-  EnvDriver driver(participant, o.env_ids);
+  const bool critic_sees_state = critic_state_dims(c) > 0;
+  EnvDriver driver(participant, o.env_ids, critic_sees_state);
   driver.wait_matched(std::chrono::milliseconds(static_cast<int64_t>(std::min(o.wait_timeout_s, 5.0) * 1000)));
   CollectorOptions co;
   co.reset.path = c.path;
@@ -150,19 +151,22 @@ int run_ppo_command(int argc, const char* const* argv) {
   co.episodes_done = first_episode;
   co.frame = agent.sl_config.action_frame == "camera" ? msg::FRAME_CAMERA : msg::FRAME_WORKBENCH;
   co.wait_timeout_s = o.wait_timeout_s;
+  co.path_state = critic_sees_state;
   RolloutCollector collector(driver, co);
 
   // ---- Storage, logs, randomness (from seed and the episode reached: resumable)
   RolloutBuffer buffer(c.buffer_size, static_cast<int64_t>(o.env_ids.size()));
   PpoLogs logs(o.out_dir, first_episode);
   std::mt19937_64 rng(c.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(first_episode) + 1);
-  const PolicyFn policy = [&](const uint8_t* pixels, int64_t n) {
-    const ActBatch a = agent.act(pixels, n, noise_sd, rng);
+  const PolicyFn policy = [&](const uint8_t* pixels, const CriticState* states, int64_t n) {
+    const ActBatch a = agent.act(pixels, states, n, noise_sd, rng);
     std::vector<PolicyStep> steps(n);
     for (int64_t i = 0; i < n; ++i) steps[i] = {a.action[i], a.mean[i], a.action_m[i], a.log_prob[i], a.value[i]};
     return steps;
   };
-  const ValueFn value = [&](const uint8_t* pixels, int64_t n) { return agent.values(pixels, n); };
+  const ValueFn value = [&](const uint8_t* pixels, const CriticState* states, int64_t n) {
+    return agent.values(pixels, states, n);
+  };
   int64_t update = logs.updates_before(), episodes_in_update = 0, last_checkpoint_episodes = first_episode;
   double returns_in_update = 0;
   const auto on_episode = [&](const EpisodeRecord& e) {

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "pipeline/errors.h"
+#include "trainer/learning/ppo_rollout.h"
 #include "trainer/learning/realism_option.h"
 
 namespace vpf::trainer {
@@ -79,6 +80,10 @@ const std::vector<Field>& fields() {
        &PpoConfig::critic_warmup, 0, 1e6, nullptr, true, "0"},
       {"clip-value-loss", "clip_value_loss", "", "clip the value loss like the policy ratio [ours, CleanRL option]",
        &PpoConfig::clip_value_loss, 0, 0, nullptr, true},
+      {"critic-input", "critic_input", "image|image+state",
+       "what the critic sees: the image (SPEC Table III), or also the envs' vpf/path_state (lateral offset, heading "
+       "error, arc length to go, progress; an asymmetric critic, no policy sees it) [ours]",
+       &PpoConfig::critic_input, 0, 0, "image|image+state", true, "image"},
       {"lr-switch-episode", "lr_switch_episode", "E", "episode where the learning rates drop (SPEC §5: 150)",
        &PpoConfig::lr_switch_episode, 0, 1e9},
       {"actor-lr", "actor_lr", "LR", "actor Adam rate before the switch (SPEC §5: 1e-6)", &PpoConfig::actor_lr, 0, 1},
@@ -159,6 +164,8 @@ std::string legacy_direction(const std::string& v) {  // checkpoints before "+x|
 }  // namespace
 
 int direction_sign(const PpoConfig& c) { return c.direction == "+x" ? 1 : c.direction == "-x" ? -1 : 0; }
+
+int64_t critic_state_dims(const PpoConfig& c) { return c.critic_input == "image+state" ? kCriticStateDims : 0; }
 
 std::pair<double, double> ppo_learning_rates(const PpoConfig& c, int64_t episode) {
   if (episode < c.lr_switch_episode) return {c.actor_lr, c.critic_lr};

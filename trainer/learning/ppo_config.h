@@ -52,6 +52,8 @@ struct PpoConfig {
   int64_t critic_epochs = 8;        // critic passes over the buffer per update (cheap: Table III is small)
   int64_t critic_warmup = 2;        // first updates of a fresh critic train it alone, the actor frozen
   bool clip_value_loss = false;     // CleanRL's optional clipped value loss
+  std::string critic_input = "image";  // image (SPEC Table III), or image+state: an asymmetric critic
+                                    // that also sees vpf/path_state (the sim's; no policy sees it)
   // ---- learning rates by PPO episode e (SPEC §5: e < 150: actor 1e-6, critic 2e-6; else 5e-7 / 1e-6)
   int64_t lr_switch_episode = 150;
   double actor_lr = 1e-6, actor_lr_late = 5e-7;
@@ -68,6 +70,9 @@ struct PpoConfig {
 
 // +1, -1, or 0 (alternate) for config.direction.
 int direction_sign(const PpoConfig& config);
+
+// State inputs of the critic beside the image: 0, or kCriticStateDims for image+state.
+int64_t critic_state_dims(const PpoConfig& config);
 
 // PPO learning rates (actor, critic) for 0-based PPO episode `episode`.
 std::pair<double, double> ppo_learning_rates(const PpoConfig& config, int64_t episode);

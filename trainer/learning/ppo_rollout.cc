@@ -12,6 +12,7 @@ RolloutBuffer::RolloutBuffer(int64_t capacity, int64_t env_count)
       pixels_(static_cast<size_t>(capacity) * kImageBytes),
       actions_(static_cast<size_t>(capacity) * kActionDims),
       means_(static_cast<size_t>(capacity) * kActionDims),
+      states_(static_cast<size_t>(capacity) * kCriticStateDims),
       log_probs_(capacity),
       values_(capacity),
       rewards_(capacity),
@@ -30,6 +31,7 @@ void RolloutBuffer::add(const Transition& t, const uint8_t* pixels, float reward
   actions_[i * kActionDims + 1] = t.action[1];
   means_[i * kActionDims + 0] = t.mean[0];
   means_[i * kActionDims + 1] = t.mean[1];
+  std::memcpy(states_.data() + i * kCriticStateDims, t.state.data(), sizeof(CriticState));
   log_probs_[i] = t.log_prob;
   values_[i] = t.value;
   rewards_[i] = reward;

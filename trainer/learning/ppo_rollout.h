@@ -13,6 +13,11 @@
 namespace vpf::trainer {
 
 constexpr int kActionDims = 2;
+// The path state an asymmetric critic sees beside the image [ours]: vpf/path_state's lateral
+// offset, heading error, arc length to go and progress, scaled to O(1) (data/path_state_features.h).
+// Zeros when the critic sees the image alone.
+constexpr int kCriticStateDims = 4;
+using CriticState = std::array<float, kCriticStateDims>;
 
 enum class StepEnd : uint8_t {
   none,       // the episode goes on (or the buffer cut it: bootstrap from the next observation)
@@ -26,6 +31,7 @@ struct Transition {  // one step as acting saw it, before the env answered
   std::array<float, kActionDims> action{};  // unclipped u in normalised space
   std::array<float, kActionDims> mean{};    // the policy's mean mu(s), normalised
   float log_prob = 0, value = 0;
+  CriticState state{};  // what the critic saw beside the image (zeros: it sees the image alone)
 };
 
 class RolloutBuffer {
@@ -49,6 +55,7 @@ class RolloutBuffer {
   const uint8_t* pixels() const { return pixels_.data(); }
   const float* actions() const { return actions_.data(); }  // [capacity][2]
   const float* means() const { return means_.data(); }      // [capacity][2]
+  const float* states() const { return states_.data(); }    // [capacity][kCriticStateDims]
   const std::vector<float>& distances_m() const { return distances_m_; }
   const std::vector<float>& log_probs() const { return log_probs_; }
   const std::vector<float>& values() const { return values_; }
@@ -61,7 +68,7 @@ class RolloutBuffer {
  private:
   int64_t capacity_, size_ = 0;
   std::vector<uint8_t> pixels_;
-  std::vector<float> actions_, means_, log_probs_, values_, rewards_, distances_m_, bootstrap_;
+  std::vector<float> actions_, means_, states_, log_probs_, values_, rewards_, distances_m_, bootstrap_;
   std::vector<StepEnd> ends_;
   std::vector<int64_t> next_;
   std::vector<int64_t> last_of_env_;

@@ -20,12 +20,17 @@ torch::Tensor tensor_of(const float* p, std::vector<int64_t> shape) {
   return torch::from_blob(const_cast<float*>(p), shape, torch::kFloat32).clone();
 }
 
-// The critic's (de-normalised) values of every image, without gradients.
-std::vector<float> critic_values(PpoAgent& agent, const torch::Tensor& images) {
+// Rows of a batch input; an absent input (the image-only critic's state) stays absent.
+torch::Tensor rows(const torch::Tensor& t, const torch::Tensor& index) { return t.defined() ? t.index_select(0, index) : t; }
+torch::Tensor rows(const torch::Tensor& t, int64_t from, int64_t to) { return t.defined() ? t.slice(0, from, to) : t; }
+
+// The critic's (de-normalised) values of every input, without gradients.
+std::vector<float> critic_values(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& states) {
   torch::NoGradGuard no_grad;
   std::vector<float> out;
   for (int64_t from = 0; from < images.size(0); from += kEvalBatch) {
-    const torch::Tensor v = agent.value_of(images.slice(0, from, std::min(images.size(0), from + kEvalBatch)))
+    const int64_t to = std::min(images.size(0), from + kEvalBatch);
+    const torch::Tensor v = agent.value_of(images.slice(0, from, to), rows(states, from, to))
                                 .to(torch::kFloat32).contiguous();
     out.insert(out.end(), v.data_ptr<float>(), v.data_ptr<float>() + v.numel());
   }
@@ -49,9 +54,10 @@ torch::Tensor actor_mean(PpoAgent& agent, const torch::Tensor& images, Precision
   return agent.actor->forward(images).to(torch::kFloat32);
 }
 
-torch::Tensor critic_output(PpoAgent& agent, const torch::Tensor& images, Precision precision) {
+torch::Tensor critic_output(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& states,
+                            Precision precision) {
   const AutocastScope autocast(precision);
-  return agent.critic->forward(images).reshape({images.size(0)}).to(torch::kFloat32);
+  return agent.critic->forward(images, states).reshape({images.size(0)}).to(torch::kFloat32);
 }
 
 // The behaviour policy's log-probs recomputed in the update's precision: the rollout's fp32
@@ -100,6 +106,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
 
   // The whole batch as tensors, once (1024 images = 50 MB of float input).
   const torch::Tensor images = agent.input(buffer.pixels(), n);
+  const torch::Tensor states = agent.state_input(buffer.states(), n);  // undefined: the critic sees images only
   const torch::Tensor actions = tensor_of(buffer.actions(), {n, kActionDims});
   const Precision precision = parse_precision(c.precision, "precision");
   const torch::Tensor old_log_prob = precision == Precision::fp32
@@ -112,7 +119,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
 
   // 3. Diagnostics before the update.
   s.explained_variance = explained_variance(buffer.values(), gae.returns, n);
-  s.critic_loss_before = critic_loss(agent, critic_values(agent, images), gae.returns);
+  s.critic_loss_before = critic_loss(agent, critic_values(agent, images, states), gae.returns);
   s.buffer = buffer_diagnostics(buffer, gae.advantages, sd, c.reward_scale);
   const std::vector<torch::Tensor> actor_before = agent.actor_snapshot();
 
@@ -160,7 +167,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
     shuffle_into(order, rng);
     for (int64_t from = 0; from < n; from += c.minibatch_size) {
       const torch::Tensor idx = minibatch(from);
-      const torch::Tensor new_value = critic_output(agent, images.index_select(0, idx), precision);
+      const torch::Tensor new_value = critic_output(agent, images.index_select(0, idx), rows(states, idx), precision);
       const torch::Tensor vl = value_loss(new_value, old_value.index_select(0, idx), target_t.index_select(0, idx),
                                           c.clip_value_loss, c.clip_eps);
       agent.critic_optimizer->zero_grad();
@@ -175,7 +182,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
   agent.critic->eval();
 
   // 6. Diagnostics after the update.
-  const std::vector<float> values_after = critic_values(agent, images);
+  const std::vector<float> values_after = critic_values(agent, images, states);
   s.critic_loss_after = critic_loss(agent, values_after, gae.returns);
   s.explained_variance_after = explained_variance(values_after, gae.returns, n);
   s.actor_step_l2 = agent.actor_distance_to(actor_before);

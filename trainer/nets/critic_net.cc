@@ -18,7 +18,7 @@ nn::MaxPool2d pool2x2() { return nn::MaxPool2d(nn::MaxPool2dOptions(2)); }
 }  // namespace
 
 // SPEC Table III, row by row.
-CriticImpl::CriticImpl() {
+CriticImpl::CriticImpl(int64_t state_dims) : state_dims_(state_dims) {
   nn::Sequential s;
   s->push_back("conv1", conv3x3(kImageChannels, 32));  // 64 -> 62
   s->push_back("relu1", nn::ReLU());
@@ -30,12 +30,25 @@ CriticImpl::CriticImpl() {
   s->push_back("relu3", nn::ReLU());
   s->push_back("pool3", pool2x2());  // 12 -> 6
   s->push_back("flatten", nn::Flatten());  // 6 * 6 * 32 = 1152
-  s->push_back("dense1", nn::Linear(1152, 128));
+  s->push_back("dense1", nn::Linear(1152 + state_dims, 128));
   s->push_back("relu4", nn::ReLU());
   s->push_back("dense2", nn::Linear(128, 1));
   layers_ = register_module("layers", s);
 }
 
-torch::Tensor CriticImpl::forward(const torch::Tensor& images) { return layers_->forward(images); }
+torch::Tensor CriticImpl::forward(const torch::Tensor& images, const torch::Tensor& state) {
+  if (state_dims_ == 0) return layers_->forward(images);
+  torch::Tensor x = images;
+  bool flattened = false;
+  for (auto& layer : *layers_) {
+    x = layer.forward(x);
+    // After "flatten" (the only 2-D output before the dense layers), in x's dtype (bf16 under autocast).
+    if (!flattened && x.dim() == 2) {
+      x = torch::cat({x, state.to(x.scalar_type())}, 1);
+      flattened = true;
+    }
+  }
+  return x;
+}
 
 }  // namespace vpf::trainer
