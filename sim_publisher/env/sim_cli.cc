@@ -84,7 +84,11 @@ void add_sim_options(CliArgs& a) {
   a.add_option("env-id", "K", "id of this environment (several sims can share a domain)", "0");
   a.add_option("robot", "irb4600|kr6r900", "robot model (its URDF ships in sim_publisher/robots)", d.robot);
   a.add_option("urdf", "FILE", "use this URDF instead of the shipped one");
-  a.add_option("path", "train|test|FILE.csv", "path to follow (CSV: header x_m,y_m, metres)", d.path);
+  a.add_option("path", "train|test|NAME|generated[:S]|FILE.csv",
+               "path to follow: built-in (train, test, uturn, spiral, sarcs, corners), generated (a new random "
+               "path of lines and arcs every episode, from its seed [ours]; generated:S the path of seed S), or a CSV "
+               "file (header x_m,y_m, metres)",
+               d.path);
   a.add_option("resample", "M", "resample the path to this spacing (m)", "0");
   a.add_option("smooth", "W", "smooth the path (least squares via CHOLMOD, weight W)", "0");
   a.add_option("direction", "+x|-x|both", "travel direction; both alternates per episode (expert)", "+x");

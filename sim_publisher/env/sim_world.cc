@@ -1,6 +1,8 @@
 #include "sim_publisher/env/sim_world.h"
 
 #include <cmath>
+#include <optional>
+#include <stdexcept>
 
 #include <opencv2/core.hpp>
 
@@ -11,6 +13,7 @@
 #include "sim_publisher/env/blur_camera.h"
 #include "sim_publisher/env/servo_model.h"
 #include "sim_publisher/path/builtin_paths.h"
+#include "sim_publisher/path/generated_paths.h"
 #include "sim_publisher/path/path_io.h"
 #include "sim_publisher/path/path_smoothing.h"
 #include "sim_publisher/robot/kinematics.h"
@@ -24,6 +27,16 @@ bool is_builtin(const std::string& spec) {
   for (const auto& name : builtin_path_names())
     if (spec == name) return true;
   return false;
+}
+
+// A "generated" spec names the path of one seed ("generated:S"); others name themselves.
+std::string resolved_path_spec(const std::string& spec, uint64_t seed) {
+  try {
+    const std::optional<uint64_t> generated = generated_path_seed(spec, seed);
+    return generated ? "generated:" + std::to_string(*generated) : spec;
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
 }
 
 double heading_of_first_segment(const Path& path) {
@@ -45,8 +58,8 @@ SimWorld::SimWorld(const SimConfig& config)
   // One simulation is one core: parallel rollouts come from several sims (--env-id).
   cv::setNumThreads(1);
   // Load (and so validate) the configured path now: bad input fails before any DDS wait.
-  path_file_order_ = load_path(config_.path);
-  loaded_path_spec_ = config_.path;
+  loaded_path_spec_ = resolved_path_spec(config_.path, config_.seed);
+  path_file_order_ = load_path(loaded_path_spec_);
 }
 
 SimWorld::~SimWorld() = default;
@@ -61,7 +74,10 @@ Path SimWorld::load_path(const std::string& spec) const {
   // Reach is checked with the paper's camera orientation; other yaws only turn the wrist.
   limits.reachable = [this](const Eigen::Vector2d& p) { return reachable(p, kPaperYaw_rad); };
   Path path;
-  if (is_builtin(spec)) {
+  if (const std::optional<uint64_t> generated = generated_path_seed(spec, 0)) {  // "generated:S" by now
+    path = generated_path(*generated);
+    validate_path(path, limits, "path '" + spec + "' for robot " + config_.robot);
+  } else if (is_builtin(spec)) {
     path = builtin_path(spec);
     if (config_.resample_spacing_m > 0) path = resample_path(path, config_.resample_spacing_m);
     validate_path(path, limits, "built-in path '" + spec + "' for robot " + config_.robot);
@@ -93,7 +109,8 @@ void SimWorld::rebuild_workbench(uint64_t seed) {
   else camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
 }
 
-void SimWorld::begin_episode(const std::string& path_spec, int direction, uint64_t seed, uint32_t max_steps) {
+void SimWorld::begin_episode(const std::string& requested_spec, int direction, uint64_t seed, uint32_t max_steps) {
+  const std::string path_spec = resolved_path_spec(requested_spec, seed);  // "generated": this episode's draw
   const bool new_path = path_spec != loaded_path_spec_ || !has_camera();
   if (path_spec != loaded_path_spec_) {
     path_file_order_ = load_path(path_spec);

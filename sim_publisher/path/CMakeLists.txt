@@ -4,6 +4,7 @@ add_library(vpf_path STATIC
   builtin_paths.cc
   curve_builder.cc
   extra_paths.cc
+  generated_paths.cc
   path_geometry.cc
   path_io.cc
   path_pieces.cc

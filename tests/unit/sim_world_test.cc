@@ -4,6 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
+#include "pipeline/errors.h"
+
 #include "sim_publisher/path/builtin_paths.h"
 #include "sim_publisher/path/path_io.h"
 
@@ -88,6 +92,30 @@ TEST(SimWorld, CameraSeesTheLineUnderTheTcp) {
   const uint8_t* corner = rgb;
   EXPECT_NEAR(corner[0], 0x8C, 12);  // background #8C99AA
   EXPECT_NEAR(corner[2], 0xAA, 12);
+}
+
+// --path generated: every episode draws its own path from its seed (and redraws the bench),
+// and the expert completes each in both directions (the wrist never winds out of range).
+TEST(SimWorld, GeneratedPathsChangePerEpisodeAndAreFollowed) {
+  SimConfig config;
+  config.path = "generated";
+  SimWorld world(config);
+  std::set<std::string> names;
+  for (uint64_t seed = 1; seed <= 4; ++seed)
+    for (int direction : {+1, -1}) {
+      world.begin_episode("generated", direction, seed);
+      names.insert(world.path().name);
+      StepOutcome outcome;
+      while (!world.expert_done()) outcome = world.apply(world.expert_step(true), true, 0.0);
+      EXPECT_EQ(outcome.reason, msg::END_PATH_COMPLETE) << "seed " << seed << " direction " << direction;
+      EXPECT_LT(world.episode().mean_distance_m(), 0.5e-3);
+    }
+  EXPECT_EQ(names, (std::set<std::string>{"generated:1", "generated:2", "generated:3", "generated:4"}));
+  world.begin_episode("generated:3", +1, 99);  // a fixed draw, whatever the episode's seed
+  EXPECT_EQ(world.path().name, "generated:3");
+  SimConfig bad;
+  bad.path = "generated:x";
+  EXPECT_THROW(SimWorld{bad}, InputError);
 }
 
 TEST(SimWorld, UnknownRobotAndBadPathAreRefused) {
