@@ -50,8 +50,8 @@ int main(int argc, char** argv) {
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
     args.add_option("recipe", "paper|general",
-                    "training data: paper (drawn workbench, docs/paper.md §4) or general [ours]: randomised workbenches and "
-                    "corrective samples (generalises to unseen workbenches; README, Variants)",
+                    "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
+                    "generated path per episode, randomised workbenches and corrective samples (README, Variants)",
                     "paper");
     args.add_option("precision", "fp32|bf16",
                     "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (2.5x faster here)", "fp32");

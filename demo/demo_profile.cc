@@ -119,9 +119,14 @@ void set_precision(DemoProfile& p, const std::string& precision) {
 void set_recipe(DemoProfile& p, const std::string& recipe) {
   if (recipe != "paper" && recipe != "general")
     throw UsageError("option '--recipe' must be paper or general, got '" + recipe + "'");
+  const bool was_general = p.recipe == "general";
   p.recipe = recipe;
   p.collect_sim_args.clear();
   p.env_sim_args.clear();
+  if (was_general && p.train_path == "generated") {  // back to the paper's data
+    p.train_path = "train";
+    p.collect_episodes = 2;
+  }
   if (recipe == "general") {
     // Measured (README, Variants; one seed, ideal cell): randomised + corrective SL-16 completed
     // 38/40 runs on unseen workbenches against 24/40 for the drawn-bench recipe, and matched
@@ -129,6 +134,13 @@ void set_recipe(DemoProfile& p, const std::string& recipe) {
     p.collect_sim_args = {"--randomise", "--corrective", "1"};
     p.env_sim_args = {"--randomise"};
     p.sl_s *= 2;
+    // A new generated path per episode (lines, arcs of 5-30 cm, corners) instead of the one
+    // training path: 8 episodes of ~100 steps give about the training path's 722 pairs.
+    // The smoke profile keeps its short path.
+    if (p.train_path == "train") {
+      p.train_path = "generated";
+      p.collect_episodes = 8;
+    }
   }
 }
 

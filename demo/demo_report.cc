@@ -26,7 +26,9 @@ std::string budgets_text(const DemoProfile& p) {
   out << "- profile `" << p.name << "`\n"
       << "- collection: " << p.collect_episodes << " expert episode(s) on path `" << p.train_path
       << "`, directions alternating +x / -x, recipe `" << p.recipe << "`"
-      << (p.recipe == "general" ? " (randomised workbench per episode + 1 corrective sample per step)" : " (drawn workbench)")
+      << (p.recipe == "general"
+              ? " (a generated path and a randomised workbench per episode + 1 corrective sample per step)"
+              : " (drawn workbench)")
       << (p.max_samples ? ", capped at " + std::to_string(p.max_samples) + " (image, action) pairs" : "") << "\n"
       << "- SL-only (" << sl_only_label(p) << "): " << 2 * p.sl_half_epochs << " epochs of `vpf train sl`"
       << " (SPEC §4 defaults otherwise: batch 32, MAE, Adam, ±10 % brightness, 90/10 split)\n"

@@ -71,8 +71,15 @@ TEST(DemoProfile, GeneralRecipeRandomisesAndAddsCorrectiveSamples) {
   set_recipe(p, "general");
   EXPECT_EQ(p.collect_sim_args, (std::vector<std::string>{"--randomise", "--corrective", "1"}));
   EXPECT_EQ(p.env_sim_args, (std::vector<std::string>{"--randomise"}));
+  EXPECT_EQ(p.train_path, "generated");  // a new path per episode, for collection and PPO
+  EXPECT_EQ(p.collect_episodes, 8u);
   set_recipe(p, "paper");
   EXPECT_TRUE(p.collect_sim_args.empty() && p.env_sim_args.empty());
+  EXPECT_EQ(p.train_path, "train");
+  EXPECT_EQ(p.collect_episodes, 2u);
+  DemoProfile smoke = profile_named("smoke");
+  set_recipe(smoke, "general");
+  EXPECT_EQ(smoke.train_path, "smoke");
   EXPECT_THROW(set_recipe(p, "fancy"), UsageError);
 }
 
