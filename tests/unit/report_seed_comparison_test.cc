@@ -42,7 +42,7 @@ TEST(SeedComparison, StudentQuantileMatchesTables) {
 }
 
 TEST(SeedComparison, OneOutcomePerSeedWithCiAndTests) {
-  const std::vector<SeedArm> arms = {arm("SL", {4, 5, 6}), arm("hybrid", {1, 2, 3})};
+  const std::vector<SeedArm> arms = {arm("SL", {4, 5, 6}), arm("hybrid", {1, 3, 2})};
   const std::vector<ArmStats> s = compare_seeds(arms, "SL");
   ASSERT_EQ(s.size(), 2u);
   EXPECT_TRUE(s[0].baseline);
@@ -54,11 +54,20 @@ TEST(SeedComparison, OneOutcomePerSeedWithCiAndTests) {
   // fully separated: 2 / C(6, 3) = 0.1.
   EXPECT_NEAR(s[1].welch_p, 0.02131, 1e-4);
   EXPECT_NEAR(s[1].mann_whitney_p, 0.1, 1e-12);
+  // Paired by seed: differences -3, -2, -4, mean -3, sd 1, t = -3 sqrt(3) = -5.196, df 2;
+  // for df 2 the two-sided p is 1 - |t| / sqrt(2 + t^2) = 1 - 5.196 / sqrt(29) = 0.03510.
+  EXPECT_NEAR(s[1].paired_p, 0.035099, 1e-5);
+  EXPECT_DOUBLE_EQ(s[1].paired_mean_diff_mm, -3.0);
+  EXPECT_TRUE(std::isnan(s[0].paired_p));
+  EXPECT_DOUBLE_EQ(paired_t_p({1, 2}, {0, 1}), 0.0);  // every difference +1
+  EXPECT_DOUBLE_EQ(paired_t_p({1, 2}, {1, 2}), 1.0);
+  EXPECT_TRUE(std::isnan(paired_t_p({1, 2, 3}, {1, 2})));
   EXPECT_EQ(s[1].runs, 12u);
   EXPECT_EQ(s[1].distinct_runs, 3u);  // the 4 runs of each seed are copies
   EXPECT_DOUBLE_EQ(s[1].completion.mean, 1.0);
   const std::string md = format_seed_table_markdown(s);
   EXPECT_NE(md.find("| hybrid | 3 | 2.00 ± 2.48 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| -3.00, 0.035 |"), std::string::npos) << md;
   EXPECT_NE(md.find("SL (baseline)"), std::string::npos) << md;
   EXPECT_NE(md.find("One outcome per training seed"), std::string::npos) << md;
   const std::string json = seed_table_json(s, arms).dump();

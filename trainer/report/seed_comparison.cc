@@ -111,6 +111,16 @@ double student_t_quantile(double p, double df) {
   return 0.5 * (lo + hi);
 }
 
+double paired_t_p(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size() || a.size() < 2) return kNaN;
+  std::vector<double> diff;
+  for (std::size_t i = 0; i < a.size(); ++i) diff.push_back(a[i] - b[i]);
+  const Summary d = summarise(diff);
+  if (d.sd == 0) return d.mean == 0 ? 1.0 : 0.0;
+  const double n = static_cast<double>(d.n);
+  return student_t_two_sided_p(d.mean / (d.sd / std::sqrt(n)), n - 1);
+}
+
 std::vector<ArmStats> compare_seeds(const std::vector<SeedArm>& arms, const std::string& baseline) {
   std::vector<ArmStats> out;
   for (const SeedArm& arm : arms) out.push_back(stats_of(arm));
@@ -124,9 +134,11 @@ std::vector<ArmStats> compare_seeds(const std::vector<SeedArm>& arms, const std:
   out[base].baseline = true;
   for (ArmStats& s : out) {
     if (s.baseline) {
-      s.welch_p = s.mann_whitney_p = kNaN;
+      s.welch_p = s.mann_whitney_p = s.paired_p = s.paired_mean_diff_mm = kNaN;
       continue;
     }
+    s.paired_p = paired_t_p(s.seed_error_mm, out[base].seed_error_mm);
+    s.paired_mean_diff_mm = std::isfinite(s.paired_p) ? s.error_mm.mean - out[base].error_mm.mean : kNaN;
     const bool testable = s.seed_error_mm.size() >= 2 && out[base].seed_error_mm.size() >= 2;
     s.welch_p = testable ? welch_t_test(s.seed_error_mm, out[base].seed_error_mm).p_value : kNaN;
     s.mann_whitney_p = mann_whitney_u(s.seed_error_mm, out[base].seed_error_mm).p_value;
@@ -137,8 +149,8 @@ std::vector<ArmStats> compare_seeds(const std::vector<SeedArm>& arms, const std:
 std::string format_seed_table_markdown(const std::vector<ArmStats>& stats) {
   std::ostringstream out;
   out << "| arm | seeds | error (mm), mean ± 95 % CI | SD | min–max | completed, mean ± 95 % CI | duration (s) | "
-         "distinct runs | p Welch | p Mann–Whitney |\n"
-      << "|---|---|---|---|---|---|---|---|---|---|\n";
+         "distinct runs | p Welch | p Mann–Whitney | paired: mean diff (mm), p |\n"
+      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const ArmStats& s : stats) {
     out << "| " << s.name << (s.baseline ? " (baseline)" : "") << " | " << s.error_mm.n << " | "
         << number(s.error_mm.mean) << " ± " << number(s.error_ci95_mm) << " | " << number(s.error_mm.sd) << " | "
@@ -146,10 +158,15 @@ std::string format_seed_table_markdown(const std::vector<ArmStats>& stats) {
         << number(100 * s.completion.mean, "%.0f") << " % ± " << number(100 * s.completion_ci95, "%.0f") << " | "
         << number(s.duration_mean_s) << " | " << s.distinct_runs << " of " << s.runs << " | "
         << (s.baseline ? "–" : p_text(s.welch_p)) << " | " << (s.baseline ? "–" : p_text(s.mann_whitney_p))
+        << " | "
+        << (s.baseline || !std::isfinite(s.paired_p)
+                ? std::string("–")
+                : number(s.paired_mean_diff_mm, "%+.2f") + ", " + p_text(s.paired_p))
         << " |\n";
   }
   out << "\nOne outcome per training seed (the mean of its runs' mean errors): runs of one policy are not "
-         "independent. CI: Student's t, n − 1 df. Tests: per-seed errors against the baseline, two-sided.\n";
+         "independent. CI: Student's t, n − 1 df. Tests: per-seed errors against the baseline, two-sided; "
+         "paired: t-test on the per-seed differences, the i-th file of each arm being the same training seed.\n";
   return out.str();
 }
 
@@ -165,7 +182,8 @@ JsonValue seed_table_json(const std::vector<ArmStats>& stats, const std::vector<
         {"error_mean_mm", s.error_mm.mean}, {"error_sd_mm", s.error_mm.sd}, {"error_ci95_mm", s.error_ci95_mm},
         {"completion_mean", s.completion.mean}, {"completion_ci95", s.completion_ci95},
         {"duration_mean_s", s.duration_mean_s}, {"runs", s.runs}, {"distinct_runs", s.distinct_runs},
-        {"welch_p", s.welch_p}, {"mann_whitney_p", s.mann_whitney_p}});
+        {"welch_p", s.welch_p}, {"mann_whitney_p", s.mann_whitney_p}, {"paired_t_p", s.paired_p},
+        {"paired_mean_diff_mm", s.paired_mean_diff_mm}});
   }
   return JsonValue(JsonValue::Object{{"comparison", "across training seeds"}, {"arms", JsonValue(std::move(out))}});
 }

@@ -6,7 +6,11 @@
 // mean errors (and its completion rate, and the mean duration of its completed runs).
 // Per arm: the seeds' mean, SD and 95 % confidence interval of the mean (Student's t,
 // n - 1 df); against the baseline arm: Welch's t-test and Mann-Whitney U on the per-seed
-// errors. The table says how many distinct run outcomes each arm's files held.
+// errors; and, when both arms list the same number of files, a paired t-test on the per-seed
+// differences [ours]: the i-th file of every arm must then be the same training seed (the demo
+// writes them so), which shares that seed's data and, for the hybrid, its SL start, so the
+// seed-to-seed spread largely cancels. The table says how many distinct run outcomes each
+// arm's files held.
 //
 // `vpf eval --seeds [--baseline ARM] [--markdown OUT.md] [--json OUT.json]
 //  'ARM=A.json,B.json,...' ...` prints it (Markdown) and writes the files. Exit status
@@ -38,12 +42,18 @@ struct ArmStats {
   std::size_t runs = 0, distinct_runs = 0;  // runs in the files, and how many differ
   bool baseline = false;
   double welch_p = 1, mann_whitney_p = 1;   // per-seed errors against the baseline arm
+  double paired_p = 1;                      // paired t on per-seed differences (NaN: not paired)
+  double paired_mean_diff_mm = 0;           // mean of (this arm - baseline) per seed
 };
 
 // t such that P(T <= t) = p for Student's t with df degrees of freedom (bisection on the
 // CDF, as precise as the CDF: |error| < 1e-6). Throws std::invalid_argument unless
 // 0 < p < 1 and df > 0.
 double student_t_quantile(double p, double df);
+
+// Two-sided paired t-test of a against b (equal sizes >= 2): p of the mean difference; 0 or 1
+// when every difference is the same (nonzero or zero). NaN for other sizes.
+double paired_t_p(const std::vector<double>& a, const std::vector<double>& b);
 
 // The statistics of every arm; baseline: an arm's name, empty = the first arm.
 // Throws std::invalid_argument for an unknown baseline or an arm without files.
