@@ -49,10 +49,11 @@ int main(int argc, char** argv) {
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
-    args.add_option("recipe", "paper|general",
+    args.add_option("recipe", "auto|paper|general",
                     "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
-                    "generated path per episode, randomised workbenches and corrective samples (README, Variants)",
-                    "paper");
+                    "generated path per episode, randomised workbenches and corrective samples (README, Variants); auto: "
+                    "general in the ideal cell, paper under --realism (where general was measured to fail)",
+                    "auto");
     args.add_option("precision", "fp32|bf16",
                     "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (2.5x faster here)", "fp32");
     args.add_option("realism", "NAME[:KEY=V,..]",
@@ -66,7 +67,6 @@ int main(int argc, char** argv) {
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
     vpf::demo::override_seeds(options.profile, args.get_int("seeds"), args.get_int("first-seed"));
     vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
-    vpf::demo::set_recipe(options.profile, args.get("recipe"));
     vpf::demo::set_precision(options.profile, args.get("precision"));
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)
@@ -82,7 +82,9 @@ int main(int argc, char** argv) {
       std::fputs(vpf::sim::realism_help_text().c_str(), stdout);
       return vpf::kExitOk;
     }
-    vpf::sim::parse_realism(options.realism);  // one UsageError before any child starts
+    // One UsageError before any child starts.
+    const bool ideal_cell = vpf::sim::parse_realism(options.realism).is_ideal();
+    vpf::demo::set_recipe(options.profile, vpf::demo::resolved_recipe(args.get("recipe"), ideal_cell));
     options.bin_dir = own_bin_dir();
     options.command_line = "vpf demo";
     for (int i = 1; i < argc; ++i) options.command_line += std::string(" ") + argv[i];

@@ -55,7 +55,7 @@ DemoProfile profile_named(const std::string& name) {
   if (name == "smoke") {
     // Every stage once, as small as it goes: a 30-waypoint path, 2 SL epochs, one PPO
     // update, 2 runs.
-    p.train_path = p.eval_path = "smoke";
+    p.train_path = p.eval_path = p.ppo_path = "smoke";
     p.collect_episodes = 2;
     p.sl_half_epochs = 1;
     p.ppo_epochs = 1;
@@ -116,6 +116,11 @@ void set_precision(DemoProfile& p, const std::string& precision) {
   }
 }
 
+std::string resolved_recipe(const std::string& recipe, bool ideal_cell) {
+  if (recipe == "auto") return ideal_cell ? "general" : "paper";
+  return recipe;
+}
+
 void set_recipe(DemoProfile& p, const std::string& recipe) {
   if (recipe != "paper" && recipe != "general")
     throw UsageError("option '--recipe' must be paper or general, got '" + recipe + "'");
@@ -133,13 +138,16 @@ void set_recipe(DemoProfile& p, const std::string& recipe) {
     // SL-48 on the drawn bench. The corrective samples double the pairs (and SL's time).
     p.collect_sim_args = {"--randomise", "--corrective", "1"};
     p.env_sim_args = {"--randomise"};
-    p.sl_s *= 2;
     // A new generated path per episode (lines, arcs of 5-30 cm, corners) instead of the one
-    // training path: 8 episodes of ~100 steps give about the training path's 722 pairs.
-    // The smoke profile keeps its short path.
+    // training path (PPO keeps the training path: ppo_path): 8 episodes gave 514 on-path pairs (+ as many corrective) against the
+    // training path's 722, and SL epochs of 14 s against 9.4 s (bf16, measured 2026-12-17).
+    // The smoke profile keeps its short path (its pairs simply double).
     if (p.train_path == "train") {
       p.train_path = "generated";
       p.collect_episodes = 8;
+      p.sl_s *= 1.5;
+    } else {
+      p.sl_s *= 2;
     }
   }
 }

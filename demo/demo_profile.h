@@ -16,13 +16,17 @@ namespace vpf::demo {
 struct DemoProfile {
   std::string name;
   // Collection: the sim's expert on the training path, both directions alternating.
-  std::string train_path = "train";  // "train", or "smoke": a short CSV the demo writes
+  std::string train_path = "train";  // "train", "generated" (recipe general), or "smoke": a short CSV the demo writes
+  // PPO's episodes: the training path even in the general recipe, because an episode is the
+  // unit of PPO's budget (SPEC §6) and generated episodes are short (12 of them measured 654
+  // steps: one buffer, all critic warm-up, the actor never moved).
+  std::string ppo_path = "train";
   uint32_t collect_episodes = 2;
   uint64_t max_samples = 0;          // 0: every pair of those episodes
   // The training recipe (set_recipe): "paper" collects on the drawn workbench alone
   // (docs/paper.md §4);
-  // "general" [ours] randomises the workbench per episode and adds a corrective sample per
-  // step (both for the expert's collection, the workbench also for PPO's env sims).
+  // "general" [ours] collects on generated paths, randomises the workbench per episode and adds
+  // a corrective sample per step (the workbench also for PPO's env sims).
   std::string recipe = "paper";
   std::vector<std::string> collect_sim_args, env_sim_args;
   // SL-only trains 2 N epochs; its epoch-N checkpoint is where PPO starts (SPEC §6).
@@ -82,6 +86,11 @@ void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs
 void set_precision(DemoProfile& p, const std::string& precision);
 
 // `--recipe paper|general` (above); throws UsageError for anything else.
+// `--recipe auto` (the default): general in the ideal cell, paper under a realism profile.
+// Measured 2026-12-17 (docs/results/general_recipe_2026-12-17/, one seed each): the general
+// recipe's SL-24 completed 80/80 runs over every unseen path and workbench in the ideal cell,
+// and 0/80 in kr6-rsi, where the paper's recipe completes 60 % of the test runs.
+std::string resolved_recipe(const std::string& recipe, bool ideal_cell);
 void set_recipe(DemoProfile& p, const std::string& recipe);
 
 // Names for people: "sl500" / "hybrid_sl250_ppo250".

@@ -34,7 +34,7 @@ std::string budgets_text(const DemoProfile& p) {
       << " (SPEC §4 defaults otherwise: batch 32, MAE, Adam, ±10 % brightness, 90/10 split)\n"
       << "- hybrid (" << hybrid_label(p) << "): the same SL run's epoch-" << p.sl_half_epochs
       << " checkpoint + " << p.ppo_epochs << " epoch(s) of `vpf train ppo` on " << p.env_count
-      << " `vpf sim --mode env` process(es)";
+      << " `vpf sim --mode env` process(es) on path `" << p.ppo_path << "`";
   for (const std::string& arg : p.ppo_extra_args) out << (arg == p.ppo_extra_args.front() ? " (extra: " : " ") << arg;
   if (!p.ppo_extra_args.empty()) out << ")";
   out << "\n- training precision: " << p.precision

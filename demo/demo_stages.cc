@@ -170,14 +170,14 @@ void DemoRun::train_ppo() {
   std::string env_ids;
   for (int k = 0; k < p.env_count; ++k) {
     std::vector<std::string> env_args = {"--mode", "env", "--env-id", std::to_string(k), "--path",
-                                         path_arg(p.train_path), "--domain", d, "--quiet", "--realism",
+                                         path_arg(p.ppo_path), "--domain", d, "--quiet", "--realism",
                                          options_.realism, "--seed", std::to_string(1000 * seed_ + k)};
     env_args.insert(env_args.end(), p.env_sim_args.begin(), p.env_sim_args.end());
     sims.push_back(start("sim_env" + std::to_string(k) + seed_tag(), "vpf-sim", env_args));
     env_ids += (k ? "," : "") + std::to_string(k);
   }
   std::vector<std::string> args = {"ppo", "--init", hybrid_start_ckpt_, "--out", ppo_dir, "--env-ids", env_ids,
-                                   "--epochs", std::to_string(p.ppo_epochs), "--path", path_arg(p.train_path),
+                                   "--epochs", std::to_string(p.ppo_epochs), "--path", path_arg(p.ppo_path),
                                    "--domain", d, "--realism", options_.realism, "--seed", std::to_string(seed_),
                                    "--threads", std::to_string(options_.threads), "--precision", p.precision};
   args.insert(args.end(), p.ppo_extra_args.begin(), p.ppo_extra_args.end());

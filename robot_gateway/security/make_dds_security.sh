@@ -82,8 +82,8 @@ grant() {  # role, publish topics, subscribe topics
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">'
   echo '  <permissions>'
-  grant gateway "vpf/observation vpf/step_result vpf/robot_state vpf/episode" "vpf/action vpf/env_command"
-  grant trainer "vpf/action vpf/env_command vpf/trainer_status" "vpf/observation vpf/step_result vpf/robot_state vpf/episode"
+  grant gateway "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode" "vpf/action vpf/env_command"
+  grant trainer "vpf/action vpf/env_command vpf/trainer_status" "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode"
   grant monitor "" "vpf/*"
   echo '  </permissions>'
   echo '</dds>'

@@ -25,7 +25,8 @@ struct Reset {
 class EnvSession {
  public:
   EnvSession(const SimConfig& config, Participant& participant)
-      : config_(config), world_(config), writers_(participant), actions_(participant), commands_(participant) {}
+      : config_(config), world_(config), writers_(participant), path_states_(participant), actions_(participant),
+        commands_(participant) {}
 
   RunSummary run() {
     const int64_t start_ns = steady_clock_ns();
@@ -42,6 +43,7 @@ class EnvSession {
     if (running_) end_episode(true);
     summary_.wall_s = (steady_clock_ns() - start_ns) * 1e-9;
     writers_.flush(std::chrono::seconds(5));
+    path_states_.wait_acknowledged(std::chrono::seconds(5));
     return summary_;
   }
 
@@ -107,7 +109,7 @@ class EnvSession {
   void publish_observation() {
     const msg::StepKey key = step_key(config_.env_id, episode_, step_);
     // First, so a trainer that waits for both usually has it when the image arrives.
-    writers_.path_state.write(path_state_message(world_, key));
+    path_states_.write(path_state_message(world_, key));
     fill_observation(world_, key, observation_);
     writers_.observation.write(observation_);
   }
@@ -138,6 +140,7 @@ class EnvSession {
   SimConfig config_;
   SimWorld world_;
   SimWriters writers_;
+  Writer<msg::PathState> path_states_;  // env mode only: the expert never writes it
   Reader<msg::Action> actions_;
   Reader<msg::EnvCommand> commands_;
   msg::Observation observation_;

@@ -60,6 +60,7 @@ TEST(DemoSmoke, EveryStageRunsAndLeavesTheRunFolder) {
   EXPECT_NE(report.find("| sl | ok |"), std::string::npos) << report;
   EXPECT_NE(report.find("| eval | ok |"), std::string::npos) << report;
   EXPECT_NE(report.find("vpf-train sl"), std::string::npos) << report;
+  EXPECT_NE(report.find("recipe `general`"), std::string::npos) << report;  // --recipe auto, ideal cell
   EXPECT_TRUE(fs::exists(out / "checkpoints/hybrid_sl1_ppo1_final.ckpt"));
   EXPECT_TRUE(fs::exists(out / "metrics/eval_hybrid_sl1_ppo1.json"));
   EXPECT_TRUE(fs::exists(out / "metrics/table_iv.txt"));

@@ -71,7 +71,8 @@ TEST(DemoProfile, GeneralRecipeRandomisesAndAddsCorrectiveSamples) {
   set_recipe(p, "general");
   EXPECT_EQ(p.collect_sim_args, (std::vector<std::string>{"--randomise", "--corrective", "1"}));
   EXPECT_EQ(p.env_sim_args, (std::vector<std::string>{"--randomise"}));
-  EXPECT_EQ(p.train_path, "generated");  // a new path per episode, for collection and PPO
+  EXPECT_EQ(p.train_path, "generated");  // a new path per collected episode
+  EXPECT_EQ(p.ppo_path, "train");        // PPO's budget is counted in training-path episodes
   EXPECT_EQ(p.collect_episodes, 8u);
   set_recipe(p, "paper");
   EXPECT_TRUE(p.collect_sim_args.empty() && p.env_sim_args.empty());
@@ -81,6 +82,9 @@ TEST(DemoProfile, GeneralRecipeRandomisesAndAddsCorrectiveSamples) {
   set_recipe(smoke, "general");
   EXPECT_EQ(smoke.train_path, "smoke");
   EXPECT_THROW(set_recipe(p, "fancy"), UsageError);
+  EXPECT_EQ(resolved_recipe("auto", true), "general");  // the demo's default in the ideal cell
+  EXPECT_EQ(resolved_recipe("auto", false), "paper");   // under --realism
+  EXPECT_EQ(resolved_recipe("paper", true), "paper");
 }
 
 TEST(DemoProfile, Bf16IsPassedOnAndShortensTheEstimates) {
