@@ -22,7 +22,7 @@ DemoProfile profile_named(const std::string& name) {
   DemoProfile p;
   p.name = name;
   if (name == "paper") {
-    // SPEC §4 (500 epochs, checkpoint 250), §5/§6 (PPO 250), §7 (10 runs on the test path).
+    // paper §4 (500 epochs, checkpoint 250), §5/§6 (PPO 250), §7 (10 runs on the test path).
     // Hours on 2 cores; the stage estimates only feed the ETA.
     p.sl_s = 500 * 60.0;
     p.ppo_s = 250 * 90.0;
@@ -124,11 +124,10 @@ std::string resolved_recipe(const std::string& recipe, bool ideal_cell) {
 void set_recipe(DemoProfile& p, const std::string& recipe) {
   if (recipe != "paper" && recipe != "general")
     throw UsageError("option '--recipe' must be paper or general, got '" + recipe + "'");
-  const bool was_general = p.recipe == "general";
   p.recipe = recipe;
   p.collect_sim_args.clear();
   p.env_sim_args.clear();
-  if (was_general && p.train_path == "generated") {  // back to the paper's data
+  if (p.train_path == "generated") {  // back to the paper's data
     p.train_path = "train";
     p.collect_episodes = 2;
   }

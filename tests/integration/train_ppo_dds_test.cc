@@ -67,6 +67,22 @@ class TrainPpoDds : public ::testing::Test {
     ASSERT_TRUE(fs::exists(checkpoint_)) << sl_log_;
   }
 
+  // The critic tests' short run: one env on the test's path, 12 episodes of at most 20 steps,
+  // buffers of 32, one actor pass per update.
+  static std::vector<std::string> short_env_args(const std::string& domain, const std::string& env_id) {
+    return {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track", "0.3",
+            "--domain", domain, "--quiet", "--env-id", env_id};
+  }
+  static std::vector<std::string> short_ppo_args(const std::string& domain, const std::string& env_id,
+                                                 const fs::path& out, const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"train", "ppo", "--init", checkpoint_, "--env-ids", env_id, "--epochs", "12",
+                                     "--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1", "--path",
+                                     path_, "--max-steps", "20", "--threads", "2", "--domain", domain, "--out",
+                                     out.string(), "--close-envs"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  }
+
   static inline fs::path dir_;
   static inline std::string path_, checkpoint_, sl_log_;
   static inline int sim_code_ = -1, sl_code_ = -1;
@@ -113,7 +129,7 @@ TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
   ASSERT_GE(updates.size(), 2u);
   EXPECT_EQ(fields_of(updates[0])[7], "approx_kl");
   EXPECT_EQ(fields_of(updates[1])[3], steps >= 64 ? "64" : std::to_string(steps));
-  EXPECT_EQ(fields_of(updates[1])[12], "1e-06");  // SPEC §5 actor rate before episode 150
+  EXPECT_EQ(fields_of(updates[1])[12], "1e-06");  // paper §5 actor rate before episode 150
 
   const fs::path png = out / "ppo_rewards.png";
   ASSERT_TRUE(fs::exists(png));
@@ -146,15 +162,10 @@ TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
 // bootstrapped) a short run's explained variance rises from ~0 to above 0.5: the critic
 // learns the returns it is given.
 TEST_F(TrainPpoDds, TheCriticLearnsWithinAFewUpdates) {
-  ChildProcess env("vpf-sim", {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track", "0.3",
-                               "--domain", "163", "--quiet", "--env-id", "3"});
+  ChildProcess env("vpf-sim", short_env_args("163", "3"));
   const fs::path out = dir_ / "critic";
   std::string err;
-  ASSERT_EQ(run_to_end("vpf", {"train", "ppo", "--init", checkpoint_, "--env-ids", "3", "--epochs", "12",
-                               "--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1", "--path",
-                               path_, "--max-steps", "20", "--threads", "2", "--domain", "163", "--out", out.string(),
-                               "--close-envs"},
-                       &err, nullptr, std::chrono::seconds(200)),
+  ASSERT_EQ(run_to_end("vpf", short_ppo_args("163", "3", out, {}), &err, nullptr, std::chrono::seconds(200)),
             0)
       << err;
   EXPECT_NE(err.find("critic warm-up, actor frozen"), std::string::npos) << err;
@@ -186,14 +197,10 @@ TEST_F(TrainPpoDds, TheCriticLearnsWithinAFewUpdates) {
 // (a run that did not would wait and fail), the critic learns the returns, and a checkpoint
 // with such a critic refuses to start a run whose critic would see the image alone.
 TEST_F(TrainPpoDds, TheAsymmetricCriticSeesThePathState) {
-  ChildProcess env("vpf-sim", {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track", "0.3",
-                               "--domain", "164", "--quiet", "--env-id", "4"});
+  ChildProcess env("vpf-sim", short_env_args("164", "4"));
   const fs::path out = dir_ / "asymmetric";
   std::string err;
-  ASSERT_EQ(run_to_end("vpf", {"train", "ppo", "--init", checkpoint_, "--env-ids", "4", "--epochs", "12",
-                               "--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1", "--path",
-                               path_, "--max-steps", "20", "--critic-input", "image+state", "--threads", "2",
-                               "--domain", "164", "--wait-timeout", "20", "--out", out.string(), "--close-envs"},
+  ASSERT_EQ(run_to_end("vpf", short_ppo_args("164", "4", out, {"--critic-input", "image+state", "--wait-timeout", "20"}),
                        &err, nullptr, std::chrono::seconds(200)),
             0)
       << err;

@@ -86,8 +86,6 @@ bool RolloutCollector::observation_ready(const Slot& s) const {
          (!options_.path_state || (s.has_state && s.state_episode == s.episode && s.state_step == s.obs_step));
 }
 
-CriticState RolloutCollector::state_of(const Slot& s) const { return options_.path_state ? s.state : CriticState{}; }
-
 void RolloutCollector::on_result(size_t i, const msg::StepResult& r, RolloutBuffer& buffer,
                                  const std::function<void(const EpisodeRecord&)>& on_episode) {
   Slot& s = slots_[i];
@@ -139,7 +137,7 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   batch_states_.resize(ready.size());
   for (size_t k = 0; k < ready.size(); ++k) {
     std::memcpy(batch_pixels_.data() + k * kImageBytes, slots_[ready[k]].obs_pixels.data(), kImageBytes);
-    batch_states_[k] = state_of(slots_[ready[k]]);
+    batch_states_[k] = slots_[ready[k]].state;
   }
   const std::vector<PolicyStep> steps =
       policy(batch_pixels_.data(), batch_states_.data(), static_cast<int64_t>(ready.size()));
@@ -247,7 +245,7 @@ void RolloutCollector::bootstrap(RolloutBuffer& buffer, const ValueFn& value) {
   batch_states_.resize(envs.size());
   for (size_t k = 0; k < envs.size(); ++k) {
     std::memcpy(batch_pixels_.data() + k * kImageBytes, slots_[envs[k]].obs_pixels.data(), kImageBytes);
-    batch_states_[k] = state_of(slots_[envs[k]]);
+    batch_states_[k] = slots_[envs[k]].state;
   }
   const std::vector<float> v = value(batch_pixels_.data(), batch_states_.data(), static_cast<int64_t>(envs.size()));
   for (size_t k = 0; k < envs.size(); ++k) buffer.set_bootstrap(buffer.last_of_env(static_cast<uint32_t>(envs[k])), v[k]);

@@ -1,5 +1,5 @@
 #pragma once
-// Fills a PPO rollout buffer from several lock-step envs at once (SPEC §5): several sims
+// Fills a PPO rollout buffer from several lock-step envs at once (paper §5): several sims
 // fill the buffer in parallel. Per env the cycle is
 //   RESET -> Observation(step 0) -> Action -> StepResult -> Observation(step 1) -> ...
 // and a StepResult with done / truncated ends the episode, after which the env is reset
@@ -87,7 +87,8 @@ class RolloutCollector {
     bool has_obs = false, in_flight = false;
     uint32_t obs_step = 0;
     std::vector<uint8_t> obs_pixels, act_pixels;
-    CriticState state{};           // the latest vpf/path_state of this env, for (state_episode, state_step)
+    CriticState state{};           // the latest vpf/path_state of this env, for (state_episode, state_step);
+                                   // zeros unless the driver reads path states
     bool has_state = false;
     uint32_t state_episode = 0, state_step = 0;
     Transition transition;
@@ -105,7 +106,6 @@ class RolloutCollector {
                  const std::function<void(const EpisodeRecord&)>& on_episode);
   void on_path_state(size_t i, const msg::PathState& p);
   bool observation_ready(const Slot& s) const;  // has an observation and (if wanted) its path state
-  CriticState state_of(const Slot& s) const;
   void act(RolloutBuffer& buffer, const PolicyFn& policy);
   void check_silence();
   void bootstrap(RolloutBuffer& buffer, const ValueFn& value);
