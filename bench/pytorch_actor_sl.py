@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The paper's actor (SPEC Table I) trained by PyTorch the way vpf trains it in C++:
+"""The paper's actor (paper Table I) trained by PyTorch the way vpf trains it in C++:
 batch 32, +-10 % brightness, MAE loss, Adam 1e-4, an epoch over N in-memory images plus a
 test pass over 32. The baseline of bench/trainer_sl_throughput.cc (same machine, same run,
 same thread count), in NCHW and channels-last fp32, and channels-last under bf16 CPU autocast

@@ -1,4 +1,4 @@
-// Supervised training throughput of the paper's actor (SPEC Table I), batch 32, from
+// Supervised training throughput of the paper's actor (paper Table I), batch 32, from
 // in-memory tensors: the real epoch function (trainer/learning/sl_training.h, with
 // brightness augmentation and Adam), in NCHW and channels-last layouts in fp32, and
 // channels-last with --precision bf16 (CPU autocast, trainer/nets/precision.h). Printed

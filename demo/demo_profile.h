@@ -1,5 +1,5 @@
 #pragma once
-// The budgets of one demo run. `paper` is SPEC §4-§7 as written: SL-500 against
+// The budgets of one demo run. `paper` is paper §4-§7 as written: SL-500 against
 // SL-250 + PPO-250, 10 test runs. `quick` keeps the protocol (hybrid = SL-N + PPO-M
 // against SL-2N, both from the same collected set) at budgets that finish in about
 // 15 minutes on a 2-core machine; the figures behind them are in demo_profile.cc.
@@ -18,7 +18,7 @@ struct DemoProfile {
   // Collection: the sim's expert on the training path, both directions alternating.
   std::string train_path = "train";  // "train", "generated" (recipe general), or "smoke": a short CSV the demo writes
   // PPO's episodes: the training path even in the general recipe, because an episode is the
-  // unit of PPO's budget (SPEC §6) and generated episodes are short (12 of them measured 654
+  // unit of PPO's budget (paper §6) and generated episodes are short (12 of them measured 654
   // steps: one buffer, all critic warm-up, the actor never moved).
   std::string ppo_path = "train";
   uint32_t collect_episodes = 2;
@@ -29,7 +29,7 @@ struct DemoProfile {
   // a corrective sample per step (the workbench also for PPO's env sims).
   std::string recipe = "paper";
   std::vector<std::string> collect_sim_args, env_sim_args;
-  // SL-only trains 2 N epochs; its epoch-N checkpoint is where PPO starts (SPEC §6).
+  // SL-only trains 2 N epochs; its epoch-N checkpoint is where PPO starts (paper §6).
   int64_t sl_half_epochs = 250;
   int64_t ppo_epochs = 250;          // `vpf train ppo --epochs`
   int env_count = 2;                 // `vpf sim --mode env` processes feeding PPO
@@ -43,7 +43,7 @@ struct DemoProfile {
   // Training passes of SL and PPO: fp32, or bf16 by CPU autocast (vpf train --precision) [ours].
   std::string precision = "fp32";
   std::vector<std::string> ppo_extra_args;  // e.g. a tiny buffer for the smoke run
-  // Evaluation (SPEC §7): the test path, both directions.
+  // Evaluation (paper §7): the test path, both directions.
   std::string eval_path = "test";    // or "smoke"
   int eval_runs = 10;
   // Further evaluation cells [ours]: paths and workbenches no training episode used (study:

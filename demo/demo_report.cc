@@ -31,7 +31,7 @@ std::string budgets_text(const DemoProfile& p) {
               : " (drawn workbench)")
       << (p.max_samples ? ", capped at " + std::to_string(p.max_samples) + " (image, action) pairs" : "") << "\n"
       << "- SL-only (" << sl_only_label(p) << "): " << 2 * p.sl_half_epochs << " epochs of `vpf train sl`"
-      << " (SPEC §4 defaults otherwise: batch 32, MAE, Adam, ±10 % brightness, 90/10 split)\n"
+      << " (paper §4 defaults otherwise: batch 32, MAE, Adam, ±10 % brightness, 90/10 split)\n"
       << "- hybrid (" << hybrid_label(p) << "): the same SL run's epoch-" << p.sl_half_epochs
       << " checkpoint + " << p.ppo_epochs << " epoch(s) of `vpf train ppo` on " << p.env_count
       << " `vpf sim --mode env` process(es) on path `" << p.ppo_path << "`";

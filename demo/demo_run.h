@@ -1,5 +1,5 @@
 #pragma once
-// `vpf demo`, stage by stage (SPEC §4-§7 as separate processes over DDS):
+// `vpf demo`, stage by stage (paper §4-§7 as separate processes over DDS):
 //   1 collect   vpf record + vpf sim --mode expert (training path) -> vpf train sl collects
 //   2 sl        the same vpf train sl trains 2N epochs, checkpointing at N (SL-only = 2N)
 //   3 ppo       K x vpf sim --mode env + vpf train ppo --init <epoch-N checkpoint> (hybrid)

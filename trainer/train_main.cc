@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                       "  vpf train ppo [options]    PPO from an SL actor, driving vpf sim --mode env (vpf train ppo --help)\n"
                       "  vpf train hybrid [options] SL to --sl-epochs, then PPO from it (vpf train hybrid --help)\n"
                       "  vpf train --describe       every layer of the actor and critic, shapes and parameters");
-    args.add_switch("describe", "print the networks (SPEC Tables I and III) and exit");
+    args.add_switch("describe", "print the networks (paper Tables I and III) and exit");
     args.allow_positionals("MODE", 0, 1);
     if (!args.parse(argc, argv)) return vpf::kExitOk;
     if (!args.positionals().empty())

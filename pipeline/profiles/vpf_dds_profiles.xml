@@ -12,7 +12,7 @@
 
   Traffic classes (writer / reader profile pairs)
     stream   observations, actions, step results, robot states: training data,
-             RELIABLE + KEEP_ALL, lossless. Tuned after FACTS.md's probe: a 64 MB
+             RELIABLE + KEEP_ALL, lossless. Tuned by measurement here: a 64 MB
              segment and a 1024-deep port queue, heartbeats every 10 ms and no NACK
              delays (without these, lossless delivery ran at 3-9 k obs/s, not 40 k+).
              Data-sharing is OFF: out of the box (AUTOMATIC) it lost samples under load,
@@ -164,7 +164,7 @@
     </data_reader>
 
     <!-- image_stream: data-sharing variant of the stream class, OPT-IN (not used by any
-         topic). After FACTS.md's second probe: extra_samples >= max_samples + 1 keeps a slot
+         topic). Measured here: extra_samples >= max_samples + 1 keeps a slot
          a reader acknowledged inside take() from being reused while it copies. It doubles
          throughput here (27 k vs 13 k obs/s, latency 0.2 ms instead of ms) and passed 20 000-
          sample runs with one reader, BUT with two data-sharing readers in one process (two

@@ -1,6 +1,6 @@
 #pragma once
 // A followed trajectory as a KUKA KRL program of LIN moves at a set $VEL.CP: the
-// paper's way of running a generated path on the real robot (SPEC §7: "LIN moves at
+// paper's way of running a generated path on the real robot (paper §7: "LIN moves at
 // 2 m/s between path points"). The trajectory is smoothed first (sparse least squares,
 // CHOLMOD), since a policy's trajectory carries step-to-step jitter that a LIN chain
 // would turn into vibration.
@@ -17,7 +17,7 @@ namespace vpf::gateway {
 
 struct KrlExportOptions {
   std::string program_name = "vpf_path";  // DEF name: letters, digits, '_', <= 24 chars
-  double speed_m_s = 2.0;                 // $VEL.CP; SPEC §7: the paper's real-robot runs
+  double speed_m_s = 2.0;                 // $VEL.CP; paper §7: the paper's real-robot runs
   double acceleration_m_s2 = 2.3;         // $ACC.CP (KR AGILUS default range)
   double approximation_mm = 1.0;          // $APO.CDIS: blend LIN moves within this distance
   double tool_height_mm = 200.0;          // Z of every point: camera height above the bench

@@ -8,7 +8,7 @@
 //   image right = ( sin yaw, −cos yaw)
 // so yaw = π/2 gives image up = +y and image right = +x: the image is the bench seen from
 // above, not mirrored (the paper-style fixed orientation). A camera that turns to face the
-// direction of travel (SPEC §1 "Which way is forward?") uses yaw = heading of travel, so
+// direction of travel (paper §1 "Which way is forward?") uses yaw = heading of travel, so
 // "forward" is always image-up.
 //
 // Image pixels: row 0 at the top, RGB byte order, row-major, resolution² × 3 bytes.

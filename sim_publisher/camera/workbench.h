@@ -36,7 +36,7 @@ struct WorkbenchTexture {
 };
 
 struct WorkbenchStyle {
-  // SPEC §2: background gray #8C99AA, path dark red #782829 (as R, G, B bytes).
+  // paper §2: background gray #8C99AA, path dark red #782829 (as R, G, B bytes).
   cv::Vec3b background_rgb{0x8C, 0x99, 0xAA};
   cv::Vec3b line_rgb{0x78, 0x28, 0x29};
   double line_width_m = 0.008;  // [ours]: the paper gives no thickness; 8 mm = 5.3 px at 1.5 mm/px

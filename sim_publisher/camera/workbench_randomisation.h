@@ -1,6 +1,6 @@
 #pragma once
 // Domain randomisation of the workbench texture, so that an actor trained in simulation
-// copes with a real bench (SPEC §7 names "fixed ground texture, path colour and thickness"
+// copes with a real bench (paper §7 names "fixed ground texture, path colour and thickness"
 // as a limitation; the fix it suggests is to train with varied ones).
 //
 // Everything random is drawn from the caller's std::mt19937: the same seed gives the same
@@ -16,7 +16,7 @@ struct WorkbenchRandomisation {
   bool enabled = false;  // false: randomised_workbench() is draw_workbench(path, style)
 
   // Colours: each channel moves by a uniform integer in [−jitter, +jitter] (0–255 units),
-  // independently for background and line. With the SPEC colours and ±25 the line stays
+  // independently for background and line. With the paper colours and ±25 the line stays
   // ≥ 60 units from the background in green and blue.
   int background_jitter = 25;
   int line_jitter = 25;

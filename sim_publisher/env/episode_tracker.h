@@ -1,7 +1,7 @@
 #pragma once
 // The rules of one episode, apart from the robot: after each step, how far the TCP
 // is from the path (Eq. 10), its reward (Eq. 9), how far along the path it got, and
-// whether the episode ends (path complete, off track, step limit) [ours: SPEC §5
+// whether the episode ends (path complete, off track, step limit) [ours: paper §5
 // leaves the end conditions open]. Also the episode's totals.
 
 #include <cstdint>

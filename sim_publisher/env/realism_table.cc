@@ -57,7 +57,7 @@ RealismPreset kr6_rsi() {
   RealismPreset p{r, "a KUKA KR 6 R900 sixx corrected through RSI at 4 ms (IPO_FAST), USB camera on a bracket", {}};
   p.sources = {
       {"rsi_cycle_s", "KUKA.RSI manual: RSI_ON(#RELATIVE, #IPO_FAST) corrects every 4 ms (robot_gateway/kuka/vpf_rsi.src)"},
-      {"max_speed_m_s", "paper (SPEC 7): the real KR6 ran LIN moves at 2 m/s"},
+      {"max_speed_m_s", "paper (paper 7): the real KR6 ran LIN moves at 2 m/s"},
       {"max_accel_m_s2", "[ours]: 2 m/s reached in 0.2 s; KUKA gives no Cartesian limit for RSI corrections"},
       {"servo_tau_s", "[ours]: about 3 RSI cycles of following lag of the axis position control"},
       {"delay_s", "[ours] sum: USB camera transfer ~1 frame at 60 fps (17 ms) + CNN inference ~5 ms (README: actor+critic "

@@ -16,7 +16,7 @@ namespace vpf::sim {
 
 enum class SimMode { expert, env };
 
-// Who turns the camera about z (SPEC §1 "Which way is forward?").
+// Who turns the camera about z (paper §1 "Which way is forward?").
 enum class HeadingMode {
   fixed,   // yaw stays at its start value: the paper-style fixed orientation
   follow,  // the sim turns the camera to face each step's direction of travel
@@ -36,7 +36,7 @@ struct StartJitter {  // see jittered_start() in tcp_motion.h
 struct SimConfig {
   SimMode mode = SimMode::expert;
   uint32_t env_id = 0;
-  std::string robot = "irb4600";   // SPEC §2: the paper's simulated robot is the ABB IRB4600-40
+  std::string robot = "irb4600";   // paper §2: the paper's simulated robot is the ABB IRB4600-40
   std::string urdf_file;           // empty: the shipped URDF of `robot`
   std::string path = "train";      // "train", "test" or a CSV file
   double resample_spacing_m = 0;   // > 0: resample the path to this spacing
@@ -53,14 +53,14 @@ struct SimConfig {
   double corrective_yaw_rad = 0.349;  // 20 degrees
   uint64_t seed = 1;
 
-  double control_step_s = 0.032;   // SPEC §2: basic time step 32 ms
+  double control_step_s = 0.032;   // paper §2: basic time step 32 ms
   int physics_substeps = 8;        // 8 x 4 ms Bullet steps per control step [ours]
   double max_speed_m_s = 1.0;      // TCP speed limit [ours]; expert steps need <= 0.63 m/s
   // Camera yaw rate limit [ours]: below the wrist's A6 speed (IRB4600 360 deg/s, KR6 615 deg/s),
   // so turning never saturates the axis and drags the TCP off its line; on tighter curves
   // the heading lags the path a little, which camera-frame actions absorb.
   double max_turn_rad_s = 4.0;
-  // [ours] SPEC §1 "Which way is forward?": by default the camera turns to face the
+  // [ours] paper §1 "Which way is forward?": by default the camera turns to face the
   // direction of travel and actions are in the camera frame, so one image always says
   // which way to go, on any path (U-turns, spirals, the back-and-forth training path).
   // --heading fixed --action-frame workbench is the paper-style fixed orientation.

@@ -13,11 +13,11 @@ namespace vpf::sim {
 
 namespace {
 
-// Counts from the paper (SPEC §3).
+// Counts from the paper (paper §3).
 constexpr std::size_t kTrainingSteps = 361;  // 362 waypoints
 constexpr std::size_t kTestSteps = 145;      // 146 waypoints
 
-// Test path extents (SPEC §3: 920 mm in x, 760 mm in y), centred on the workbench.
+// Test path extents (paper §3: 920 mm in x, 760 mm in y), centred on the workbench.
 constexpr double kTestHalfWidth_m = 0.46;
 constexpr double kTestHalfHeight_m = 0.38;
 

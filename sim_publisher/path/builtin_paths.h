@@ -1,5 +1,5 @@
 #pragma once
-// The two paths of the paper (SPEC §3), rebuilt from the facts it gives. The paper does not
+// The two paths of the paper (paper §3), rebuilt from the facts it gives. The paper does not
 // give the functions [ours]: these are designed to match its counts and sizes exactly.
 // Both are deterministic: the same waypoints on every call and every machine.
 

@@ -1,6 +1,6 @@
 #pragma once
 // A path drawn on the workbench: an ordered polyline of waypoints.
-// Workbench frame: metres, origin at the workbench centre, x right, y up (SPEC §3).
+// Workbench frame: metres, origin at the workbench centre, x right, y up (paper §3).
 
 #include <algorithm>
 #include <string>
@@ -15,7 +15,7 @@ struct Path {
   std::vector<Eigen::Vector2d> waypoints_m; // in travel order for direction "+x"
 };
 
-// The same line travelled the other way: direction "-x" of the paper (SPEC §7 runs every
+// The same line travelled the other way: direction "-x" of the paper (paper §7 runs every
 // test both ways). The name is kept, because it still names the same drawn line; the
 // direction travels separately (env_command's reset carries it).
 inline Path reversed(const Path& path) {

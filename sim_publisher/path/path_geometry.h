@@ -1,6 +1,6 @@
 #pragma once
 // Distances and arc lengths on a path polyline: the "distance to the path" of the reward
-// (SPEC Eq. 10) and the progress along the path that an episode tracks.
+// (paper Eq. 10) and the progress along the path that an episode tracks.
 
 #include <cstddef>
 #include <vector>
@@ -16,7 +16,7 @@ double path_length_m(const Path& path);
 
 // The point of the path nearest to a query point.
 struct PathProjection {
-  double distance_m = 0.0;    // Euclidean, in the workbench plane (SPEC Eq. 10)
+  double distance_m = 0.0;    // Euclidean, in the workbench plane (paper Eq. 10)
   double arc_length_m = 0.0;  // from the first waypoint to closest_point_m, along the path
   std::size_t segment_index = 0;  // the nearest point lies on waypoints [i, i+1]
   Eigen::Vector2d closest_point_m = Eigen::Vector2d::Zero();
@@ -36,7 +36,7 @@ class PathIndex {
   explicit PathIndex(const Path& path);
 
   // Nearest point over the whole path: distance to the path, independent of time
-  // (SPEC §5: the paper's path is time-independent).
+  // (paper §5: the paper's path is time-independent).
   PathProjection project(const Eigen::Vector2d& point_m) const;
 
   // Nearest point over the stretch of path with arc length within

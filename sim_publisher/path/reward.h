@@ -1,10 +1,10 @@
 #pragma once
-// The paper's step reward (SPEC §5, Eq. 9): a function of the TCP's distance to the path
+// The paper's step reward (paper §5, Eq. 9): a function of the TCP's distance to the path
 // alone (Eq. 10; see path_geometry.h for the distance).
 
 namespace vpf::sim {
 
-// The paper's acceptable following distance (SPEC §5): within it the TCP "follows" the path.
+// The paper's acceptable following distance (paper §5): within it the TCP "follows" the path.
 inline constexpr double kAcceptableFollowingDistance_m = 0.02;
 
 // Eq. 9 as a table of bands: the reward for the first band whose upper bound the distance

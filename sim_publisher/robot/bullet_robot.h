@@ -23,9 +23,9 @@
 namespace vpf::sim {
 
 struct PhysicsConfig {
-  double control_step_s = 0.032;  // SPEC §2: the basic time step
+  double control_step_s = 0.032;  // paper §2: the basic time step
   int substeps = 8;               // 4 ms physics steps (measured: ≈ 80 µs per control step)
-  double gravity_m_s2 = 9.81;     // SPEC §2
+  double gravity_m_s2 = 9.81;     // paper §2
   double servo_position_gain = 1.0;  // fraction of the position error removed per sub-step
   // The six motors are coupled through the mass matrix; 10 Gauss–Seidel sweeps keep the
   // tracking error < 1 µm at ≈ 80 µs per control step (3: 15–30 µm).

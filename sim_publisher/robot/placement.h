@@ -1,7 +1,7 @@
 #pragma once
 // Where a robot stands at the workbench, and tool-down IK in workbench coordinates.
 //
-// Workbench frame (SPEC §3, path.h): origin at the bench centre, x right, y up (away from the
+// Workbench frame (paper §3, path.h): origin at the bench centre, x right, y up (away from the
 // robot), z up, the bench surface at z = 0. Camera poses (x_m, y_m, yaw_rad) follow
 // camera_config.h: yaw is the heading of image-up.
 //

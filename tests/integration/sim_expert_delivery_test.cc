@@ -14,7 +14,7 @@ namespace {
 constexpr uint32_t kDomain = 110;
 
 int count_line_coloured_pixels(const msg::Observation& obs) {
-  int count = 0;  // the SPEC line colour #782829, within anti-aliasing tolerance
+  int count = 0;  // the paper line colour #782829, within anti-aliasing tolerance
   for (size_t i = 0; i < obs.pixels().size(); i += 3) {
     const auto& p = obs.pixels();
     if (std::abs(p[i] - 0x78) < 20 && std::abs(p[i + 1] - 0x28) < 20 && std::abs(p[i + 2] - 0x29) < 20) ++count;

@@ -1,4 +1,4 @@
-// The built-in paths meet the paper's facts (SPEC §3) and the project's layout rules.
+// The built-in paths meet the paper's facts (paper §3) and the project's layout rules.
 #include <algorithm>
 #include <cmath>
 

@@ -1,4 +1,4 @@
-// Distance to the path (SPEC Eq. 10), arc length and the windowed projection.
+// Distance to the path (paper Eq. 10), arc length and the windowed projection.
 #include <cmath>
 #include <cstdio>
 #include <random>

@@ -1,4 +1,4 @@
-// The step reward of SPEC Eq. 9 at and around every threshold.
+// The step reward of paper Eq. 9 at and around every threshold.
 #include <cmath>
 
 #include <gtest/gtest.h>

@@ -78,7 +78,7 @@ TEST(SimWorldRealism, TheTcpLagsTheGoalAndIsStillMovingAtTheEndOfAStep) {
 }
 
 // Run the expert as `vpf eval --expert` does (until the episode ends) and return the mean
-// distance to the path; the test paths of SPEC 7 on the IRB 4600, both directions.
+// distance to the path; the test paths of paper 7 on the IRB 4600, both directions.
 double expert_mean_distance_m(const SimConfig& config, const std::string& path, int direction, msg::EndReason& end) {
   SimWorld world(config);
   world.begin_episode(path, direction, 1);

@@ -87,7 +87,7 @@ TEST(SimWorld, CameraSeesTheLineUnderTheTcp) {
   uint8_t rgb[12288];
   world.observe(rgb);
   const uint8_t* centre = rgb + (32 * 64 + 32) * 3;
-  EXPECT_NEAR(centre[0], 0x78, 12);  // the SPEC line colour #782829
+  EXPECT_NEAR(centre[0], 0x78, 12);  // the paper line colour #782829
   EXPECT_NEAR(centre[1], 0x28, 12);
   const uint8_t* corner = rgb;
   EXPECT_NEAR(corner[0], 0x8C, 12);  // background #8C99AA

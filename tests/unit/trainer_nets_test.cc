@@ -1,4 +1,4 @@
-// The actor (SPEC Table I) and critic (Table III): every layer's output shape and
+// The actor (paper Table I) and critic (Table III): every layer's output shape and
 // parameter count, against counts worked out by hand from the tables.
 #include <gtest/gtest.h>
 
@@ -48,7 +48,7 @@ TEST(TrainerNets, ActorMatchesTableOne) {
                     {"pool3", {128, 12, 12}, 0},
                     {"conv4", {32, 8, 8}, conv(128, 5, 32)},      // 102 432
                     {"relu4", {32, 8, 8}, 0},
-                    {"flatten", {2048}, 0},                       // SPEC: 8 * 8 * 32
+                    {"flatten", {2048}, 0},                       // paper: 8 * 8 * 32
                     {"dense1", {256}, dense(2048, 256)},          // 524 544
                     {"relu5", {256}, 0},
                     {"dense2", {1024}, dense(256, 1024)},         // 263 168

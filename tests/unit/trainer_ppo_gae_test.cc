@@ -1,6 +1,6 @@
 // GAE and returns (trainer/learning/ppo_gae.h) against hand-computed values: terminal
 // (V_next = 0), truncated and buffer-cut (bootstrap), lambda = 1 (the discounted return
-// of SPEC §5), interleaved envs; the PPO config text and the hybrid argument split.
+// of paper §5), interleaved envs; the PPO config text and the hybrid argument split.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,7 +46,7 @@ TEST(PpoGae, TruncatedAndBufferCutStepsBootstrap) {
 TEST(PpoGae, LambdaOneGivesTheDiscountedReturn) {
   const GaeResult g = compute_gae(kRewards, kValues, {StepEnd::none, StepEnd::none, StepEnd::terminal}, kChain,
                                   {0, 0, 0}, 3, 0.9, 1.0);
-  EXPECT_NEAR(g.returns[0], 1 + 0.9 * 2 + 0.81 * 3, 1e-5);  // SPEC §5: R_t = sum gamma^(i-t) r_i
+  EXPECT_NEAR(g.returns[0], 1 + 0.9 * 2 + 0.81 * 3, 1e-5);  // paper §5: R_t = sum gamma^(i-t) r_i
   EXPECT_NEAR(g.returns[1], 2 + 0.9 * 3, 1e-5);
 }
 
@@ -121,8 +121,8 @@ TEST(PpoConfigText, RoundTripsAndStaysReadableAsAnSlConfig) {
   EXPECT_THROW(ppo_config_from_text("# ppo.bogus = 1\n", "t"), InputError);
   const auto [a_early, c_early] = ppo_learning_rates(c, 149);
   const auto [a_late, c_late] = ppo_learning_rates(c, 150);
-  EXPECT_DOUBLE_EQ(a_early, 1e-6);  // SPEC §5
-  EXPECT_DOUBLE_EQ(c_early, 3e-4);  // [ours] on standardised targets (SPEC §5: 2e-6)
+  EXPECT_DOUBLE_EQ(a_early, 1e-6);  // paper §5
+  EXPECT_DOUBLE_EQ(c_early, 3e-4);  // [ours] on standardised targets (paper §5: 2e-6)
   EXPECT_DOUBLE_EQ(a_late, 5e-7);
   EXPECT_DOUBLE_EQ(c_late, 1e-4);
 }

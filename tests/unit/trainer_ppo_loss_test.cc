@@ -170,7 +170,7 @@ TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling
   PpoConfig c;
   c.minibatch_size = 16;
   c.critic_epochs = 1;
-  c.noise_m = 0.02;  // SPEC §5's 0.02 read as metres
+  c.noise_m = 0.02;  // paper §5's 0.02 read as metres
   PpoAgent agent(file_, false, c);
   const PpoAgent::Sd sd = agent.exploration_sd(c);
   for (int d = 0; d < 2; ++d) EXPECT_NEAR(sd[d] * agent.scaling.metres_per_unit(d), 0.02, 1e-12) << d;
@@ -193,7 +193,7 @@ TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling
 }
 
 // --precision bf16: the update recomputes the behaviour log-probs in bf16, so an actor that
-// does not move (learning rate 0) keeps its ratio near 1 at SPEC §5's sigma 0.02, where the
+// does not move (learning rate 0) keeps its ratio near 1 at paper §5's sigma 0.02, where the
 // bf16 rounding of the mean alone (an ulp is 0.002 at 0.5) would shift the log-probs.
 TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
   PpoConfig c;

@@ -56,7 +56,7 @@ TEST(TrainerSupervised, TinyRunOnSimulatedImagesLowersTheTestLoss) {
   EXPECT_EQ(state.epochs_done, 3);
   for (size_t e = 0; e < epochs.size(); ++e) {
     EXPECT_EQ(epochs[e].epoch, static_cast<int64_t>(e));
-    EXPECT_DOUBLE_EQ(epochs[e].learning_rate, 1e-4);  // SPEC §4: e < 100
+    EXPECT_DOUBLE_EQ(epochs[e].learning_rate, 1e-4);  // paper §4: e < 100
     EXPECT_EQ(epochs[e].train_samples, 108);
     EXPECT_TRUE(std::isfinite(epochs[e].train_loss));
   }

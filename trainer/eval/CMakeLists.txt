@@ -1,5 +1,5 @@
 # vpf_eval: closed-loop evaluation of any policy (a function image -> step) in an
-# in-process simulation (SPEC §7), no DDS and no libtorch; results as vpf_report data.
+# in-process simulation (paper §7), no DDS and no libtorch; results as vpf_report data.
 add_library(vpf_eval STATIC
   eval_runner.cc
   eval_figures.cc)

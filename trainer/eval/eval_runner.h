@@ -1,5 +1,5 @@
 #pragma once
-// Closed-loop evaluation of a policy in the simulation (SPEC §7): per run, the TCP starts
+// Closed-loop evaluation of a policy in the simulation (paper §7): per run, the TCP starts
 // at the path's first waypoint and every control step is observe() -> policy -> apply(),
 // until the episode ends (path complete, off track, or the step limit). No exploration
 // noise here: the policy is evaluated as given. One SimWorld in process, no DDS.
@@ -41,8 +41,8 @@ struct EvalOptions {
   // Robot, heading, action frame, camera, workbench style and image, limits. Its `path`
   // is replaced by `path` below. heading must not be `action` (a Policy gives no turn).
   sim::SimConfig sim;
-  std::string path = "test";    // SPEC §7: the test path; "train" or a CSV file also
-  int runs = 10;                // SPEC §7: 10 runs
+  std::string path = "test";    // paper §7: the test path; "train" or a CSV file also
+  int runs = 10;                // paper §7: 10 runs
   int direction = 0;            // 0: alternate +x / -x; +1 or -1: every run that way
   uint64_t seed = 1;            // run i uses seed + i
   uint32_t max_steps = 0;       // 0: the sim's limit (3 x the path's length / 15 mm, sim_config.h)

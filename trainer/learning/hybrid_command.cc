@@ -38,7 +38,7 @@ int run_with(const std::vector<std::string>& args, int (*command)(int, const cha
 
 void print_help() {
   CliArgs a("vpf train hybrid",
-            "Hybrid learning (SPEC §6): supervised learning to --sl-epochs, then PPO from that checkpoint.\n"
+            "Hybrid learning (paper §6): supervised learning to --sl-epochs, then PPO from that checkpoint.\n"
             "Needs a `vpf sim --mode expert` (or `vpf replay`) for the SL collection and `vpf sim --mode env`\n"
             "processes (--env-ids) for PPO, on the same domain. Other options are passed on: PPO's own\n"
             "(vpf train ppo --help) to PPO; --domain, --threads, --seed, --realism, --precision, --wait-timeout,\n"
@@ -46,8 +46,8 @@ void print_help() {
             "Leaves DIR/sl/actor_sl_epochNNNN.ckpt, DIR/sl/sl_losses.csv, and in DIR/ppo the PPO outputs\n"
             "(actor_hybrid_final.ckpt, ppo_log.csv, ppo_episodes.csv, ppo_rewards.png).");
   a.add_option("out", "DIR", "run folder (sl/ and ppo/ inside)", "out/hybrid");
-  a.add_option("sl-epochs", "N", "supervised epochs before PPO (SPEC §6: 250)", "250");
-  a.add_option("ppo-epochs", "N", "PPO episodes after them (SPEC §6: 250)", "250");
+  a.add_option("sl-epochs", "N", "supervised epochs before PPO (paper §6: 250)", "250");
+  a.add_option("ppo-epochs", "N", "PPO episodes after them (paper §6: 250)", "250");
   std::fputs(a.help_text().c_str(), stdout);
 }
 

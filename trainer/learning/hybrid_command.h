@@ -1,5 +1,5 @@
 #pragma once
-// `vpf train hybrid`: the paper's method (SPEC §6) as a thin composition: `vpf train sl`
+// `vpf train hybrid`: the paper's method (paper §6) as a thin composition: `vpf train sl`
 // (collection + training to --sl-epochs, checkpoint) then `vpf train ppo --init` that
 // checkpoint for --ppo-epochs episodes. Torch-free.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's supervised learning-rate schedule (SPEC §4), by 0-based epoch e:
+// The paper's supervised learning-rate schedule (paper §4), by 0-based epoch e:
 //   e < 100: 1e-4;  100 <= e < 200: 1e-5;  200 <= e < 400: 1e-6;  e >= 400: 5e-7.
 
 #include <cstdint>

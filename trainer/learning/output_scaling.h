@@ -1,5 +1,5 @@
 #pragma once
-// Eq. 1-2 of the paper (SPEC §4): actor outputs are standardised (Eq. 1) and then
+// Eq. 1-2 of the paper (paper §4): actor outputs are standardised (Eq. 1) and then
 // min-max normalised to [-1, 1] (Eq. 2) so that the tanh output can reach every label.
 // Per action component d (dx, dy):
 //   s = (y - mean_d) / sd_d                                  (Eq. 1)

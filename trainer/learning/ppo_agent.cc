@@ -110,7 +110,7 @@ ActBatch PpoAgent::act(const uint8_t* pixels, const CriticState* states, int64_t
   const torch::Tensor x = input(pixels, n);
   const torch::Tensor mean = actor->forward(x).to(torch::kFloat32).contiguous();
   const torch::Tensor value = value_of(x, state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
-  // Exploration (SPEC §5): u = pi(s) + N(0, sd_d), normalised space; seeded host RNG.
+  // Exploration (paper §5): u = pi(s) + N(0, sd_d), normalised space; seeded host RNG.
   std::normal_distribution<float> noise(0.0f, 1.0f);
   torch::Tensor u = mean.clone();
   float* up = u.data_ptr<float>();

@@ -1,6 +1,6 @@
 #pragma once
 // What PPO learns and keeps: the actor (Table I, from an SL checkpoint), the critic
-// (Table III, fresh unless the checkpoint holds one), one Adam per network (SPEC §5:
+// (Table III, fresh unless the checkpoint holds one), one Adam per network (paper §5:
 // separate actor and critic learning rates), the Eq. 1-2 scaling and the SL config
 // (action frame, memory format) the actor was trained with.
 //

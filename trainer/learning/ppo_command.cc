@@ -96,7 +96,7 @@ void print_update(const UpdateRow& row, int64_t epochs, double eta_s) {
 int run_ppo_command(int argc, const char* const* argv) {
   // ---- Arguments
   CliArgs args("vpf train ppo",
-               "PPO (SPEC §5) from a supervised actor, driving `vpf sim --mode env` processes over DDS.\n"
+               "PPO (paper §5) from a supervised actor, driving `vpf sim --mode env` processes over DDS.\n"
                "  vpf sim --mode env --env-id 0 &  vpf sim --mode env --env-id 1 &\n"
                "  vpf train ppo --init out/sl/actor_sl_epoch0250.ckpt --env-ids 0,1 --out out/ppo\n"
                "Writes DIR/ppo_log.csv (per update, with the diagnostics), DIR/ppo_episodes.csv (per episode),\n"
@@ -203,7 +203,7 @@ int run_ppo_command(int argc, const char* const* argv) {
     const bool full = buffer.full();
     if (!full && !(c.final_partial_update && buffer.size() >= c.minibatch_size)) break;  // leftovers at the end
 
-    // Update: learning rates by PPO episode (SPEC §5), then the critic and (after a fresh
+    // Update: learning rates by PPO episode (paper §5), then the critic and (after a fresh
     // critic's warm-up) the actor.
     const auto lrs = ppo_learning_rates(c, collector.episodes_done());
     agent.set_learning_rates(lrs.first, lrs.second);

@@ -1,5 +1,5 @@
 #pragma once
-// `vpf train ppo`: PPO (SPEC §5) from an SL actor, driving running `vpf sim --mode env`
+// `vpf train ppo`: PPO (paper §5) from an SL actor, driving running `vpf sim --mode env`
 // processes over DDS. Torch-free header.
 
 namespace vpf::trainer {

@@ -1,15 +1,15 @@
 #pragma once
-// PPO (SPEC §5) and its command line. Every hyper-parameter is a field of PpoConfig with
+// PPO (paper §5) and its command line. Every hyper-parameter is a field of PpoConfig with
 // its default and source, and is declared ONCE more, in the option table of
 // ppo_config.cc (flag, checkpoint key, help, range): parsing, help, the checkpoint's
 // config text and the hybrid command's routing all come from that table.
-// SPEC gives: exploration N(0, 0.02), gamma 0.99, clip 0.2, buffer 1024, minibatch 64,
+// paper gives: exploration N(0, 0.02), gamma 0.99, clip 0.2, buffer 1024, minibatch 64,
 // Adam, the actor/critic learning-rate schedules, 250 epochs (= episodes, [ours]).
 // Everything marked [ours] is a choice the paper leaves open or one measured to be needed.
 // Torch-free: train_main.cc and the hybrid command use it.
 //
 // Exploration: a Gaussian in the normalised (tanh, Eq. 2) action space: u = mu(s) + sigma_d
-// eps, mu = the actor's tanh output. SPEC §5's "N(0, 0.02)" reads either as normalised
+// eps, mu = the actor's tanh output. paper §5's "N(0, 0.02)" reads either as normalised
 // units (noise_sd, the default: 0.2-0.3 mm per step here) or as metres (noise_m = 0.02:
 // 20 mm); with noise_m > 0, sigma_d = noise_m / (metres per normalised unit of component d),
 // so both components explore the same distance in metres. log_prob is the density of the
@@ -26,24 +26,24 @@ namespace vpf::trainer {
 
 struct PpoConfig {
   // ---- budget and rollout buffer
-  int64_t epochs = 250;             // SPEC §5/§6: 250 PPO epochs; one epoch = one episode [ours]
-  int64_t buffer_size = 1024;       // SPEC §5: rollout buffer of 1024 transitions
-  int64_t minibatch_size = 64;      // SPEC §5: batch size 64
+  int64_t epochs = 250;             // paper §5/§6: 250 PPO epochs; one epoch = one episode [ours]
+  int64_t buffer_size = 1024;       // paper §5: rollout buffer of 1024 transitions
+  int64_t minibatch_size = 64;      // paper §5: batch size 64
   int64_t update_epochs = 2;        // [ours] actor passes over the buffer per update (~40 s each at 1024)
   bool final_partial_update = true; // [ours] at the end, learn from a partial buffer >= 1 minibatch
   // ---- exploration (see above)
-  double noise_sd = 0.02;           // SPEC §5 read as normalised units
-  double noise_m = 0;               // > 0: SPEC §5 read as metres; replaces noise_sd [ours]
+  double noise_sd = 0.02;           // paper §5 read as normalised units
+  double noise_m = 0;               // > 0: paper §5 read as metres; replaces noise_sd [ours]
   // ---- reward and return
-  std::string reward = "eq9";       // eq9: the env's reward (SPEC Eq. 9); graded [ours]: below 10 mm
+  std::string reward = "eq9";       // eq9: the env's reward (paper Eq. 9); graded [ours]: below 10 mm
                                     // 10 - 5 d / 10 mm (keeps paying for accuracy), Eq. 9 beyond
   std::string completion = "bootstrap";  // path complete: bootstrap V like a step limit [ours], or
                                     // terminal (V = 0; the image does not show how far the end is)
-  double gamma = 0.99;              // SPEC §5
-  double gae_lambda = 0.95;         // [ours] GAE (SPEC: estimator not given)
+  double gamma = 0.99;              // paper §5
+  double gae_lambda = 0.95;         // [ours] GAE (paper: estimator not given)
   double reward_scale = 1.0;        // [ours] the critic and GAE see reward x this (1: the paper)
   // ---- policy loss
-  double clip_eps = 0.2;            // SPEC §5, Eq. 8
+  double clip_eps = 0.2;            // paper §5, Eq. 8
   bool normalise_advantages = true; // [ours] per minibatch, as CleanRL
   double max_grad_norm = 0.5;       // [ours] per network, CleanRL's default
   double target_kl = 0;             // [ours] stop the actor's epochs early beyond this KL (0: never)
@@ -52,16 +52,16 @@ struct PpoConfig {
   int64_t critic_epochs = 8;        // critic passes over the buffer per update (cheap: Table III is small)
   int64_t critic_warmup = 2;        // first updates of a fresh critic train it alone, the actor frozen
   bool clip_value_loss = false;     // CleanRL's optional clipped value loss
-  std::string critic_input = "image";  // image (SPEC Table III), or image+state: an asymmetric critic
+  std::string critic_input = "image";  // image (paper Table III), or image+state: an asymmetric critic
                                     // that also sees vpf/path_state (the sim's; no policy sees it)
-  // ---- learning rates by PPO episode e (SPEC §5: e < 150: actor 1e-6, critic 2e-6; else 5e-7 / 1e-6)
+  // ---- learning rates by PPO episode e (paper §5: e < 150: actor 1e-6, critic 2e-6; else 5e-7 / 1e-6)
   int64_t lr_switch_episode = 150;
   double actor_lr = 1e-6, actor_lr_late = 5e-7;
-  double critic_lr = 3e-4, critic_lr_late = 1e-4;  // [ours] on standardised targets (SPEC: 2e-6 / 1e-6)
+  double critic_lr = 3e-4, critic_lr_late = 1e-4;  // [ours] on standardised targets (paper: 2e-6 / 1e-6)
   double adam_eps = 1e-5;           // [ours] CleanRL's PPO epsilon; betas PyTorch defaults
   // ---- episodes
   uint64_t seed = 1;                // [ours] noise, fresh critic, env reset seeds
-  std::string path = "train";       // SPEC §5: episodes over the training path
+  std::string path = "train";       // paper §5: episodes over the training path
   std::string direction = "both";   // +x, -x, or both: alternate per episode [ours]
   int64_t max_steps = 0;            // per episode, 0: the env's default
   std::string precision = "fp32";  // training passes: fp32 or bf16 CPU autocast (nets/precision.h) [ours]

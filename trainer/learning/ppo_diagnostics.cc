@@ -4,7 +4,7 @@
 
 namespace vpf::trainer {
 namespace {
-constexpr double kBestBand_m = 0.01;  // SPEC Eq. 9: the +10 band
+constexpr double kBestBand_m = 0.01;  // paper Eq. 9: the +10 band
 }  // namespace
 
 double pearson_correlation(const std::vector<double>& a, const std::vector<double>& b) {

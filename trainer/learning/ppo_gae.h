@@ -1,6 +1,6 @@
 #pragma once
 // Generalised advantage estimation (Schulman et al. 2016) over a rollout buffer whose
-// steps come from several env episodes interleaved [ours: SPEC §5 gives no estimator].
+// steps come from several env episodes interleaved [ours: paper §5 gives no estimator].
 // Per step t (V = the critic's value at acting time):
 //   V_next = V[next_in_episode[t]] when the episode continues inside the buffer,
 //            bootstrap[t]          when the buffer cut the episode after t, or t was
@@ -10,7 +10,7 @@
 //   A_t     = delta_t + gamma lambda A[next_in_episode[t]]  (only while the episode continues
 //                                                            inside the buffer, else A_t = delta_t)
 //   return_t = A_t + V[t]   (the critic's target; lambda = 1 gives the discounted return
-//                            sum_i gamma^(i-t) r_i of SPEC §5 plus the bootstrap tail)
+//                            sum_i gamma^(i-t) r_i of paper §5 plus the bootstrap tail)
 // Pure, torch-free; next_in_episode[t] > t always (steps are stored in time order).
 
 #include <cstdint>

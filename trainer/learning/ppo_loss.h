@@ -1,5 +1,5 @@
 #pragma once
-// The loss terms of PPO (Schulman et al. 2017; SPEC §5, Eq. 8) as plain tensor
+// The loss terms of PPO (Schulman et al. 2017; paper §5, Eq. 8) as plain tensor
 // functions, so unit tests check them on hand-made batches.
 
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// The PPO rollout buffer (SPEC §5: 1024 transitions), preallocated once with explicit
+// The PPO rollout buffer (paper §5: 1024 transitions), preallocated once with explicit
 // shapes, filled by several envs at once. Each transition keeps what acting saw and did
 // (image, the unclipped normalised action u, its log-prob and the critic's value) and
 // what the env answered (reward, done / truncated). Transitions of one env episode are

@@ -1,8 +1,8 @@
 #pragma once
-// One PPO update (SPEC §5) over a full (or, at the very end, partial) rollout buffer:
+// One PPO update (paper §5) over a full (or, at the very end, partial) rollout buffer:
 // bootstrap values must already be in the buffer. Reads top to bottom like CleanRL's
 // ppo_continuous_action.py, with the actor and the critic in loops of their own (they are
-// separate networks with separate optimisers, SPEC §5, so nothing is lost):
+// separate networks with separate optimisers, paper §5, so nothing is lost):
 //   1. GAE on the values acting saw
 //   2. value targets: the running return statistics take this buffer (ValueNorm)
 //   3. diagnostics before: critic loss, explained variance, reward / advantage / noise

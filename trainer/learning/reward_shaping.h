@@ -1,6 +1,6 @@
 #pragma once
 // The reward PPO learns from, chosen by `vpf train ppo --reward`:
-//   eq9     the env's reward as published (SPEC §5, Eq. 9: +10 below 10 mm, +5 below
+//   eq9     the env's reward as published (paper §5, Eq. 9: +10 below 10 mm, +5 below
 //           20 mm, -1 below 50 mm, -2 below 100 mm, else -5);
 //   graded  [ours] below 10 mm: 10 - 5 d / (10 mm), falling from 10 on the path to 5 at
 //           10 mm, where it meets Eq. 9's next band; the env's Eq. 9 reward beyond.

@@ -35,13 +35,13 @@ void add_sl_options(CliArgs& a) {
   a.add_option("samples", "N", "stop collecting at N (image, action) pairs (0: no limit)", "0");
   a.add_option("idle-timeout", "S", "stop collecting after S seconds without data", "5");
   a.add_option("wait-timeout", "S", "give up when no data arrives within S seconds", "60");
-  // Training (SPEC §4 defaults).
-  a.add_option("epochs", "N", "total epochs (SPEC §4: 500)", std::to_string(d.epochs));
-  a.add_option("checkpoint-at", "N", "also checkpoint after N epochs (SPEC §4/§6: 250; 0: none)",
+  // Training (paper §4 defaults).
+  a.add_option("epochs", "N", "total epochs (paper §4: 500)", std::to_string(d.epochs));
+  a.add_option("checkpoint-at", "N", "also checkpoint after N epochs (paper §4/§6: 250; 0: none)",
                std::to_string(d.checkpoint_at));
-  a.add_option("batch-size", "N", "minibatch size (SPEC §4: 32)", std::to_string(d.batch_size));
-  a.add_option("test-fraction", "F", "share of samples held out for the test loss (SPEC §4: 0.1)", "0.1");
-  a.add_option("brightness", "F", "random brightness change of up to +-F (SPEC §4: 0.1)", "0.1");
+  a.add_option("batch-size", "N", "minibatch size (paper §4: 32)", std::to_string(d.batch_size));
+  a.add_option("test-fraction", "F", "share of samples held out for the test loss (paper §4: 0.1)", "0.1");
+  a.add_option("brightness", "F", "random brightness change of up to +-F (paper §4: 0.1)", "0.1");
   a.add_option("seed", "N", "seed of weights, split, shuffling and augmentation [ours]", std::to_string(d.seed));
   a.add_option("memory-format", "channels-last|nchw", "tensor layout for the convolutions [ours: measured]",
                d.channels_last ? "channels-last" : "nchw");

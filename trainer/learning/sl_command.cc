@@ -47,7 +47,7 @@ std::unique_ptr<SlState> make_state(const SlRunOptions& o, const std::string& da
 
 int run_sl_command(int argc, const char* const* argv) {
   CliArgs args("vpf train sl",
-               "Supervised learning of the actor (SPEC §4) from expert pairs received over DDS.\n"
+               "Supervised learning of the actor (paper §4) from expert pairs received over DDS.\n"
                "  vpf sim --mode expert --path train &  vpf train sl --episodes 1 --out out/sl\n"
                "  vpf replay RUN.mcap --max-speed &     vpf train sl --episodes 2\n"
                "  vpf train sl --resume out/sl/actor_sl_epoch0250.ckpt   (continue to --epochs)");

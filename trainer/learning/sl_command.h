@@ -1,5 +1,5 @@
 #pragma once
-// `vpf train sl`: collect expert pairs from DDS, then train the actor (SPEC §4),
+// `vpf train sl`: collect expert pairs from DDS, then train the actor (paper §4),
 // writing the loss CSV and checkpoints to --out. Torch-free header.
 
 namespace vpf::trainer {

@@ -1,5 +1,5 @@
 #pragma once
-// Supervised learning (SPEC §4): every hyper-parameter a field with its default and
+// Supervised learning (paper §4): every hyper-parameter a field with its default and
 // source. Printed at start and stored, as text, in every checkpoint (to_text /
 // sl_config_from_text), so a policy is later run with the action frame it learnt.
 
@@ -9,12 +9,12 @@
 namespace vpf::trainer {
 
 struct SlConfig {
-  int64_t epochs = 500;            // SPEC §4: 500 epochs
-  int64_t checkpoint_at = 250;     // SPEC §4/§6: epochs 0-249 saved as a checkpoint (0: none)
-  int64_t batch_size = 32;         // SPEC §4
-  double test_fraction = 0.1;      // SPEC §4: 90 % train, 10 % test
-  double brightness = 0.1;         // SPEC §4: random brightness change of up to +-10 %
-  // SPEC §4: Adam, learning rate by epoch (learning/lr_schedule.h). Betas and epsilon are
+  int64_t epochs = 500;            // paper §4: 500 epochs
+  int64_t checkpoint_at = 250;     // paper §4/§6: epochs 0-249 saved as a checkpoint (0: none)
+  int64_t batch_size = 32;         // paper §4
+  double test_fraction = 0.1;      // paper §4: 90 % train, 10 % test
+  double brightness = 0.1;         // paper §4: random brightness change of up to +-10 %
+  // paper §4: Adam, learning rate by epoch (learning/lr_schedule.h). Betas and epsilon are
   // not given [ours]: PyTorch's defaults.
   double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 1e-8;
   uint64_t seed = 1;               // [ours] initial weights, split, shuffling, augmentation

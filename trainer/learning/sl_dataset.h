@@ -1,5 +1,5 @@
 #pragma once
-// The in-memory supervised data set D(x_i, y_i) of SPEC §4: camera images and the
+// The in-memory supervised data set D(x_i, y_i) of paper §4: camera images and the
 // expert's step to the next waypoint, in metres. The training loop works on these
 // tensors only, whoever filled them (DDS collection, a test, a benchmark).
 
@@ -22,7 +22,7 @@ struct SlDataset {
 // Copies DDS-collected pairs into tensors.
 SlDataset to_dataset(const ExpertSamples& samples);
 
-// Seeded 90/10 style split (SPEC §4): test gets round(N * test_fraction) samples, at
+// Seeded 90/10 style split (paper §4): test gets round(N * test_fraction) samples, at
 // least 1; the rest train. Throws InputError for fewer than 2 samples.
 std::pair<SlDataset, SlDataset> split_dataset(const SlDataset& all, double test_fraction, uint64_t seed);
 

@@ -57,7 +57,7 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
     const int64_t b = std::min(c.batch_size, n - from);
     const torch::Tensor idx = torch::from_blob(order.data() + from, {b}, torch::kLong);
     const torch::Tensor factor = torch::from_blob(gains.data() + from, {b, 1, 1, 1}, torch::kFloat32);
-    // SPEC §4: random brightness of the input image by up to +-10 %, kept in [0, 1].
+    // paper §4: random brightness of the input image by up to +-10 %, kept in [0, 1].
     const torch::Tensor x = images_to_input(data.train.images.index_select(0, idx), c.channels_last).mul_(factor).clamp_(0, 1);
     const torch::Tensor y = data.train_targets.index_select(0, idx);
     torch::Tensor out;
@@ -66,7 +66,7 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
       out = state.actor->forward(x);
     }
     out = out.to(torch::kFloat32);  // the loss in fp32 whatever the passes ran in
-    const torch::Tensor loss = torch::nn::functional::l1_loss(out, y);  // SPEC §4: mean absolute error
+    const torch::Tensor loss = torch::nn::functional::l1_loss(out, y);  // paper §4: mean absolute error
     state.optimizer->zero_grad();
     loss.backward();
     state.optimizer->step();

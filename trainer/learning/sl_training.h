@@ -1,5 +1,5 @@
 #pragma once
-// The supervised training loop of SPEC §4 as plain functions over in-memory tensors:
+// The supervised training loop of paper §4 as plain functions over in-memory tensors:
 // per epoch a seeded shuffle, batches of 32, +-10 % random brightness, MAE (L1) loss
 // on the Eq. 1-2 normalised targets, Adam at the schedule's learning rate, then the
 // test-set loss without augmentation. The randomness of epoch e depends only on

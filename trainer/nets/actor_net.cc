@@ -16,7 +16,7 @@ nn::Conv2d conv5x5(int64_t in, int64_t out) {  // stride 1, padding 0 ("valid")
 
 }  // namespace
 
-// SPEC Table I, row by row. PyTorch's default initialisation [ours: the paper does not say].
+// paper Table I, row by row. PyTorch's default initialisation [ours: the paper does not say].
 ActorImpl::ActorImpl() {
   nn::Sequential s;
   s->push_back("conv1", conv5x5(kImageChannels, 32));  // 64 -> 60

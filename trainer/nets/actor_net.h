@@ -1,8 +1,8 @@
 #pragma once
-// The actor CNN of SPEC Table I. Input: a batch of camera images, float NCHW
+// The actor CNN of paper Table I. Input: a batch of camera images, float NCHW
 // [N, 3, 64, 64] in [0, 1] (see nets/image_input.h). Output: [N, 2] in (-1, 1), the
 // normalised (dx, dy) of Eq. 1-2 (learning/output_scaling.h maps it to metres).
-// Padding is "valid" (SPEC §4: the only choice that gives the 8*8*32 = 2048 flatten).
+// Padding is "valid" (paper §4: the only choice that gives the 8*8*32 = 2048 flatten).
 // Layer names are stable: checkpoints store parameters by them.
 
 #include <torch/nn/module.h>

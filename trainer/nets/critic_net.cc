@@ -17,7 +17,7 @@ nn::MaxPool2d pool2x2() { return nn::MaxPool2d(nn::MaxPool2dOptions(2)); }
 
 }  // namespace
 
-// SPEC Table III, row by row.
+// paper Table III, row by row.
 CriticImpl::CriticImpl(int64_t state_dims) : state_dims_(state_dims) {
   nn::Sequential s;
   s->push_back("conv1", conv3x3(kImageChannels, 32));  // 64 -> 62

@@ -1,5 +1,5 @@
 #pragma once
-// The critic CNN of SPEC Table III. Input as the actor's (float NCHW [N, 3, 64, 64]
+// The critic CNN of paper Table III. Input as the actor's (float NCHW [N, 3, 64, 64]
 // in [0, 1]); output [N, 1], the state value (linear). Valid padding [ours, as the actor].
 // Asymmetric option [ours]: with state_dims > 0 the flattened image features are joined by a
 // state vector [N, state_dims] (the sim's path state) before dense1, which grows to match.

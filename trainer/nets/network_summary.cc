@@ -47,12 +47,12 @@ std::string shape_text(const std::vector<int64_t>& shape) {
 
 NetworkSummary summarise_actor() {
   Actor actor;
-  return summarise("actor (SPEC Table I)", actor->layers());
+  return summarise("actor (paper Table I)", actor->layers());
 }
 
 NetworkSummary summarise_critic() {
   Critic critic;
-  return summarise("critic (SPEC Table III)", critic->layers());
+  return summarise("critic (paper Table III)", critic->layers());
 }
 
 std::string format_summary(const NetworkSummary& s) {

@@ -18,7 +18,7 @@ struct LayerSummary {
 };
 
 struct NetworkSummary {
-  std::string name;  // "actor (SPEC Table I)"
+  std::string name;  // "actor (paper Table I)"
   std::vector<LayerSummary> layers;
   int64_t total_parameters = 0;
 };

@@ -10,12 +10,12 @@ namespace vpf::policy {
 void add_eval_options(CliArgs& a) {
   a.add_option("policy", "CHECKPOINT", "the checkpoint to evaluate (actor, Eq. 1-2 scaling, action frame)");
   a.add_switch("expert", "evaluate the simulation's expert instead (oracle: ~0 mm, checks the pipeline)");
-  a.add_option("runs", "N", "closed-loop runs (SPEC §7: 10), alternating +x / -x with --direction both", "10");
+  a.add_option("runs", "N", "closed-loop runs (paper §7: 10), alternating +x / -x with --direction both", "10");
   a.add_option("json", "OUT.json", "write the runs and their summary here (vpf eval --compare reads it)");
   a.add_option("plots", "DIR", "write Fig. 8 (trajectories, error along the path) and Fig. 9 (axis power) PNGs");
   a.add_option("plots-prefix", "NAME", "file name prefix of the figures (default: the --json stem, or 'eval')");
   a.add_option("threads", "N", "libtorch inference threads", "1");
-  // Everything else is `vpf sim`'s; its --path and --direction defaults change to SPEC §7's below.
+  // Everything else is `vpf sim`'s; its --path and --direction defaults change to paper §7's below.
   sim::add_sim_options(a);
 }
 
@@ -32,8 +32,8 @@ EvalRequest eval_request_from(const CliArgs& a) {
   r.expert = a.get_switch("expert");
   if (r.expert == !r.policy_file.empty())
     throw UsageError("give exactly one of '--policy CHECKPOINT' and '--expert'");
-  r.eval.path = a.has("path") ? a.get("path") : "test";  // SPEC §7: the test path
-  const std::string direction = a.has("direction") ? a.get("direction") : "both";  // SPEC §7: +x and -x
+  r.eval.path = a.has("path") ? a.get("path") : "test";  // paper §7: the test path
+  const std::string direction = a.has("direction") ? a.get("direction") : "both";  // paper §7: +x and -x
   r.eval.direction = direction == "both" ? 0 : r.eval.sim.direction;
   r.eval.seed = r.eval.sim.seed;
   r.eval.max_steps = r.eval.sim.max_steps;

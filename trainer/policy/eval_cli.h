@@ -1,7 +1,7 @@
 #pragma once
-// The command line of `vpf eval` (policy evaluation, SPEC §7): the sim options of
+// The command line of `vpf eval` (policy evaluation, paper §7): the sim options of
 // `vpf sim` that shape the world (robot, heading, action frame, camera, workbench image,
-// limits), plus what to evaluate and where the results go. Defaults follow SPEC §7:
+// limits), plus what to evaluate and where the results go. Defaults follow paper §7:
 // the test path, 10 runs, both directions. Torch-free.
 
 #include <string>

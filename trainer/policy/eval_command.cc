@@ -63,7 +63,7 @@ std::string format_eval_summary(const report::EvalResult& result) {
 
 int run_eval_command(int argc, const char* const* argv) {
   CliArgs args("vpf eval",
-               "Closed-loop evaluation of a policy in the simulation (SPEC §7), no exploration noise.\n"
+               "Closed-loop evaluation of a policy in the simulation (paper §7), no exploration noise.\n"
                "  vpf eval --policy out/sl/actor_sl_epoch0500.ckpt --runs 10 --json sl500.json --plots plots/\n"
                "  vpf eval --expert --path FILE.csv --runs 2 --json expert.json      (oracle: ~0 mm)\n"
                "  vpf eval --compare A.json B.json [--names SL-500,Hybrid]           (Table IV, p-values)\n"

@@ -1,5 +1,5 @@
 #pragma once
-// The outcome of evaluating one policy closed loop (SPEC §7): one record per run and
+// The outcome of evaluating one policy closed loop (paper §7): one record per run and
 // the summary over the runs, as `vpf eval` writes it to JSON and `vpf eval --compare`
 // reads it back. Plain data, no simulation here (trainer/eval/ produces it).
 

@@ -1,5 +1,5 @@
 #pragma once
-// The paper's figures (SPEC §7) as PNG files, from plain vectors: thin wrappers around
+// The paper's figures (paper §7) as PNG files, from plain vectors: thin wrappers around
 // Plot that fix titles, axis labels and units. Each throws std::invalid_argument for
 // inconsistent lengths and std::runtime_error when the file cannot be written.
 
@@ -19,7 +19,7 @@ void plot_loss_curves(const std::vector<double>& train_loss, const std::vector<d
                       const std::string& png_file, bool log_y = true);
 
 // Fig. 6b: return per episode and its trailing mean over the last `window` episodes
-// (SPEC §5: 100; fewer at the start, where fewer exist).
+// (paper §5: 100; fewer at the start, where fewer exist).
 void plot_rewards(const std::vector<double>& episode_reward, const std::string& png_file, std::size_t window = 100);
 std::vector<double> trailing_mean(const std::vector<double>& values, std::size_t window);
 

@@ -1,7 +1,7 @@
 #pragma once
 // Two-sided Mann-Whitney U test (Wilcoxon rank-sum) of two independent samples: does one
 // tend to give larger values than the other? No normality assumed, which suits 10 runs
-// per policy (SPEC Table IV reports p < 0.05 for 10 vs 10 without naming its test).
+// per policy (paper Table IV reports p < 0.05 for 10 vs 10 without naming its test).
 //
 // Method, as R's wilcox.test(a, b) with its defaults:
 //  - exact: both samples at most kExactMaxSize values and no ties — the exact null

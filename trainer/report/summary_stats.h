@@ -1,5 +1,5 @@
 #pragma once
-// Summary statistics of one sample, the rows of SPEC Table IV: mean ± SD, min–max,
+// Summary statistics of one sample, the rows of paper Table IV: mean ± SD, min–max,
 // median and IQR.
 //
 // Quantiles [ours: the paper does not say which definition it used]: linear

@@ -13,7 +13,7 @@ namespace vpf::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kSignificance = 0.05;  // SPEC Table IV reports p < 0.05
+constexpr double kSignificance = 0.05;  // paper Table IV reports p < 0.05
 
 std::string fixed(double v, int decimals) {
   if (!std::isfinite(v)) return "–";

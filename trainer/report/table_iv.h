@@ -1,5 +1,5 @@
 #pragma once
-// Two evaluations side by side in the layout of SPEC Table IV: for each policy an error
+// Two evaluations side by side in the layout of paper Table IV: for each policy an error
 // (mm) and a duration (s) column; rows mean ± SD, min–max, median, IQR and the p-value of
 // the difference (two-sided Mann-Whitney U: the same p appears under both policies, as
 // in the paper). Below: completion and axis energy, and a note with Welch's t-test.
