@@ -49,9 +49,9 @@ pid_t spawn(const std::vector<std::string>& args) {
 
 double inference_rate(PpoAgent& agent, const std::vector<uint8_t>& pixels, int64_t batch, int reps) {
   std::mt19937_64 rng(1);
-  agent.act(pixels.data(), nullptr, batch, 0.02, rng);  // warm-up
+  agent.act(pixels.data(), nullptr, nullptr, batch, 0.02, rng);  // warm-up
   const auto start = Clock::now();
-  for (int i = 0; i < reps; ++i) agent.act(pixels.data(), nullptr, batch, 0.02, rng);
+  for (int i = 0; i < reps; ++i) agent.act(pixels.data(), nullptr, nullptr, batch, 0.02, rng);
   return reps * batch / since(start);
 }
 
@@ -73,8 +73,8 @@ double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int en
     o.episode_budget = 1000000;
     RolloutCollector collector(driver, o);
     std::mt19937_64 rng(2);
-    const PolicyFn policy = [&](const uint8_t* p, const CriticState* states, int64_t n) {
-      const ActBatch a = agent.act(p, states, n, 0.02, rng);
+    const PolicyFn policy = [&](const uint8_t* p, const DirectionCue* cues, const CriticState* states, int64_t n) {
+      const ActBatch a = agent.act(p, cues, states, n, 0.02, rng);
       std::vector<PolicyStep> s(n);
       for (int64_t i = 0; i < n; ++i) s[i] = {a.action[i], a.mean[i], a.action_m[i], a.log_prob[i], a.value[i]};
       return s;

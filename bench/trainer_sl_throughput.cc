@@ -137,8 +137,8 @@ int main(int argc, char** argv) {
 
     torch::manual_seed(1);
     const SlDataset train{torch::randint(0, 256, {images, 64, 64, 3}, torch::kUInt8),
-                          torch::rand({images, 2}, torch::kFloat64) * 0.02};
-    const SlDataset test{train.images.narrow(0, 0, 32), train.labels_m.narrow(0, 0, 32)};
+                          torch::rand({images, 2}, torch::kFloat64) * 0.02, torch::Tensor()};
+    const SlDataset test{train.images.narrow(0, 0, 32), train.labels_m.narrow(0, 0, 32), torch::Tensor()};
     const std::map<std::string, double> pytorch = pytorch_samples_per_s(threads, images, epochs);
     struct Variant {
       std::string name;

@@ -49,10 +49,12 @@ int main(int argc, char** argv) {
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
-    args.add_option("recipe", "auto|paper|general",
+    args.add_option("recipe", "auto|paper|general|paper-fixed",
                     "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
                     "generated path per episode, randomised workbenches and corrective samples (README, Variants); auto: "
-                    "general in the ideal cell, paper under --realism (where general was measured to fail)",
+                    "general in the ideal cell, paper under --realism (where general was measured to fail); paper-fixed: "
+                    "paper with the paper's fixed camera heading, workbench-frame actions and the previous step's "
+                    "direction as the actor's cue (README, Which way is forward?)",
                     "auto");
     args.add_option("precision", "fp32|bf16",
                     "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (2.5x faster here)", "fp32");

@@ -122,11 +122,19 @@ std::string resolved_recipe(const std::string& recipe, bool ideal_cell) {
 }
 
 void set_recipe(DemoProfile& p, const std::string& recipe) {
-  if (recipe != "paper" && recipe != "general")
-    throw UsageError("option '--recipe' must be paper or general, got '" + recipe + "'");
+  if (recipe != "paper" && recipe != "general" && recipe != "paper-fixed")
+    throw UsageError("option '--recipe' must be paper, general or paper-fixed, got '" + recipe + "'");
   p.recipe = recipe;
   p.collect_sim_args.clear();
   p.env_sim_args.clear();
+  p.camera_args.clear();
+  p.sl_extra_args.clear();
+  if (recipe == "paper-fixed") {
+    // One image of a line does not say which way to travel with a fixed heading; the cue does
+    // (README, "Which way is forward?": SL-24 test MAE and test-path runs with and without it).
+    p.camera_args = {"--heading", "fixed", "--action-frame", "workbench"};
+    p.sl_extra_args = {"--direction-cue", "previous-step"};
+  }
   if (p.train_path == "generated") {  // back to the paper's data
     p.train_path = "train";
     p.collect_episodes = 2;

@@ -26,9 +26,13 @@ struct DemoProfile {
   // The training recipe (set_recipe): "paper" collects on the drawn workbench alone
   // (docs/paper.md §4);
   // "general" [ours] collects on generated paths, randomises the workbench per episode and adds
-  // a corrective sample per step (the workbench also for PPO's env sims).
+  // a corrective sample per step (the workbench also for PPO's env sims);
+  // "paper-fixed" is "paper" with the paper's fixed camera heading and workbench-frame actions,
+  // the actor given the previous step's direction (vpf train sl --direction-cue).
   std::string recipe = "paper";
   std::vector<std::string> collect_sim_args, env_sim_args;
+  std::vector<std::string> camera_args;    // every sim and eval of the run (heading, action frame)
+  std::vector<std::string> sl_extra_args;  // `vpf train sl`
   // SL-only trains 2 N epochs; its epoch-N checkpoint is where PPO starts (paper §6).
   int64_t sl_half_epochs = 250;
   int64_t ppo_epochs = 250;          // `vpf train ppo --epochs`
@@ -85,7 +89,7 @@ void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs
 // estimates by the factors measured here. Throws UsageError for anything else.
 void set_precision(DemoProfile& p, const std::string& precision);
 
-// `--recipe paper|general` (above); throws UsageError for anything else.
+// `--recipe paper|general|paper-fixed` (above); throws UsageError for anything else.
 // `--recipe auto` (the default): general in the ideal cell, paper under a realism profile.
 // Measured 2026-12-17 (docs/results/general_recipe_2026-12-17/, one seed each): the general
 // recipe's SL-24 completed 80/80 runs over every unseen path and workbench in the ideal cell,

@@ -28,6 +28,8 @@ std::string budgets_text(const DemoProfile& p) {
       << "`, directions alternating +x / -x, recipe `" << p.recipe << "`"
       << (p.recipe == "general"
               ? " (a generated path and a randomised workbench per episode + 1 corrective sample per step)"
+          : p.recipe == "paper-fixed"
+              ? " (drawn workbench, fixed camera heading, workbench-frame actions, direction cue)"
               : " (drawn workbench)")
       << (p.max_samples ? ", capped at " + std::to_string(p.max_samples) + " (image, action) pairs" : "") << "\n"
       << "- SL-only (" << sl_only_label(p) << "): " << 2 * p.sl_half_epochs << " epochs of `vpf train sl`"

@@ -111,12 +111,14 @@ void DemoRun::collect_and_train_sl() {
                                          "--out", sl_dir, "--wait-timeout", "120", "--realism", options_.realism,
                                          "--seed", seed, "--precision", p.precision};
   if (p.max_samples) train_args.insert(train_args.end(), {"--samples", std::to_string(p.max_samples)});
+  train_args.insert(train_args.end(), p.sl_extra_args.begin(), p.sl_extra_args.end());
   const auto trainer = start("train_sl" + tag, "vpf-train", train_args);
   std::vector<std::string> expert_args = {"--mode", "expert", "--path", path_arg(p.train_path), "--episodes",
                                           std::to_string(p.collect_episodes), "--direction", "both", "--domain", d,
                                           "--wait-subscribers", "2", "--wait-timeout", "120", "--realism",
                                           options_.realism, "--seed", seed};
   expert_args.insert(expert_args.end(), p.collect_sim_args.begin(), p.collect_sim_args.end());
+  expert_args.insert(expert_args.end(), p.camera_args.begin(), p.camera_args.end());
   const auto sim = start("sim_expert" + tag, "vpf-sim", expert_args);
   wait_for(sim, "", 600 + 4 * p.collect_s);
   require_success(sim);
@@ -173,6 +175,7 @@ void DemoRun::train_ppo() {
                                          path_arg(p.ppo_path), "--domain", d, "--quiet", "--realism",
                                          options_.realism, "--seed", std::to_string(1000 * seed_ + k)};
     env_args.insert(env_args.end(), p.env_sim_args.begin(), p.env_sim_args.end());
+    env_args.insert(env_args.end(), p.camera_args.begin(), p.camera_args.end());
     sims.push_back(start("sim_env" + std::to_string(k) + seed_tag(), "vpf-sim", env_args));
     env_ids += (k ? "," : "") + std::to_string(k);
   }
@@ -230,11 +233,12 @@ void DemoRun::evaluate() {
   // Both at once, one inference thread each: two cores, two independent simulations.
   for (Job& job : jobs) {
     job.json = dir("metrics/eval_" + job.name + ".json");
-    job.h = start("eval_" + job.name, "vpf-eval",
-                  {"--policy", job.checkpoint, "--path", path_arg(p.eval_path), "--runs", std::to_string(p.eval_runs),
-                   "--direction", "both", "--json", job.json, "--plots", dir("plots"), "--plots-prefix",
-                   "fig8_9_" + job.name, "--threads", "1", "--realism", options_.realism},
-                  dir("metrics/eval_" + job.name + "_summary.txt"));
+    std::vector<std::string> args = {"--policy", job.checkpoint, "--path", path_arg(p.eval_path), "--runs",
+                                     std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
+                                     "--plots", dir("plots"), "--plots-prefix", "fig8_9_" + job.name,
+                                     "--threads", "1", "--realism", options_.realism};
+    args.insert(args.end(), p.camera_args.begin(), p.camera_args.end());
+    job.h = start("eval_" + job.name, "vpf-eval", args, dir("metrics/eval_" + job.name + "_summary.txt"));
   }
   for (Job& job : jobs) {
     wait_for(job.h, "run ", 1800 + 6 * p.eval_s);
@@ -277,6 +281,7 @@ void DemoRun::evaluate_extra_cells() {
                                        std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
                                        "--threads", "1", "--realism", options_.realism};
       args.insert(args.end(), cell.sim_args.begin(), cell.sim_args.end());
+      args.insert(args.end(), p.camera_args.begin(), p.camera_args.end());
       job.h = start("eval_" + name + "__" + cell.name, "vpf-eval", args);
       jobs.push_back(job);
     };

@@ -87,6 +87,17 @@ TEST(DemoProfile, GeneralRecipeRandomisesAndAddsCorrectiveSamples) {
   EXPECT_EQ(resolved_recipe("paper", true), "paper");
 }
 
+TEST(DemoProfile, PaperFixedRecipeFixesTheHeadingAndCuesTheActor) {
+  DemoProfile p = profile_named("quick");
+  set_recipe(p, "paper-fixed");
+  EXPECT_EQ(p.camera_args, (std::vector<std::string>{"--heading", "fixed", "--action-frame", "workbench"}));
+  EXPECT_EQ(p.sl_extra_args, (std::vector<std::string>{"--direction-cue", "previous-step"}));
+  EXPECT_EQ(p.train_path, "train");  // the paper's data otherwise
+  EXPECT_TRUE(p.collect_sim_args.empty());
+  set_recipe(p, "general");  // a later recipe replaces it entirely
+  EXPECT_TRUE(p.camera_args.empty() && p.sl_extra_args.empty());
+}
+
 TEST(DemoProfile, Bf16IsPassedOnAndShortensTheEstimates) {
   DemoProfile p = profile_named("quick");
   EXPECT_EQ(p.precision, "fp32");

@@ -43,7 +43,7 @@ EvalOptions line_options(int runs = 2) {
 }
 
 Policy oracle(const EvalRunner& runner) {
-  return [&runner](const uint8_t*) { return runner.world().expert_step(runner.options().sim.camera_frame_actions); };
+  return [&runner](const uint8_t*, const Eigen::Vector2d&) { return runner.world().expert_step(runner.options().sim.camera_frame_actions); };
 }
 
 TEST(EvalRunner, OracleFollowsAStraightLineInBothDirections) {
@@ -84,7 +84,7 @@ TEST(EvalRunner, StandingStillNeverCompletes) {
   EvalOptions options = line_options(1);
   options.max_steps = 40;
   EvalRunner runner(options);
-  const RunTrace t = runner.run_one([](const uint8_t*) { return Eigen::Vector2d::Zero(); }, +1, 1);
+  const RunTrace t = runner.run_one([](const uint8_t*, const Eigen::Vector2d&) { return Eigen::Vector2d::Zero(); }, +1, 1);
   EXPECT_FALSE(t.run.completed);
   EXPECT_EQ(t.run.end_reason, "step_limit");
   EXPECT_EQ(t.run.steps, 40u);
@@ -97,9 +97,34 @@ TEST(EvalRunner, SidewaysDriftHasALargerError) {
   const double oracle_mm = runner.run_one(expert, +1, 1).run.mean_error_mm;
   // 5 mm to the right of the image (the camera faces the travel direction) every step.
   const RunTrace drift = runner.run_one(
-      [&](const uint8_t* rgb) { return Eigen::Vector2d(expert(rgb) + Eigen::Vector2d(0.005, 0)); }, +1, 1);
+      [&](const uint8_t* rgb, const Eigen::Vector2d& previous) {
+        return Eigen::Vector2d(expert(rgb, previous) + Eigen::Vector2d(0.005, 0));
+      },
+      +1, 1);
   EXPECT_GT(drift.run.mean_error_mm, oracle_mm + 2.0) << "oracle " << oracle_mm;
   EXPECT_GT(drift.run.mean_error_mm, 3.0);
+}
+
+TEST(EvalRunner, ThePolicyIsGivenTheStepItTookLast) {
+  // What a direction cue is computed from: zero at each run's first step, then exactly the
+  // policy's previous answer (not the step the robot made of it).
+  EvalRunner runner(line_options(2));
+  std::vector<Eigen::Vector2d> given, returned;
+  int call = 0;
+  const Policy counting = [&](const uint8_t*, const Eigen::Vector2d& previous) {
+    given.push_back(previous);
+    returned.emplace_back(0.004 + 1e-4 * (call % 7), 0.001 * (call % 3));
+    ++call;
+    return returned.back();
+  };
+  const std::vector<RunTrace> traces = runner.run_all(counting);
+  ASSERT_EQ(traces.size(), 2u);
+  const size_t first_run_steps = traces[0].run.steps;
+  ASSERT_GT(first_run_steps, 2u);
+  ASSERT_EQ(given.size(), first_run_steps + traces[1].run.steps);
+  EXPECT_EQ(given[0], Eigen::Vector2d::Zero());
+  EXPECT_EQ(given[first_run_steps], Eigen::Vector2d::Zero()) << "a new run starts without a previous step";
+  for (size_t i = 1; i < first_run_steps; ++i) EXPECT_EQ(given[i], returned[i - 1]) << "step " << i;
 }
 
 TEST(EvalRunner, RunsAggregateIntoTheEvalFile) {
@@ -149,7 +174,7 @@ TEST(EvalRunner, WorkbenchImageIsPassedThrough) {
   EvalRunner runner(options);
   uint8_t centre_seen[3] = {0, 0, 0};
   const RunTrace t = runner.run_one(
-      [&](const uint8_t* rgb) {
+      [&](const uint8_t* rgb, const Eigen::Vector2d&) {
         std::copy(rgb + (32 * 64 + 32) * 3, rgb + (32 * 64 + 32) * 3 + 3, centre_seen);
         return runner.world().expert_step(true);
       },
@@ -194,7 +219,7 @@ TEST(EvalRunner, BadInputFailsBeforeAnyRunNamingTheFile) {
   EXPECT_NE(construction_error(turning).find("--heading action"), std::string::npos);
 
   EvalRunner runner(line_options(1));
-  EXPECT_THROW(runner.run_one([](const uint8_t*) { return Eigen::Vector2d(NAN, 0); }, +1, 1), InputError);
+  EXPECT_THROW(runner.run_one([](const uint8_t*, const Eigen::Vector2d&) { return Eigen::Vector2d(NAN, 0); }, +1, 1), InputError);
 }
 
 }  // namespace

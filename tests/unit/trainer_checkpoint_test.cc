@@ -21,7 +21,8 @@ std::string temp_file(const std::string& name) { return ::testing::TempDir() + "
 // A small random data set: checkpoints do not care what the images show.
 SlData tiny_data() {
   torch::manual_seed(11);
-  SlDataset all{torch::randint(0, 256, {24, 64, 64, 3}, torch::kUInt8), torch::rand({24, 2}, torch::kFloat64) * 0.02};
+  SlDataset all{torch::randint(0, 256, {24, 64, 64, 3}, torch::kUInt8), torch::rand({24, 2}, torch::kFloat64) * 0.02,
+                 torch::Tensor()};
   const auto [train, test] = split_dataset(all, 0.25, 5);
   return SlData(train, test, fit_output_scaling(train));
 }

@@ -93,7 +93,7 @@ TEST_F(PpoAgentTest, ActingAndUpdatingAgreeOnTheLogProb) {
   PpoAgent agent(file_, false, c);
   EXPECT_FALSE(agent.critic_loaded);
   std::mt19937_64 rng(1);
-  const ActBatch a = agent.act(pixels_.data(), nullptr, kN, c.noise_sd, rng);
+  const ActBatch a = agent.act(pixels_.data(), nullptr, nullptr, kN, c.noise_sd, rng);
   ASSERT_EQ(a.action.size(), static_cast<size_t>(kN));
   torch::Tensor u = torch::empty({kN, 2});
   double sum_sq = 0;
@@ -125,7 +125,7 @@ TEST_F(PpoAgentTest, AnUpdateMovesBothNetworksAndResumes) {
   c.actor_lr = c.critic_lr = 1e-3;
   PpoAgent agent(file_, false, c);
   std::mt19937_64 rng(2);
-  const ActBatch a = agent.act(pixels_.data(), nullptr, kN, c.noise_sd, rng);
+  const ActBatch a = agent.act(pixels_.data(), nullptr, nullptr, kN, c.noise_sd, rng);
   RolloutBuffer buffer(kN, 1);
   for (int64_t i = 0; i < kN; ++i) {
     Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
@@ -175,7 +175,7 @@ TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling
   const PpoAgent::Sd sd = agent.exploration_sd(c);
   for (int d = 0; d < 2; ++d) EXPECT_NEAR(sd[d] * agent.scaling.metres_per_unit(d), 0.02, 1e-12) << d;
   std::mt19937_64 rng(3);
-  const ActBatch a = agent.act(pixels_.data(), nullptr, kN, sd, rng);
+  const ActBatch a = agent.act(pixels_.data(), nullptr, nullptr, kN, sd, rng);
   RolloutBuffer buffer(kN, 1);
   for (int64_t i = 0; i < kN; ++i) {
     Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
@@ -211,7 +211,7 @@ TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
   }
   std::mt19937_64 rng(5);
   const PpoAgent::Sd sd = agent.exploration_sd(c);
-  const ActBatch a = agent.act(pixels_.data(), nullptr, kN, sd, rng);
+  const ActBatch a = agent.act(pixels_.data(), nullptr, nullptr, kN, sd, rng);
   double mean_abs = 0;
   for (const auto& m : a.mean) mean_abs += (std::abs(m[0]) + std::abs(m[1])) / (2.0 * kN);
   ASSERT_GT(mean_abs, 0.3);

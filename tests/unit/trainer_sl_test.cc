@@ -33,7 +33,7 @@ SlDataset render_expert_images(int stride, int max_images) {
   }
   const int64_t n = static_cast<int64_t>(labels.size() / 2);
   return {torch::from_blob(pixels.data(), {n, 64, 64, 3}, torch::kUInt8).clone(),
-          torch::from_blob(labels.data(), {n, 2}, torch::kFloat64).clone()};
+          torch::from_blob(labels.data(), {n, 2}, torch::kFloat64).clone(), torch::Tensor()};
 }
 
 TEST(TrainerSupervised, TinyRunOnSimulatedImagesLowersTheTestLoss) {

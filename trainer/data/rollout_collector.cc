@@ -63,6 +63,7 @@ void RolloutCollector::on_observation(size_t i, const msg::Observation& o, Rollo
     s.episode = episode;
     s.ep_return = s.ep_env_return = s.distance_sum = 0;
     s.ep_steps = 0;
+    s.cue = {0.0f, 0.0f};
   } else if (!(s.running && episode == s.episode && !s.has_obs && step == s.obs_step + 1)) {
     ++stale_;
     return;
@@ -135,18 +136,21 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   // One batched inference over every env waiting (batched across envs).
   batch_pixels_.resize(ready.size() * kImageBytes);
   batch_states_.resize(ready.size());
+  batch_cues_.resize(ready.size());
   for (size_t k = 0; k < ready.size(); ++k) {
     std::memcpy(batch_pixels_.data() + k * kImageBytes, slots_[ready[k]].obs_pixels.data(), kImageBytes);
     batch_states_[k] = slots_[ready[k]].state;
+    batch_cues_[k] = slots_[ready[k]].cue;
   }
   const std::vector<PolicyStep> steps =
-      policy(batch_pixels_.data(), batch_states_.data(), static_cast<int64_t>(ready.size()));
+      policy(batch_pixels_.data(), batch_cues_.data(), batch_states_.data(), static_cast<int64_t>(ready.size()));
   if (steps.size() != ready.size()) std::abort();  // the policy's contract
   for (size_t k = 0; k < ready.size(); ++k) {
     Slot& s = slots_[ready[k]];
     const PolicyStep& p = steps[k];
     s.transition = {static_cast<uint32_t>(ready[k]), s.episode, s.obs_step, p.action, p.mean, p.log_prob, p.value,
-                    batch_states_[k]};
+                    batch_states_[k], batch_cues_[k]};
+    s.cue = direction_cue(p.action_m[0], p.action_m[1]);
     s.act_pixels.swap(s.obs_pixels);
     s.has_obs = false;
     s.in_flight = true;

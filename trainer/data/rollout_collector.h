@@ -33,9 +33,11 @@ struct PolicyStep {
   std::array<double, 2> action_m{};  // sent to the env
   float log_prob = 0, value = 0;
 };
-// Acts on n images (contiguous 64*64*3 RGB each) and their path states (zeros unless
-// CollectorOptions::path_state).
-using PolicyFn = std::function<std::vector<PolicyStep>(const uint8_t* pixels, const CriticState* states, int64_t n)>;
+// Acts on n images (contiguous 64*64*3 RGB each), their direction cues (the direction of the
+// step sent last in the episode, zeros at its first: data/direction_cue.h) and their path
+// states (zeros unless CollectorOptions::path_state).
+using PolicyFn = std::function<std::vector<PolicyStep>(const uint8_t* pixels, const DirectionCue* cues,
+                                                       const CriticState* states, int64_t n)>;
 using ValueFn = std::function<std::vector<float>(const uint8_t* pixels, const CriticState* states, int64_t n)>;
 
 struct EpisodeRecord {
@@ -90,6 +92,7 @@ class RolloutCollector {
     CriticState state{};           // the latest vpf/path_state of this env, for (state_episode, state_step);
                                    // zeros unless the driver reads path states
     bool has_state = false;
+    DirectionCue cue{};            // the direction of the step sent last in this episode
     uint32_t state_episode = 0, state_step = 0;
     Transition transition;
     msg::Action action;          // last sent (resent when unanswered)
@@ -118,6 +121,7 @@ class RolloutCollector {
   uint64_t env_steps_ = 0, stale_ = 0;
   std::vector<uint8_t> batch_pixels_;
   std::vector<CriticState> batch_states_;
+  std::vector<DirectionCue> batch_cues_;
 };
 
 }  // namespace vpf::trainer

@@ -72,13 +72,15 @@ RunTrace EvalRunner::run_one(const Policy& policy, int direction, uint64_t seed)
 
   RunTrace trace;
   trace.axis_power_w.resize(sim::kRobotDof);
+  Eigen::Vector2d previous_step_m = Eigen::Vector2d::Zero();
   while (!world.episode().ended()) {
     world.observe(image.data());
-    const Eigen::Vector2d step = policy(image.data());
+    const Eigen::Vector2d step = policy(image.data(), previous_step_m);
     if (!step.allFinite())
       throw InputError("eval: the policy returned a non-finite step at step " +
                        std::to_string(world.episode().steps()));
     const sim::StepOutcome outcome = world.apply(step, camera_frame, 0.0);
+    previous_step_m = step;
     trace.x_m.push_back(world.tcp().x_m);
     trace.y_m.push_back(world.tcp().y_m);
     trace.error_mm.push_back(outcome.distance_m * 1e3);

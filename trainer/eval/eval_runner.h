@@ -34,8 +34,10 @@ namespace vpf::eval {
 
 // The policy: a camera image (resolution_px² x 3 bytes RGB, row 0 at the top; 64 x 64 by
 // default) -> the TCP step in metres, in the frame the sim config's actions use
-// (camera_frame_actions: x image right, y image up; else workbench x, y).
-using Policy = std::function<Eigen::Vector2d(const uint8_t* rgb)>;
+// (camera_frame_actions: x image right, y image up; else workbench x, y). `previous_step_m`
+// is the step it returned last in this run (zero at the first step), in the same frame: an
+// actor with a direction cue reads it, others ignore it.
+using Policy = std::function<Eigen::Vector2d(const uint8_t* rgb, const Eigen::Vector2d& previous_step_m)>;
 
 struct EvalOptions {
   // Robot, heading, action frame, camera, workbench style and image, limits. Its `path`

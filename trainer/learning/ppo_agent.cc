@@ -49,7 +49,7 @@ PpoAgent::PpoAgent(const std::string& file, bool resume, const PpoConfig& config
                        c.critic_input + "' (--critic-input): start from an SL checkpoint for a fresh critic, or use --critic-input " +
                        held.critic_input);
   }
-  actor = Actor();
+  actor = Actor(actor_cue_dims(sl_config));
   critic = Critic(critic_state_dims(c));
   set_channels_last(*actor, sl_config.channels_last);
   set_channels_last(*critic, sl_config.channels_last);
@@ -75,6 +75,12 @@ torch::Tensor PpoAgent::state_input(const float* states, int64_t n) const {
   if (critic->state_dims() == 0) return {};
   if (!states) throw std::invalid_argument("PpoAgent: the critic sees the path state, but none was given");
   return torch::from_blob(const_cast<float*>(states), {n, critic->state_dims()}, torch::kFloat32).clone();
+}
+
+torch::Tensor PpoAgent::cue_input(const float* cues, int64_t n) const {
+  if (actor->cue_dims() == 0) return {};
+  if (!cues) throw std::invalid_argument("PpoAgent: the actor takes a direction cue, but none was given");
+  return torch::from_blob(const_cast<float*>(cues), {n, actor->cue_dims()}, torch::kFloat32).clone();
 }
 
 torch::Tensor PpoAgent::value_of(const torch::Tensor& x, const torch::Tensor& state) {
@@ -104,11 +110,12 @@ torch::Tensor PpoAgent::input(const uint8_t* pixels, int64_t n) const {
   return images_to_input(raw, sl_config.channels_last);
 }
 
-ActBatch PpoAgent::act(const uint8_t* pixels, const CriticState* states, int64_t n, const Sd& noise_sd,
-                       std::mt19937_64& rng) {
+ActBatch PpoAgent::act(const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n,
+                       const Sd& noise_sd, std::mt19937_64& rng) {
   torch::NoGradGuard no_grad;
   const torch::Tensor x = input(pixels, n);
-  const torch::Tensor mean = actor->forward(x).to(torch::kFloat32).contiguous();
+  const torch::Tensor cue = cue_input(cues ? cues->data() : nullptr, n);
+  const torch::Tensor mean = actor->forward(x, cue).to(torch::kFloat32).contiguous();
   const torch::Tensor value = value_of(x, state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
   // Exploration (paper §5): u = pi(s) + N(0, sd_d), normalised space; seeded host RNG.
   std::normal_distribution<float> noise(0.0f, 1.0f);
@@ -151,7 +158,7 @@ void PpoAgent::save(const std::string& file, int64_t episodes, const PpoConfig& 
 }
 
 double PpoAgent::actor_distance_to(const std::string& file) {
-  Actor other;
+  Actor other(actor->cue_dims());
   load_checkpoint(file, other, nullptr);
   torch::NoGradGuard no_grad;
   double sum = 0;

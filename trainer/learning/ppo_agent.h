@@ -9,6 +9,7 @@
 // (ppo_loss.h, the same function the update uses), metres = scaling^-1(clamp(u, -1, 1)).
 // The critic sees the image, or with critic_input image+state also the path state (an
 // asymmetric critic, ppo_config.h); `states` are then [n][kCriticStateDims], else ignored.
+// An actor with a direction cue (SL's --direction-cue) also sees `cues` [n], else ignored.
 // Values are in the critic's target units (reward x reward_scale): with value
 // normalisation the network's output is de-normalised by the running return statistics.
 
@@ -45,14 +46,18 @@ class PpoAgent {
   PpoAgent(const std::string& file, bool resume, const PpoConfig& config);
 
   using Sd = std::array<double, 2>;
-  ActBatch act(const uint8_t* pixels, const CriticState* states, int64_t n, const Sd& noise_sd, std::mt19937_64& rng);
-  ActBatch act(const uint8_t* pixels, const CriticState* states, int64_t n, double noise_sd, std::mt19937_64& rng) {
-    return act(pixels, states, n, Sd{noise_sd, noise_sd}, rng);
+  ActBatch act(const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n,
+               const Sd& noise_sd, std::mt19937_64& rng);
+  ActBatch act(const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n,
+               double noise_sd, std::mt19937_64& rng) {
+    return act(pixels, cues, states, n, Sd{noise_sd, noise_sd}, rng);
   }
   std::vector<float> values(const uint8_t* pixels, const CriticState* states, int64_t n);
   torch::Tensor input(const uint8_t* pixels, int64_t n) const;  // uint8 HWC -> network input
   // The critic's state input [n, kCriticStateDims], or an undefined tensor when it sees the image alone.
   torch::Tensor state_input(const float* states, int64_t n) const;
+  // The actor's cue input [n, kCueDims], or an undefined tensor when it has none.
+  torch::Tensor cue_input(const float* cues, int64_t n) const;
   // The critic's output for a batch of inputs, in target units (de-normalised).
   torch::Tensor value_of(const torch::Tensor& x, const torch::Tensor& state);
   // Exploration SD per normalised component: noise_sd, or noise_m metres through the

@@ -158,8 +158,8 @@ int run_ppo_command(int argc, const char* const* argv) {
   RolloutBuffer buffer(c.buffer_size, static_cast<int64_t>(o.env_ids.size()));
   PpoLogs logs(o.out_dir, first_episode);
   std::mt19937_64 rng(c.seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(first_episode) + 1);
-  const PolicyFn policy = [&](const uint8_t* pixels, const CriticState* states, int64_t n) {
-    const ActBatch a = agent.act(pixels, states, n, noise_sd, rng);
+  const PolicyFn policy = [&](const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n) {
+    const ActBatch a = agent.act(pixels, cues, states, n, noise_sd, rng);
     std::vector<PolicyStep> steps(n);
     for (int64_t i = 0; i < n; ++i) steps[i] = {a.action[i], a.mean[i], a.action_m[i], a.log_prob[i], a.value[i]};
     return steps;

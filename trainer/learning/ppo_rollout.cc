@@ -13,6 +13,7 @@ RolloutBuffer::RolloutBuffer(int64_t capacity, int64_t env_count)
       actions_(static_cast<size_t>(capacity) * kActionDims),
       means_(static_cast<size_t>(capacity) * kActionDims),
       states_(static_cast<size_t>(capacity) * kCriticStateDims),
+      cues_(static_cast<size_t>(capacity) * kCueDims),
       log_probs_(capacity),
       values_(capacity),
       rewards_(capacity),
@@ -32,6 +33,7 @@ void RolloutBuffer::add(const Transition& t, const uint8_t* pixels, float reward
   means_[i * kActionDims + 0] = t.mean[0];
   means_[i * kActionDims + 1] = t.mean[1];
   std::memcpy(states_.data() + i * kCriticStateDims, t.state.data(), sizeof(CriticState));
+  std::memcpy(cues_.data() + i * kCueDims, t.cue.data(), sizeof(DirectionCue));
   log_probs_[i] = t.log_prob;
   values_[i] = t.value;
   rewards_[i] = reward;

@@ -10,6 +10,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "trainer/data/direction_cue.h"
+
 namespace vpf::trainer {
 
 constexpr int kActionDims = 2;
@@ -32,6 +34,7 @@ struct Transition {  // one step as acting saw it, before the env answered
   std::array<float, kActionDims> mean{};    // the policy's mean mu(s), normalised
   float log_prob = 0, value = 0;
   CriticState state{};  // what the critic saw beside the image (zeros: it sees the image alone)
+  DirectionCue cue{};    // what the actor saw beside the image (zeros: no cue, or no previous step)
 };
 
 class RolloutBuffer {
@@ -56,6 +59,7 @@ class RolloutBuffer {
   const float* actions() const { return actions_.data(); }  // [capacity][2]
   const float* means() const { return means_.data(); }      // [capacity][2]
   const float* states() const { return states_.data(); }    // [capacity][kCriticStateDims]
+  const float* cues() const { return cues_.data(); }        // [capacity][kCueDims]
   const std::vector<float>& distances_m() const { return distances_m_; }
   const std::vector<float>& log_probs() const { return log_probs_; }
   const std::vector<float>& values() const { return values_; }
@@ -68,7 +72,7 @@ class RolloutBuffer {
  private:
   int64_t capacity_, size_ = 0;
   std::vector<uint8_t> pixels_;
-  std::vector<float> actions_, means_, states_, log_probs_, values_, rewards_, distances_m_, bootstrap_;
+  std::vector<float> actions_, means_, states_, cues_, log_probs_, values_, rewards_, distances_m_, bootstrap_;
   std::vector<StepEnd> ends_;
   std::vector<int64_t> next_;
   std::vector<int64_t> last_of_env_;

@@ -49,9 +49,9 @@ double critic_loss(const PpoAgent& agent, const std::vector<float>& values, cons
 }
 
 // The training passes, in `precision`; their outputs in fp32 for the losses.
-torch::Tensor actor_mean(PpoAgent& agent, const torch::Tensor& images, Precision precision) {
+torch::Tensor actor_mean(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& cues, Precision precision) {
   const AutocastScope autocast(precision);
-  return agent.actor->forward(images).to(torch::kFloat32);
+  return agent.actor->forward(images, cues).to(torch::kFloat32);
 }
 
 torch::Tensor critic_output(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& states,
@@ -64,14 +64,15 @@ torch::Tensor critic_output(PpoAgent& agent, const torch::Tensor& images, const 
 // values differ from bf16 passes by rounding alone, which would otherwise enter the ratio as
 // if the policy had moved (measured at sigma 0.02, |mu| ~ 0.8: approx-KL 3.3e-3 and 3 % of the
 // samples clipped before any step; recomputed, 2.6e-4 and none; trainer_ppo_loss_test.cc).
-torch::Tensor log_probs_at(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& actions,
-                           const PpoAgent::Sd& sd, Precision precision) {
+torch::Tensor log_probs_at(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& cues,
+                           const torch::Tensor& actions, const PpoAgent::Sd& sd, Precision precision) {
   torch::NoGradGuard no_grad;
   agent.actor->eval();
   std::vector<torch::Tensor> parts;
   for (int64_t from = 0; from < images.size(0); from += kEvalBatch) {
     const int64_t to = std::min(images.size(0), from + kEvalBatch);
-    parts.push_back(gaussian_log_prob(actions.slice(0, from, to), actor_mean(agent, images.slice(0, from, to), precision), sd));
+    const torch::Tensor mean = actor_mean(agent, images.slice(0, from, to), rows(cues, from, to), precision);
+    parts.push_back(gaussian_log_prob(actions.slice(0, from, to), mean, sd));
   }
   return torch::cat(parts).to(torch::kFloat32).contiguous();
 }
@@ -107,11 +108,12 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
   // The whole batch as tensors, once (1024 images = 50 MB of float input).
   const torch::Tensor images = agent.input(buffer.pixels(), n);
   const torch::Tensor states = agent.state_input(buffer.states(), n);  // undefined: the critic sees images only
+  const torch::Tensor cues = agent.cue_input(buffer.cues(), n);        // undefined: the actor sees images only
   const torch::Tensor actions = tensor_of(buffer.actions(), {n, kActionDims});
   const Precision precision = parse_precision(c.precision, "precision");
   const torch::Tensor old_log_prob = precision == Precision::fp32
                                          ? tensor_of(buffer.log_probs().data(), {n})
-                                         : log_probs_at(agent, images, actions, sd, precision);
+                                         : log_probs_at(agent, images, cues, actions, sd, precision);
   const torch::Tensor advantages = tensor_of(gae.advantages.data(), {n});
   const torch::Tensor target_t = tensor_of(targets.data(), {n});
   torch::Tensor old_value = tensor_of(buffer.values().data(), {n});
@@ -141,7 +143,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
       const torch::Tensor idx = minibatch(from);
       torch::Tensor adv = advantages.index_select(0, idx);
       if (c.normalise_advantages) adv = normalise(adv);
-      const torch::Tensor mean = actor_mean(agent, images.index_select(0, idx), precision);
+      const torch::Tensor mean = actor_mean(agent, images.index_select(0, idx), rows(cues, idx), precision);
       const torch::Tensor new_log_prob = gaussian_log_prob(actions.index_select(0, idx), mean, sd);
       const PolicyLoss pl = clipped_surrogate(new_log_prob, old_log_prob.index_select(0, idx), adv, c.clip_eps);
       agent.actor_optimizer->zero_grad();

@@ -53,6 +53,11 @@ void add_sl_options(CliArgs& a) {
   a.add_option("out", "DIR", "folder for checkpoints and the loss CSV", "out/sl");
   a.add_option("realism", "NAME[:KEY=V,..]",
                "the --realism of the sim the data comes from, recorded in the checkpoint ('help' lists them)", "ideal");
+  a.add_option("direction-cue", "none|previous-step",
+               "also give the actor the previous step's direction (for --heading fixed: one image of a line "
+               "does not say which way) [ours]", d.direction_cue);
+  a.add_option("cue-jitter-deg", "DEG", "turn each training sample's cue by up to +-DEG [ours]",
+               std::to_string(static_cast<int>(d.cue_jitter_deg)));
   a.add_option("resume", "CHECKPOINT", "continue training from this checkpoint (its config, scaling, epoch)");
   a.add_switch("no-status", "do not publish vpf/trainer_status");
   a.add_switch("quiet", "no progress lines");
@@ -73,6 +78,10 @@ SlRunOptions sl_options_from(const CliArgs& a) {
   o.config.brightness = in_range(a, "brightness", 0, 0.9);
   o.config.seed = a.get_uint("seed");
   o.config.realism = checked_realism(a.get("realism"));
+  o.config.direction_cue = a.get("direction-cue");
+  if (o.config.direction_cue != "none" && o.config.direction_cue != "previous-step")
+    throw UsageError("option '--direction-cue' must be none or previous-step, got '" + o.config.direction_cue + "'");
+  o.config.cue_jitter_deg = in_range(a, "cue-jitter-deg", 0, 90);
   const std::string format = a.get("memory-format");
   if (format != "channels-last" && format != "nchw")
     throw UsageError("option '--memory-format' must be channels-last or nchw, got '" + format + "'");

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "pipeline/errors.h"
+#include "trainer/data/direction_cue.h"
 
 namespace vpf::trainer {
 namespace {
@@ -33,7 +34,9 @@ std::string to_text(const SlConfig& c) {
       << "precision = " << c.precision << "\n"
       << "eval_batch_size = " << c.eval_batch_size << "\n"
       << "action_frame = " << c.action_frame << "\n"
-      << "realism = " << c.realism << "\n";
+      << "realism = " << c.realism << "\n"
+      << "direction_cue = " << c.direction_cue << "\n"
+      << "cue_jitter_deg = " << number(c.cue_jitter_deg) << "\n";
   return out.str();
 }
 
@@ -57,6 +60,8 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
       {"eval_batch_size", as_int(c.eval_batch_size)},
       {"action_frame", [&c](const std::string& v) { c.action_frame = v; }},
       {"realism", [&c](const std::string& v) { c.realism = v; }},
+      {"direction_cue", [&c](const std::string& v) { c.direction_cue = v; }},
+      {"cue_jitter_deg", as_double(c.cue_jitter_deg)},
   };
   std::istringstream in(text);
   std::string line;
@@ -77,6 +82,9 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
     throw InputError(where + ": precision must be fp32 or bf16, got '" + c.precision + "'");
   if (c.action_frame != "camera" && c.action_frame != "workbench")
     throw InputError(where + ": action_frame must be camera or workbench, got '" + c.action_frame + "'");
+  parse_cue_kind(c.direction_cue, where);
+  if (!(c.cue_jitter_deg >= 0 && c.cue_jitter_deg <= 90))
+    throw InputError(where + ": cue_jitter_deg must be in [0, 90], got " + number(c.cue_jitter_deg));
   return c;
 }
 

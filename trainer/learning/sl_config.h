@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <string>
 
+#include "trainer/data/direction_cue.h"
+
 namespace vpf::trainer {
 
 struct SlConfig {
@@ -29,7 +31,15 @@ struct SlConfig {
   // The --realism profile of the cell the data came from (vpf sim --realism help) [ours]:
   // recorded so a policy's provenance says which simulation it learnt in.
   std::string realism = "ideal";
+  // [ours] The actor's direction cue (data/direction_cue.h): "none" (paper Table I) or
+  // "previous-step", for the paper's fixed camera heading. Older checkpoints: none.
+  std::string direction_cue = "none";
+  // [ours] SL augmentation of the cue: each sample's turned by U(-J, J) degrees per epoch.
+  double cue_jitter_deg = 30;
 };
+
+// The actor's cue input (0: Table I's image alone).
+inline int64_t actor_cue_dims(const SlConfig& c) { return cue_dims(parse_cue_kind(c.direction_cue, "config")); }
 
 std::string to_text(const SlConfig& config);  // "key = value" lines
 // Throws InputError naming `where` and the line for unknown keys or bad values.

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "pipeline/errors.h"
+#include "trainer/data/direction_cue.h"
 
 namespace vpf::trainer {
 
@@ -22,6 +23,9 @@ SlDataset to_dataset(const ExpertSamples& samples) {
     labels[2 * i] = samples.action_m[i][0];
     labels[2 * i + 1] = samples.action_m[i][1];
   }
+  set.cues = torch::empty({n, kCueDims}, torch::kFloat32);
+  const std::vector<DirectionCue> cues = previous_step_cues(samples);
+  if (n) std::memcpy(set.cues.data_ptr<float>(), cues.data(), n * sizeof(DirectionCue));
   return set;
 }
 
@@ -40,7 +44,8 @@ std::pair<SlDataset, SlDataset> split_dataset(const SlDataset& all, double test_
     std::vector<int64_t> idx(order.begin() + from, order.begin() + from + count);
     std::sort(idx.begin(), idx.end());
     const torch::Tensor t = torch::tensor(idx, torch::kLong);
-    return SlDataset{all.images.index_select(0, t), all.labels_m.index_select(0, t)};
+    return SlDataset{all.images.index_select(0, t), all.labels_m.index_select(0, t), 
+                     all.cues.defined() ? all.cues.index_select(0, t) : torch::Tensor()};
   };
   return {pick(n_test, n - n_test), pick(0, n_test)};
 }

@@ -16,10 +16,12 @@ namespace vpf::trainer {
 struct SlDataset {
   torch::Tensor images;    // uint8 [N, 64, 64, 3], RGB HWC as in vpf/observation
   torch::Tensor labels_m;  // float64 [N, 2]: (dx_m, dy_m)
+  torch::Tensor cues;      // float32 [N, 2]: the previous step's direction (data/direction_cue.h);
+                           // may be undefined for an actor without a cue
   int64_t size() const { return images.defined() ? images.size(0) : 0; }
 };
 
-// Copies DDS-collected pairs into tensors.
+// Copies DDS-collected pairs into tensors, with each sample's direction cue.
 SlDataset to_dataset(const ExpertSamples& samples);
 
 // Seeded 90/10 style split (paper §4): test gets round(N * test_fraction) samples, at

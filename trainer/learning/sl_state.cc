@@ -10,7 +10,7 @@ namespace vpf::trainer {
 
 SlState::SlState(const SlConfig& c, const OutputScaling& s) : config(c), scaling(s), actor(nullptr) {
   torch::manual_seed(config.seed);
-  actor = Actor();
+  actor = Actor(actor_cue_dims(config));
   set_channels_last(*actor, config.channels_last);
   torch::optim::AdamOptions options(sl_learning_rate(0));
   options.betas({config.adam_beta1, config.adam_beta2}).eps(config.adam_eps);

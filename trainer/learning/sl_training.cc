@@ -1,6 +1,7 @@
 #include "trainer/learning/sl_training.h"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <numeric>
 #include <random>
@@ -8,6 +9,7 @@
 
 #include <torch/nn/functional/loss.h>
 
+#include "trainer/data/direction_cue.h"
 #include "trainer/learning/lr_schedule.h"
 #include "trainer/nets/image_input.h"
 #include "trainer/nets/precision.h"
@@ -23,6 +25,18 @@ double to_metres(const OutputScaling& scaling, const torch::Tensor& mean_abs_per
 
 void set_learning_rate(torch::optim::Optimizer& optimizer, double lr) {
   for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
+// Each cue turned by U(-jitter, jitter) degrees (direction_cue.h: rotated); zero cues stay zero.
+torch::Tensor jittered_cues(const torch::Tensor& cues, double jitter_deg, std::mt19937_64& rng) {
+  const torch::Tensor in = cues.contiguous();
+  torch::Tensor out = torch::empty_like(in);
+  const double jitter_rad = jitter_deg * M_PI / 180.0;
+  std::uniform_real_distribution<double> angle(-jitter_rad, jitter_rad);
+  const auto* from = reinterpret_cast<const DirectionCue*>(in.data_ptr<float>());
+  auto* to = reinterpret_cast<DirectionCue*>(out.data_ptr<float>());
+  for (int64_t i = 0; i < in.size(0); ++i) to[i] = rotated(from[i], angle(rng));
+  return out;
 }
 
 }  // namespace
@@ -48,6 +62,9 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
   std::uniform_real_distribution<float> gain(static_cast<float>(1 - c.brightness), static_cast<float>(1 + c.brightness));
   std::vector<float> gains(n);
   for (float& g : gains) g = gain(rng);
+  // Drawn only when the actor takes a cue, so runs without one keep their random stream.
+  const bool with_cue = state.actor->cue_dims() > 0;
+  const torch::Tensor train_cues = with_cue ? jittered_cues(data.train.cues, c.cue_jitter_deg, rng) : torch::Tensor();
 
   state.actor->train();
   const Precision precision = parse_precision(c.precision, "precision");
@@ -60,10 +77,11 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
     // paper §4: random brightness of the input image by up to +-10 %, kept in [0, 1].
     const torch::Tensor x = images_to_input(data.train.images.index_select(0, idx), c.channels_last).mul_(factor).clamp_(0, 1);
     const torch::Tensor y = data.train_targets.index_select(0, idx);
+    const torch::Tensor cue = with_cue ? train_cues.index_select(0, idx) : torch::Tensor();
     torch::Tensor out;
     {
       const AutocastScope autocast(precision);
-      out = state.actor->forward(x);
+      out = state.actor->forward(x, cue);
     }
     out = out.to(torch::kFloat32);  // the loss in fp32 whatever the passes ran in
     const torch::Tensor loss = torch::nn::functional::l1_loss(out, y);  // paper §4: mean absolute error
@@ -91,7 +109,8 @@ std::pair<double, double> evaluate_sl(SlState& state, const SlDataset& set, cons
   for (int64_t from = 0; from < n; from += state.config.eval_batch_size) {
     const int64_t b = std::min(state.config.eval_batch_size, n - from);
     const torch::Tensor x = images_to_input(set.images.narrow(0, from, b), state.config.channels_last);
-    const torch::Tensor out = state.actor->forward(x);
+    const torch::Tensor cue = state.actor->cue_dims() > 0 ? set.cues.narrow(0, from, b) : torch::Tensor();
+    const torch::Tensor out = state.actor->forward(x, cue);
     abs_error_sum += (out - targets.narrow(0, from, b)).abs().sum(0).to(torch::kFloat64);
   }
   state.actor->train();

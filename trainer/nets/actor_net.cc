@@ -17,7 +17,7 @@ nn::Conv2d conv5x5(int64_t in, int64_t out) {  // stride 1, padding 0 ("valid")
 }  // namespace
 
 // paper Table I, row by row. PyTorch's default initialisation [ours: the paper does not say].
-ActorImpl::ActorImpl() {
+ActorImpl::ActorImpl(int64_t cue_dims) : cue_dims_(cue_dims) {
   nn::Sequential s;
   s->push_back("conv1", conv5x5(kImageChannels, 32));  // 64 -> 60
   s->push_back("relu1", nn::ReLU());
@@ -30,15 +30,34 @@ ActorImpl::ActorImpl() {
   s->push_back("conv4", conv5x5(128, 32));  // 12 -> 8
   s->push_back("relu4", nn::ReLU());
   s->push_back("flatten", nn::Flatten());  // 8 * 8 * 32 = 2048
-  s->push_back("dense1", nn::Linear(2048, 256));
+  s->push_back("dense1", nn::Linear(2048 + (cue_dims > 0 ? kCueFeatures : 0), 256));
   s->push_back("relu5", nn::ReLU());
   s->push_back("dense2", nn::Linear(256, 1024));
   s->push_back("relu6", nn::ReLU());
   s->push_back("dense3", nn::Linear(1024, 2));
   s->push_back("tanh", nn::Tanh());
   layers_ = register_module("layers", s);
+  if (cue_dims > 0) {
+    nn::Sequential cue;
+    cue->push_back("dense", nn::Linear(cue_dims, kCueFeatures));
+    cue->push_back("relu", nn::ReLU());
+    cue_layers_ = register_module("cue", cue);
+  }
 }
 
-torch::Tensor ActorImpl::forward(const torch::Tensor& images) { return layers_->forward(images); }
+torch::Tensor ActorImpl::forward(const torch::Tensor& images, const torch::Tensor& cue) {
+  if (cue_dims_ == 0) return layers_->forward(images);
+  torch::Tensor x = images;
+  bool joined = false;
+  for (auto& layer : *layers_) {
+    x = layer.forward(x);
+    // After "flatten" (the first 2-D output), in x's dtype (bf16 under autocast).
+    if (!joined && x.dim() == 2) {
+      x = torch::cat({x, cue_layers_->forward(cue.to(x.scalar_type())).to(x.scalar_type())}, 1);
+      joined = true;
+    }
+  }
+  return x;
+}
 
 }  // namespace vpf::trainer

@@ -21,8 +21,11 @@ struct CheckpointPolicy {
   int64_t epoch = 0;         // epochs done when it was written
   bool has_critic = false;   // written by PPO (actor + critic) rather than SL
   std::string scaling_text;  // OutputScaling::describe(), for the start banner
-  // 64 x 64 x 3 RGB bytes (row 0 at the top) -> (dx, dy) in metres. Not thread-safe.
-  std::function<Eigen::Vector2d(const uint8_t* rgb)> act;
+  std::string direction_cue; // "none" or "previous-step" (data/direction_cue.h)
+  // 64 x 64 x 3 RGB bytes (row 0 at the top) and the step it took last (metres, zero at an
+  // episode's first step; read only by an actor with a direction cue) -> (dx, dy) in metres.
+  // Not thread-safe.
+  std::function<Eigen::Vector2d(const uint8_t* rgb, const Eigen::Vector2d& previous_step_m)> act;
 };
 
 // Throws InputError naming the file for a missing, corrupt or foreign checkpoint, one

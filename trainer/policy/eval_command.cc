@@ -88,14 +88,15 @@ int run_eval_command(int argc, const char* const* argv) {
   std::string policy_cell = cell;  // the expert is at home in every cell
   if (request.expert) {
     const bool camera_frame = request.eval.sim.camera_frame_actions;
-    policy = [&runner, camera_frame](const uint8_t*) { return runner.world().expert_step(camera_frame); };
+    policy = [&runner, camera_frame](const uint8_t*, const Eigen::Vector2d&) { return runner.world().expert_step(camera_frame); };
   } else {
     CheckpointPolicy loaded = load_checkpoint_policy(request.policy_file, request.threads);
     check_action_frame(loaded.action_frame, request.eval.sim.camera_frame_actions, request.policy_file);
     if (!request.quiet)
-      std::fprintf(stderr, "vpf eval: %s (epoch %lld, %s, %s-frame actions)\n  %s\n", request.policy_file.c_str(),
-                   static_cast<long long>(loaded.epoch), loaded.has_critic ? "actor + critic" : "actor",
-                   loaded.action_frame.c_str(), loaded.scaling_text.c_str());
+      std::fprintf(stderr, "vpf eval: %s (epoch %lld, %s, %s-frame actions, direction cue %s)\n  %s\n",
+                   request.policy_file.c_str(), static_cast<long long>(loaded.epoch),
+                   loaded.has_critic ? "actor + critic" : "actor", loaded.action_frame.c_str(),
+                   loaded.direction_cue.c_str(), loaded.scaling_text.c_str());
     policy = std::move(loaded.act);
     // Evaluating in another cell than the one trained in is a real experiment (sim-to-real
     // in miniature), so it is said, not refused.
