@@ -2,7 +2,9 @@
 // CSV path with ~0 mm error in both directions; a tiny checkpoint made by `vpf train sl`
 // over real DDS runs closed loop and writes a valid eval JSON; `--compare` prints Table IV;
 // bad checkpoints, paths and images, and a frame mismatch, exit 1 naming the file.
-// DDS domains: 170 (the tiny checkpoint's sim + trainer).
+// --drive-env runs the same checkpoint against a `vpf sim --mode env` over DDS and gets the
+// in-process numbers; an env that is not there is one clear error.
+// DDS domains: 170 (the tiny checkpoint's sim + trainer), 171 (drive-env), 172 (no env).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -153,6 +155,70 @@ TEST_F(EvalCli, TinyCheckpointRunsClosedLoopAndComparesWithTheExpert) {
   EXPECT_NE(out.find("IQR"), std::string::npos) << out;
   EXPECT_NE(out.find("p"), std::string::npos) << out;
   fs::remove_all(dir);
+}
+
+std::vector<std::string> strings_after(const std::string& text, const std::string& key) {
+  std::vector<std::string> values;
+  const std::regex pattern("\"" + key + "\"\\s*:\\s*\"([^\"]*)\"");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern); it != std::sregex_iterator(); ++it)
+    values.push_back((*it)[1]);
+  return values;
+}
+
+TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheInProcessNumbers) {
+  const fs::path dir = temp_dir("drive_env");
+  const std::string path = write_short_path(dir);
+  ChildProcess env("vpf-sim", {"--mode", "env", "--env-id", "3", "--path", path, "--domain", "171", "--quiet"});
+  const fs::path over_dds = dir / "env.json", local = dir / "local.json";
+  std::string err, out;
+  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "3", "--domain", "171", "--path", path,
+                                    "--runs", "2", "--json", over_dds.string(), "--plots", (dir / "plots").string(),
+                                    "--close-env"},
+                       &err, &out, std::chrono::seconds(90)),
+            0)
+      << err;
+  EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << "--close-env ends the env\n" << env.stderr_text();
+  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json", local.string()},
+                       &err),
+            0)
+      << err;
+  const std::string remote_text = read_text(over_dds), local_text = read_text(local);
+  // Same world, same seeds, same policy: the env's Eq. 10 distances are the in-process ones.
+  const std::vector<double> remote_mm = numbers_after(remote_text, "mean_error_mm"),
+                            local_mm = numbers_after(local_text, "mean_error_mm");
+  ASSERT_EQ(remote_mm.size(), 2u) << remote_text;
+  ASSERT_EQ(local_mm.size(), 2u) << local_text;
+  for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(remote_mm[i], local_mm[i], 1e-6) << "run " << i;
+  EXPECT_EQ(numbers_after(remote_text, "steps"), numbers_after(local_text, "steps"));
+  EXPECT_EQ(strings_after(remote_text, "end_reason"), strings_after(local_text, "end_reason"));
+  const std::vector<double> remote_s = numbers_after(remote_text, "duration_s"), local_s = numbers_after(local_text, "duration_s");
+  ASSERT_GE(remote_s.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(remote_s[i], local_s[i], 1e-6) << "run " << i;
+  EXPECT_EQ(strings_after(remote_text, "env"), std::vector<std::string>{"env 3 on DDS domain 171"});
+  EXPECT_EQ(strings_after(local_text, "env"), std::vector<std::string>{"in-process"});
+  // Per-step inference latency: one time per step of both runs.
+  ASSERT_EQ(numbers_after(remote_text, "p50_ms").size(), 1u) << remote_text;
+  EXPECT_GT(numbers_after(remote_text, "p99_ms")[0], 0.0);
+  const std::vector<double> steps = numbers_after(remote_text, "steps");
+  EXPECT_NEAR(steps.back(), steps[0] + steps[1], 0.5) << "the latency sample covers every step";
+  EXPECT_NE(out.find("inference  p50"), std::string::npos) << out;
+  for (const char* png : {"env_trajectory.png", "env_error.png"})
+    EXPECT_GT(fs::file_size(dir / "plots" / png), 1000u) << png;
+  fs::remove_all(dir);
+}
+
+TEST_F(EvalCli, DrivingAnEnvThatIsNotThereIsOneClearError) {
+  std::string err;
+  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "9", "--domain", "172", "--env-wait", "2",
+                                    "--runs", "1", "--quiet"},
+                       &err),
+            1);
+  EXPECT_NE(err.find("--drive-env 9"), std::string::npos) << err;
+  EXPECT_NE(err.find("domain 172"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  // The env's own options shape its world: given to eval, they are a usage error.
+  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "0", "--realism", "kr6-rsi"}, &err), 2);
+  EXPECT_NE(err.find("--realism"), std::string::npos) << err;
 }
 
 // One line on stderr naming the file, exit status 1.

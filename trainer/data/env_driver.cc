@@ -39,7 +39,7 @@ void EnvDriver::reset(size_t env_index, const ResetSpec& spec) {
   command.path(spec.path);
   command.direction(spec.direction < 0 ? -1 : +1);
   command.seed(spec.seed);
-  command.mode(msg::MODE_ROLLOUT);
+  command.mode(spec.mode);
   command.max_steps(spec.max_steps);
   impl_->commands.write(command);
 }

@@ -23,6 +23,7 @@ struct ResetSpec {
   int direction = +1;    // +1 / -1
   uint64_t seed = 0;
   uint32_t max_steps = 0;  // 0: the env's default
+  msg::EpisodeMode mode = msg::MODE_ROLLOUT;  // MODE_EVAL: a policy without exploration (vpf eval --drive-env)
 };
 
 class EnvDriver {
@@ -34,7 +35,7 @@ class EnvDriver {
 
   // Best effort: waits until the command and action writers see a reader per env id.
   bool wait_matched(std::chrono::milliseconds timeout);
-  void reset(size_t env_index, const ResetSpec& spec);  // MODE_ROLLOUT
+  void reset(size_t env_index, const ResetSpec& spec);
   void send(const msg::Action& action);
   void close_all();  // COMMAND_CLOSE to each env id
 

@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "pipeline/dds_options.h"
 #include "pipeline/errors.h"
 #include "sim_publisher/env/sim_cli.h"
 
@@ -15,6 +16,12 @@ void add_eval_options(CliArgs& a) {
   a.add_option("plots", "DIR", "write Fig. 8 (trajectories, error along the path) and Fig. 9 (axis power) PNGs");
   a.add_option("plots-prefix", "NAME", "file name prefix of the figures (default: the --json stem, or 'eval')");
   a.add_option("threads", "N", "libtorch inference threads", "1");
+  a.add_option("drive-env", "K",
+               "run against env K over DDS (`vpf sim --mode env --env-id K` or `vpf gateway`) instead of an own "
+               "simulation; --path, --direction, --seed, --max-steps go to its resets, the env's options shape its world");
+  a.add_option("env-wait", "S", "with --drive-env: give up when the env stays silent S seconds", "30");
+  a.add_switch("close-env", "with --drive-env: tell the env to exit after the runs");
+  add_dds_options(a);
   // Everything else is `vpf sim`'s; its --path and --direction defaults change to paper §7's below.
   sim::add_sim_options(a);
 }
@@ -50,6 +57,27 @@ EvalRequest eval_request_from(const CliArgs& a) {
   if (threads < 1 || threads > 256) throw UsageError("option '--threads' must be in [1, 256], got '" + a.get("threads") + "'");
   r.threads = static_cast<int>(threads);
   r.quiet = r.eval.sim.quiet;
+  if (a.has("drive-env")) {
+    const int64_t env = a.get_int("drive-env");
+    if (env < 0 || env > 4294967294LL)
+      throw UsageError("option '--drive-env' must be an env id in [0, 4294967294], got '" + a.get("drive-env") + "'");
+    r.drive_env = static_cast<uint32_t>(env);
+    if (r.expert) throw UsageError("--expert needs the in-process simulation's path; give --policy with --drive-env");
+    // These shape the world of vpf eval's own simulation; the env has its own.
+    for (const char* world : {"robot", "urdf", "resample", "smooth", "control-step", "substeps", "max-speed", "max-turn",
+                              "heading", "action-frame", "off-track", "start-jitter", "camera-footprint", "brightness",
+                              "noise", "line-width", "randomise", "workbench-image", "workbench-scale",
+                              "workbench-origin", "realism", "corrective", "corrective-offset", "corrective-yaw"})
+      if (a.has(world))
+        throw UsageError(std::string("option '--") + world + "' shapes vpf eval's own simulation; with --drive-env the env " +
+                         "has its own (give it to that `vpf sim --mode env` or the gateway's config)");
+  }
+  const double wait_s = a.get_double("env-wait");
+  if (!(wait_s >= 0.1 && wait_s <= 86400)) throw UsageError("option '--env-wait' must be in [0.1, 86400], got '" + a.get("env-wait") + "'");
+  r.env_wait_s = wait_s;
+  r.close_env = a.get_switch("close-env");
+  if ((a.has("env-wait") || r.close_env) && !r.drive_env)
+    throw UsageError("options '--env-wait' and '--close-env' go with '--drive-env K'");
   return r;
 }
 

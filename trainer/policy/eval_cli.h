@@ -4,6 +4,8 @@
 // limits), plus what to evaluate and where the results go. Defaults follow paper §7:
 // the test path, 10 runs, both directions. Torch-free.
 
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "pipeline/cli_args.h"
@@ -20,11 +22,17 @@ struct EvalRequest {
   std::string plots_prefix; // file name prefix of the figures
   int threads = 1;          // libtorch inference threads
   bool quiet = false;       // no per-run progress lines
+  // --drive-env K: run against env K over DDS (a vpf sim --mode env or the gateway) instead
+  // of an in-process simulation; the env's own options shape its world.
+  std::optional<uint32_t> drive_env;
+  double env_wait_s = 30;   // --env-wait: how long an env may stay silent
+  bool close_env = false;   // --close-env: tell the env to exit after the runs
 };
 
 void add_eval_options(CliArgs& args);
 // Throws UsageError naming the flag: neither or both of --policy / --expert, a vpf sim
-// option that means nothing to eval (--mode, --episodes, ...), bad numbers.
+// option that means nothing to eval (--mode, --episodes, ...), bad numbers, and with
+// --drive-env a vpf sim option that shapes the in-process world (the env has its own).
 EvalRequest eval_request_from(const CliArgs& args);
 
 }  // namespace vpf::policy

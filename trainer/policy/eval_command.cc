@@ -5,16 +5,24 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <optional>
 
 #include "pipeline/duration_text.h"
 #include "pipeline/command_main.h"
+#include "pipeline/dds_options.h"
 #include "pipeline/errors.h"
+#include "pipeline/participant.h"
 #include "pipeline/stop.h"
 #include "sim_publisher/env/sim_world.h"
 #include "trainer/eval/eval_figures.h"
 #include "sim_publisher/env/realism.h"
+#include "sim_publisher/path/builtin_paths.h"
+#include "sim_publisher/path/generated_paths.h"
+#include "sim_publisher/path/path_io.h"
 #include "trainer/policy/checkpoint_frame.h"
 #include "trainer/policy/checkpoint_policy.h"
+#include "trainer/policy/env_eval_runner.h"
 #include "trainer/policy/eval_cli.h"
 #include "trainer/report/eval_json.h"
 
@@ -61,58 +69,43 @@ std::string format_eval_summary(const report::EvalResult& result) {
   return text + line;
 }
 
-int run_eval_command(int argc, const char* const* argv) {
-  CliArgs args("vpf eval",
-               "Closed-loop evaluation of a policy in the simulation (paper §7), no exploration noise.\n"
-               "  vpf eval --policy out/sl/actor_sl_epoch0500.ckpt --runs 10 --json sl500.json --plots plots/\n"
-               "  vpf eval --expert --path FILE.csv --runs 2 --json expert.json      (oracle: ~0 mm)\n"
-               "  vpf eval --compare A.json B.json [--names SL-500,Hybrid]           (Table IV, p-values)\n"
-               "  vpf eval --table [--baseline SL] 'SL|test=a.json' 'Hybrid|test=b.json' ...  (a grid of many)\n"
-               "Defaults: --path test --direction both (runs alternate +x, -x); the vpf sim options\n"
-               "below shape the world and must match how the policy was trained (--action-frame).");
-  add_eval_options(args);
-  if (!args.parse(argc, argv)) return kExitOk;
-  const EvalRequest request = eval_request_from(args);
-  install_stop_signals();
-  if (!request.json_file.empty()) check_writable(request.json_file, "--json");
-  if (!request.plots_dir.empty()) {
-    std::error_code error;
-    fs::create_directories(request.plots_dir, error);
-    if (error) throw InputError("--plots: cannot create folder '" + request.plots_dir + "': " + error.message());
-  }
+namespace {
 
-  // The world first: a bad path, URDF or workbench image fails before a checkpoint loads.
-  eval::EvalRunner runner(request.eval);
-  eval::Policy policy;
-  const std::string cell = request.eval.sim.realism.name;
-  std::string policy_cell = cell;  // the expert is at home in every cell
-  if (request.expert) {
-    const bool camera_frame = request.eval.sim.camera_frame_actions;
-    policy = [&runner, camera_frame](const uint8_t*, const Eigen::Vector2d&) { return runner.world().expert_step(camera_frame); };
-  } else {
-    CheckpointPolicy loaded = load_checkpoint_policy(request.policy_file, request.threads);
-    check_action_frame(loaded.action_frame, request.eval.sim.camera_frame_actions, request.policy_file);
-    if (!request.quiet)
-      std::fprintf(stderr, "vpf eval: %s (epoch %lld, %s, %s-frame actions, direction cue %s)\n  %s\n",
-                   request.policy_file.c_str(), static_cast<long long>(loaded.epoch),
-                   loaded.has_critic ? "actor + critic" : "actor", loaded.action_frame.c_str(),
-                   loaded.direction_cue.c_str(), loaded.scaling_text.c_str());
-    policy = std::move(loaded.act);
-    // Evaluating in another cell than the one trained in is a real experiment (sim-to-real
-    // in miniature), so it is said, not refused.
-    policy_cell = loaded.realism;
-    if (policy_cell.substr(0, policy_cell.find(':')) != cell)
-      std::fprintf(stderr, "vpf eval: note: %s learnt in the '%s' cell and is evaluated in '%s' (--realism)\n",
-                   request.policy_file.c_str(), policy_cell.c_str(), cell.c_str());
-  }
+// A checkpoint as the eval policy, with its banner and the cell it learnt in.
+struct LoadedPolicy {
+  eval::Policy act;
+  std::string action_frame, realism;
+};
 
-  // run_all's order (eval_runner.h), one run at a time so progress shows per run.
+LoadedPolicy load_policy(const EvalRequest& request) {
+  CheckpointPolicy loaded = load_checkpoint_policy(request.policy_file, request.threads);
+  if (!request.quiet)
+    std::fprintf(stderr, "vpf eval: %s (epoch %lld, %s, %s-frame actions, direction cue %s)\n  %s\n",
+                 request.policy_file.c_str(), static_cast<long long>(loaded.epoch),
+                 loaded.has_critic ? "actor + critic" : "actor", loaded.action_frame.c_str(),
+                 loaded.direction_cue.c_str(), loaded.scaling_text.c_str());
+  return {std::move(loaded.act), loaded.action_frame, loaded.realism};
+}
+
+// Wall time of every policy call (the JSON's inference latency).
+eval::Policy timed(eval::Policy policy, std::vector<double>& times_ms) {
+  return [policy = std::move(policy), &times_ms](const uint8_t* rgb, const Eigen::Vector2d& previous) {
+    const auto start = std::chrono::steady_clock::now();
+    const Eigen::Vector2d step = policy(rgb, previous);
+    times_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    return step;
+  };
+}
+
+// run_all's order (eval_runner.h), one run at a time so progress shows per run.
+std::vector<eval::RunTrace> run_each(const EvalRequest& request,
+                                     const std::function<eval::RunTrace(int, uint64_t)>& run_one) {
   const eval::EvalOptions& o = request.eval;
   std::vector<eval::RunTrace> traces;
   const auto start = std::chrono::steady_clock::now();
   for (int i = 0; i < o.runs && !stop_requested(); ++i) {
     const int direction = o.direction != 0 ? o.direction : (i % 2 == 0 ? +1 : -1);
-    traces.push_back(runner.run_one(policy, direction, o.seed + static_cast<uint64_t>(i)));
+    traces.push_back(run_one(direction, o.seed + static_cast<uint64_t>(i)));
     const report::EvalRun& run = traces.back().run;
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!request.quiet)
@@ -123,23 +116,122 @@ int run_eval_command(int argc, const char* const* argv) {
                    duration_text(wall_s / (i + 1) * (o.runs - i - 1)).c_str());
   }
   if (stop_requested()) throw InputError("stopped by a signal after " + std::to_string(traces.size()) + " run(s)");
+  return traces;
+}
 
-  report::EvalResult result = eval::to_eval_result(o, traces);
-  result.realism = sim::describe(o.sim.realism);
-  result.policy_realism = policy_cell;
+// The JSON, the summary and the figures, alike for both modes. `file_order` is the path in
+// file order (+x): the figures place both directions along it.
+int report_runs(const EvalRequest& request, report::EvalResult result, const std::vector<eval::RunTrace>& traces,
+                const sim::Path& file_order) {
   if (!request.json_file.empty()) report::write_eval_json(result, request.json_file);
   std::fputs(format_eval_summary(result).c_str(), stdout);
+  if (result.inference.n > 0)
+    std::printf("  inference  p50 %.2f ms, p99 %.2f ms, max %.2f ms per step (%llu steps)\n", result.inference.p50_ms,
+                result.inference.p99_ms, result.inference.max_ms, static_cast<unsigned long long>(result.inference.n));
   if (!request.json_file.empty()) std::printf("  json       %s\n", request.json_file.c_str());
   if (!request.plots_dir.empty()) {
-    // The figures place both directions along the path in file order (+x).
-    const sim::Path& last = runner.world().path();
-    const sim::Path file_order = runner.world().direction() > 0 ? last : sim::reversed(last);
     const eval::EvalFigureFiles files =
         eval::write_eval_figures(file_order, traces, request.plots_dir, request.plots_prefix);
     for (const std::string& file : {files.trajectory, files.error, files.power_plus_x, files.power_minus_x})
       if (!file.empty()) std::printf("  figure     %s\n", file.c_str());
   }
   return kExitOk;
+}
+
+// A path as named in a reset, for the figures only (the env validates it for its robot).
+sim::Path path_for_figures(const std::string& spec) {
+  try {
+    if (const std::optional<uint64_t> seed = sim::generated_path_seed(spec, 0)) return sim::generated_path(*seed);
+    for (const std::string& name : sim::builtin_path_names())
+      if (name == spec) return sim::builtin_path(spec);
+    return sim::load_path_csv(spec);
+  } catch (const std::exception& e) {
+    throw InputError(std::string("--path: ") + e.what());
+  }
+}
+
+int run_in_process(const EvalRequest& request) {
+  // The world first: a bad path, URDF or workbench image fails before a checkpoint loads.
+  eval::EvalRunner runner(request.eval);
+  eval::Policy policy;
+  const std::string cell = request.eval.sim.realism.name;
+  std::string policy_cell = cell;  // the expert is at home in every cell
+  if (request.expert) {
+    const bool camera_frame = request.eval.sim.camera_frame_actions;
+    policy = [&runner, camera_frame](const uint8_t*, const Eigen::Vector2d&) { return runner.world().expert_step(camera_frame); };
+  } else {
+    LoadedPolicy loaded = load_policy(request);
+    check_action_frame(loaded.action_frame, request.eval.sim.camera_frame_actions, request.policy_file);
+    policy = std::move(loaded.act);
+    // Evaluating in another cell than the one trained in is a real experiment (sim-to-real
+    // in miniature), so it is said, not refused.
+    policy_cell = loaded.realism;
+    if (policy_cell.substr(0, policy_cell.find(':')) != cell)
+      std::fprintf(stderr, "vpf eval: note: %s learnt in the '%s' cell and is evaluated in '%s' (--realism)\n",
+                   request.policy_file.c_str(), policy_cell.c_str(), cell.c_str());
+  }
+  std::vector<double> inference_ms;
+  const eval::Policy timed_policy = timed(policy, inference_ms);
+  const std::vector<eval::RunTrace> traces =
+      run_each(request, [&](int direction, uint64_t seed) { return runner.run_one(timed_policy, direction, seed); });
+  report::EvalResult result = eval::to_eval_result(request.eval, traces);
+  result.realism = sim::describe(request.eval.sim.realism);
+  result.policy_realism = policy_cell;
+  result.env = "in-process";
+  if (!request.expert) result.inference = report::latency_of(inference_ms);
+  const sim::Path& last = runner.world().path();
+  return report_runs(request, result, traces, runner.world().direction() > 0 ? last : sim::reversed(last));
+}
+
+int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
+  const sim::Path file_order = path_for_figures(request.eval.path);
+  LoadedPolicy loaded = load_policy(request);
+  Participant participant(dds);
+  DriveEnvOptions options;
+  options.env_id = *request.drive_env;
+  options.path = request.eval.path;
+  options.max_steps = request.eval.max_steps;
+  options.frame = loaded.action_frame == "camera" ? msg::FRAME_CAMERA : msg::FRAME_WORKBENCH;
+  options.wait_timeout_s = request.env_wait_s;
+  const std::string env_text = "env " + std::to_string(options.env_id) + " on DDS domain " +
+                               std::to_string(participant.options().domain_id);
+  if (!request.quiet) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
+  EnvEvalRunner runner(participant, options);
+  const std::vector<eval::RunTrace> traces =
+      run_each(request, [&](int direction, uint64_t seed) { return runner.run_one(loaded.act, direction, seed); });
+  if (request.close_env) runner.close_env();
+  report::EvalResult result = eval::to_eval_result(request.eval, traces);
+  result.policy_realism = loaded.realism;
+  result.env = env_text;
+  result.inference = report::latency_of(runner.inference_ms());
+  return report_runs(request, result, traces, file_order);
+}
+
+}  // namespace
+
+int run_eval_command(int argc, const char* const* argv) {
+  CliArgs args("vpf eval",
+               "Closed-loop evaluation of a policy (paper §7), no exploration noise: in its own simulation,\n"
+               "or against a running env over DDS (--drive-env K: vpf sim --mode env, or vpf gateway).\n"
+               "  vpf eval --policy out/sl/actor_sl_epoch0500.ckpt --runs 10 --json sl500.json --plots plots/\n"
+               "  vpf eval --policy CKPT --drive-env 0 --domain 7 --path test --runs 10 --json robot.json\n"
+               "  vpf eval --expert --path FILE.csv --runs 2 --json expert.json      (oracle: ~0 mm)\n"
+               "  vpf eval --compare A.json B.json [--names SL-500,Hybrid]           (Table IV, p-values)\n"
+               "  vpf eval --table [--baseline SL] 'SL|test=a.json' 'Hybrid|test=b.json' ...  (a grid of many)\n"
+               "Defaults: --path test --direction both (runs alternate +x, -x); the vpf sim options\n"
+               "below shape the in-process world and must match how the policy was trained (--action-frame).");
+  add_eval_options(args);
+  if (!args.parse(argc, argv)) return kExitOk;
+  const EvalRequest request = eval_request_from(args);
+  install_stop_signals();
+  if (!request.json_file.empty()) check_writable(request.json_file, "--json");
+  if (!request.plots_dir.empty()) {
+    std::error_code error;
+    fs::create_directories(request.plots_dir, error);
+    if (error) throw InputError("--plots: cannot create folder '" + request.plots_dir + "': " + error.message());
+  }
+  if (request.drive_env) return run_against_env(request, dds_options_from(args, "vpf eval"));
+  return run_in_process(request);
 }
 
 }  // namespace vpf::policy

@@ -117,6 +117,15 @@ JsonValue to_json(const EvalResult& result) {
   if (!result.policy_realism.empty()) doc.set("policy_realism", result.policy_realism);
   doc.set("runs", std::move(runs));
   doc.set("summary", std::move(summary));
+  if (!result.env.empty()) doc.set("env", result.env);
+  if (result.inference.n > 0) {
+    JsonValue latency;
+    latency.set("p50_ms", result.inference.p50_ms);
+    latency.set("p99_ms", result.inference.p99_ms);
+    latency.set("max_ms", result.inference.max_ms);
+    latency.set("steps", static_cast<double>(result.inference.n));
+    doc.set("inference", std::move(latency));
+  }
   return doc;
 }
 
@@ -128,6 +137,14 @@ EvalResult eval_result_from_json(const JsonValue& document, const std::string& s
   result.workbench = top.string_or("workbench", "");
   result.realism = top.string_or("realism", "");
   result.policy_realism = top.string_or("policy_realism", "");
+  result.env = top.string_or("env", "");
+  if (const JsonValue* latency = top.optional("inference")) {
+    const FieldReader l(*latency, source + ": inference");
+    result.inference.p50_ms = l.number_or("p50_ms", 0);
+    result.inference.p99_ms = l.number_or("p99_ms", 0);
+    result.inference.max_ms = l.number_or("max_ms", 0);
+    result.inference.n = static_cast<uint64_t>(l.number_or("steps", 0));
+  }
   const JsonValue& runs = top.required("runs");
   if (!runs.is_array()) top.fail(std::string("\"runs\": expected an array, found ") + runs.type_name());
   for (std::size_t i = 0; i < runs.as_array().size(); ++i)

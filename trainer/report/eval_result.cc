@@ -1,5 +1,6 @@
 #include "trainer/report/eval_result.h"
 
+#include <algorithm>
 #include <limits>
 
 namespace vpf::report {
@@ -35,6 +36,16 @@ EvalSummary summarise(const EvalResult& result) {
   s.completion_rate = result.runs.empty() ? std::numeric_limits<double>::quiet_NaN()
                                           : static_cast<double>(completed) / static_cast<double>(result.runs.size());
   return s;
+}
+
+EvalResult::Latency latency_of(const std::vector<double>& times_ms) {
+  EvalResult::Latency l;
+  l.n = times_ms.size();
+  if (times_ms.empty()) return l;
+  l.p50_ms = quantile_type7(times_ms, 0.5);
+  l.p99_ms = quantile_type7(times_ms, 0.99);
+  for (double t : times_ms) l.max_ms = std::max(l.max_ms, t);
+  return l;
 }
 
 }  // namespace vpf::report

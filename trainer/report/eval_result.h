@@ -41,8 +41,19 @@ struct EvalResult {
   std::string workbench;  // the workbench image, empty for the drawn bench
   std::string realism;    // the cell evaluated in (vpf sim --realism; optional in files)
   std::string policy_realism;  // the cell the policy learnt in (optional in files)
+  // Where the runs ran [ours, optional in files]: "in-process" (vpf eval's own simulation) or
+  // "env K on DDS domain D" (vpf eval --drive-env: a vpf sim --mode env or the robot gateway).
+  std::string env;
+  // Per-step policy inference wall time over every run (optional in files; n = 0: not measured).
+  struct Latency {
+    double p50_ms = 0, p99_ms = 0, max_ms = 0;
+    uint64_t n = 0;
+  } inference;
   std::vector<EvalRun> runs;
 };
+
+// p50 / p99 (R type 7, as the summaries) and max of per-step times in ms.
+EvalResult::Latency latency_of(const std::vector<double>& times_ms);
 
 EvalSummary summarise(const EvalResult& result);
 

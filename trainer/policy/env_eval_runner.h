@@ -1,0 +1,61 @@
+#pragma once
+// Closed-loop evaluation of a policy against a running env over DDS (vpf eval --drive-env K):
+// `vpf sim --mode env --env-id K` or `vpf gateway` on the real robot. Per run: a RESET
+// (MODE_EVAL, the run's direction and seed) on vpf/env_command, then for every
+// vpf/observation of the episode the policy's step as a SOURCE_POLICY vpf/action, until the
+// vpf/step_result that ends it. The trace is the env's own numbers: Eq. 10 distances,
+// progress and the TCP after each step from vpf/step_result, axis power from
+// vpf/robot_state (when the env publishes it per step), energy and duration from the
+// episode's END on vpf/episode. So the same JSON and figures as the in-process eval.
+//
+// Robustness, as the PPO collector's: a reset or an action unanswered after resend_s is sent
+// again (the env ignores a duplicate action as stale); a newer episode's first observation
+// (a resent reset restarted it) restarts the run. No answer within wait_timeout_s is an
+// InputError naming the env id and the DDS domain. Torch-free: the policy is a function.
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "idl/vpf_topics.h"
+#include "pipeline/participant.h"
+#include "trainer/eval/eval_runner.h"
+
+namespace vpf::policy {
+
+struct DriveEnvOptions {
+  uint32_t env_id = 0;
+  std::string path = "test";      // what the reset asks the env for: a built-in name or a CSV file
+  uint32_t max_steps = 0;         // 0: the env's default
+  msg::ActionFrame frame = msg::FRAME_CAMERA;  // of the policy's steps (the checkpoint's)
+  double wait_timeout_s = 30;     // an env silent this long (or never there) is an error
+  double resend_s = 1.0;
+};
+
+class EnvEvalRunner {
+ public:
+  // Waits (up to wait_timeout_s) until env K's readers and writers have matched; none is an
+  // InputError naming the env id and the domain.
+  EnvEvalRunner(Participant& participant, const DriveEnvOptions& options);
+  ~EnvEvalRunner();
+  EnvEvalRunner(const EnvEvalRunner&) = delete;
+  EnvEvalRunner& operator=(const EnvEvalRunner&) = delete;
+
+  // One episode to its end. A non-finite step from the policy is an InputError naming the step.
+  eval::RunTrace run_one(const eval::Policy& policy, int direction, uint64_t seed);
+  // Wall time of every policy call so far (ms), for the latency percentiles.
+  const std::vector<double>& inference_ms() const { return inference_ms_; }
+  void close_env();  // COMMAND_CLOSE: the env exits (vpf eval leaves it running by default)
+
+ private:
+  struct Impl;
+  DriveEnvOptions options_;
+  std::unique_ptr<Impl> impl_;
+  std::optional<uint32_t> last_episode_;  // the env's newest episode seen, across runs
+  std::vector<double> inference_ms_;
+};
+
+}  // namespace vpf::policy
