@@ -4,18 +4,21 @@
 // bad checkpoints, paths and images, and a frame mismatch, exit 1 naming the file.
 // --drive-env runs the same checkpoint against a `vpf sim --mode env` over DDS and gets the
 // in-process numbers; an env that is not there is one clear error.
-// DDS domains: 170 (the tiny checkpoint's sim + trainer), 171 (drive-env), 172 (no env).
+// DDS domains: 170 (the tiny checkpoint's sim + trainer), 171 (drive-env), 172 (no env),
+// 173 (the gateway between vpf eval and the RSI emulator; RSI port 49660).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
 #include "tests/integration/child_process.h"
+#include "tests/integration/gateway_test_support.h"
 
 namespace vpf::testing {
 namespace {
@@ -204,6 +207,44 @@ TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheInProcessNumbers) {
   EXPECT_NE(out.find("inference  p50"), std::string::npos) << out;
   for (const char* png : {"env_trajectory.png", "env_error.png"})
     EXPECT_GT(fs::file_size(dir / "plots" / png), 1000u) << png;
+  fs::remove_all(dir);
+}
+
+// The paper's real-robot test without the robot: checkpoint -> vpf eval -> DDS -> vpf gateway
+// -> RSI -> the project's controller emulator. The gateway's camera is a still picture of a
+// line along image up (A = 0: +x); the policy steps forward and the TCP follows the path.
+TEST_F(EvalCli, ACheckpointDrivesTheRobotGateway) {
+  const fs::path dir = temp_dir("gateway");
+  const fs::path path = dir / "line.csv";  // 40 cm along workbench +x from its origin
+  {
+    std::ofstream out(path);
+    out << "x_m,y_m\n";
+    for (int i = 0; i <= 40; ++i) out << 0.01 * i << ",0\n";
+  }
+  const int port = 49660;
+  const std::string config = write_gateway_config(
+      "eval", port,
+      "camera:\n  source: " + write_camera_image() + "\n  fps: 100\nenv:\n  path: " + path.string() +
+          "\n  workbench_origin_mm: [500, 0]\n");
+  auto gateway = start_gateway(config, 173, (dir / "gateway.json").string());
+  EmulatorThread emulator(emulator_for(port), 15000);
+  const fs::path json = dir / "robot.json";
+  std::string err, out;
+  const int code = run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "0", "--domain", "173", "--path",
+                                           path.string(), "--runs", "2", "--max-steps", "4", "--json", json.string()},
+                              &err, &out, std::chrono::seconds(60));
+  emulator.stop();
+  emulator.join();
+  ASSERT_EQ(code, 0) << err << gateway->stderr_text();
+  const std::string text = read_text(json);
+  EXPECT_EQ(numbers_after(text, "steps").size(), 3u) << text;  // 2 runs + the latency's count
+  EXPECT_EQ(strings_after(text, "end_reason"), (std::vector<std::string>{"step_limit", "step_limit"})) << text;
+  for (double mm : numbers_after(text, "mean_error_mm")) EXPECT_LT(mm, 5.0) << text;
+  EXPECT_EQ(strings_after(text, "env"), std::vector<std::string>{"env 0 on DDS domain 173"});
+  EXPECT_GT(emulator.tcp().x_mm, 530.0) << "8 steps forward along +x moved the robot";
+  EXPECT_NEAR(emulator.tcp().y_mm, 0.0, 3.0);
+  gateway->signal(SIGTERM);
+  EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
   fs::remove_all(dir);
 }
 
