@@ -18,6 +18,9 @@ limits:                       # enforced in one place: robot_gateway/rsi/motion_
     x: [-1000, 1000]
     y: [-1000, 1000]
     z: [0, 2000]
+  max_turn_deg_s: 90          # the tool's turn about z (A) when env.heading turns it
+  max_turn_accel_deg_s2: 720
+  a_range_deg: [-360, 360]    # A as commanded, continuous from where it starts (the controller limits A6 too)
 
 camera:
   source: none                # none | /dev/video0 | 0 | image.png | video.mp4
@@ -33,6 +36,9 @@ env:                          # the robot as a twin of `vpf sim --mode env`
   path: ""                    # train | test | FILE.csv: rewards (Eq. 9) and distances (Eq. 10)
   workbench_origin_mm: [0, 0] # workbench (0, 0) in the robot base frame; axes parallel
   off_track_m: 0.1
+  heading: fixed              # fixed | follow | action, as vpf sim --heading (follow: the default policies')
+  max_turn_per_step_deg: 7.3339  # vpf sim's 4 rad/s x 32 ms
+  settle_turn_deg: 0.1
 
 # motor_power:
 #   axis_torque_nm_per_a: [k1, k2, k3, k4, k5, k6]   # k_t x gear ratio; enables axis power

@@ -144,6 +144,12 @@ void read_limits(Section s, GatewayConfig& c) {
   read_axis_range(box, "y", c.limits.box.y_min_mm, c.limits.box.y_max_mm);
   read_axis_range(box, "z", c.limits.box.z_min_mm, c.limits.box.z_max_mm);
   box.finish();
+  s.read_finite("max_turn_deg_s", c.limits.max_turn_deg_s, 1e-3, 720);
+  s.read_finite("max_turn_accel_deg_s2", c.limits.max_turn_accel_deg_s2, 1e-3, 1e5);
+  std::array<double, 2> a_range{c.limits.a_min_deg, c.limits.a_max_deg};
+  s.read_array("a_range_deg", a_range);
+  c.limits.a_min_deg = a_range[0];
+  c.limits.a_max_deg = a_range[1];
   s.finish();
 }
 
@@ -163,6 +169,18 @@ void read_env(Section s, GatewayConfig& c) {
   s.read("path", c.env.path);
   s.read_array("workbench_origin_mm", c.env.workbench_origin_mm);
   s.read_finite("off_track_m", c.env.off_track_m, 1e-4, 10);
+  if (YAML::Node n = s.take("heading"); Section::given(n)) {
+    std::string heading;
+    try {
+      heading = n.as<std::string>();
+    } catch (const YAML::Exception&) {
+    }
+    if (heading != "fixed" && heading != "follow" && heading != "action")
+      s.fail(n, "heading: must be fixed, follow or action");
+    c.env.heading = heading;
+  }
+  s.read_finite("max_turn_per_step_deg", c.env.max_turn_per_step_deg, 0, 180);
+  s.read_finite("settle_turn_deg", c.env.settle_turn_deg, 0, 10);
   s.finish();
 }
 

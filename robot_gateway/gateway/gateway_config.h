@@ -46,6 +46,15 @@ struct EnvConfig {
   std::string path;
   std::array<double, 2> workbench_origin_mm{0, 0};
   double off_track_m = 0.1;        // farther than this from the path: episode done
+  // Who turns the tool (and camera) about z, as vpf sim --heading: "fixed" keeps A (the paper's
+  // set-up); "follow" turns it to face each step's direction of travel, at most
+  // max_turn_per_step_deg per step (vpf sim's default: 4 rad/s x 32 ms = 7.33 deg), so a policy
+  // trained with the default --heading follow sees the images it learnt on; "action" applies the
+  // action's dyaw_rad within the same per-step limit. Turns go through the motion limiter
+  // (limits.max_turn_deg_s, max_turn_accel_deg_s2, a_range_deg).
+  std::string heading = "fixed";
+  double max_turn_per_step_deg = 7.3339;
+  double settle_turn_deg = 0.1;    // a step counts as done once A is this close to its goal too
 };
 
 struct PowerConfig {

@@ -1,5 +1,6 @@
 #include "robot_gateway/gateway/gateway_node.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -159,20 +160,34 @@ void GatewayNode::handle_actions(std::chrono::nanoseconds timeout) {
                          episode_, step_);
           return;
         }
-        if (a.dyaw_rad() != 0 && counters_.ignored_turns++ == 0)
-          std::fprintf(stderr, "vpf gateway: the robot keeps its tool orientation: dyaw_rad is ignored\n");
+        if (a.dyaw_rad() != 0 && config_.env.heading != "action" && counters_.ignored_turns++ == 0)
+          std::fprintf(stderr, "vpf gateway: env.heading is %s: the action's dyaw_rad is ignored\n",
+                       config_.env.heading.c_str());
+        CycleSnapshot s;
+        rsi_.snapshot(s);
+        const double yaw_rad = (s.actual.a_deg + config_.camera.yaw_offset_deg) * kDegToRad;
         Eigen::Vector2d step_m(a.dx_m(), a.dy_m());
-        if (a.frame() == msg::FRAME_CAMERA) {
-          CycleSnapshot s;
-          rsi_.snapshot(s);
-          const double yaw_rad = (s.actual.a_deg + config_.camera.yaw_offset_deg) * kDegToRad;
+        if (a.frame() == msg::FRAME_CAMERA)
           step_m = step_m.x() * sim::image_right(yaw_rad) + step_m.y() * sim::image_up(yaw_rad);
-        }
-        rsi_.command({step_m.x(), step_m.y(), ++command_id_});
+        const double turn_deg = turn_for(step_m, a.dyaw_rad(), yaw_rad) / kDegToRad;
+        rsi_.command({.dx_m = step_m.x(), .dy_m = step_m.y(), .da_deg = turn_deg, .id = ++command_id_});
         move_start_ns_ = steady_clock_ns();
         phase_ = Phase::kMoving;
       },
       timeout);
+}
+
+// The turn of this step (radians), as vpf sim's TCP motion turns the camera (tcp_motion.cc):
+// follow faces the step's direction (the image's up along it), action takes the policy's
+// dyaw; both at most env.max_turn_per_step_deg. The limiter then adds rate and range limits.
+double GatewayNode::turn_for(const Eigen::Vector2d& step_workbench_m, double dyaw_rad, double camera_yaw_rad) const {
+  const double max_rad = config_.env.max_turn_per_step_deg * kDegToRad;
+  double turn_rad = 0;
+  if (config_.env.heading == "follow" && step_workbench_m.norm() > 1e-6)
+    turn_rad = std::remainder(std::atan2(step_workbench_m.y(), step_workbench_m.x()) - camera_yaw_rad, 2 * M_PI);
+  else if (config_.env.heading == "action")
+    turn_rad = dyaw_rad;
+  return std::clamp(turn_rad, -max_rad, max_rad);
 }
 
 void GatewayNode::check_motion() {
@@ -181,7 +196,9 @@ void GatewayNode::check_motion() {
   const bool timed_out = (steady_clock_ns() - move_start_ns_) * 1e-9 > config_.env.step_timeout_s;
   const bool applied = have && s.applied_command_id == command_id_;
   const bool settled = applied && ((s.distance_to_goal_m <= config_.env.settle_distance_m &&
-                                    s.speed_m_s <= config_.env.settle_speed_m_s) || !s.has_target);
+                                    s.speed_m_s <= config_.env.settle_speed_m_s &&
+                                    s.turn_to_goal_deg <= config_.env.settle_turn_deg) ||
+                                   !s.has_target);
   if (!settled && !timed_out) {
     std::this_thread::sleep_for(std::chrono::microseconds(500));
     return;
@@ -208,7 +225,7 @@ void GatewayNode::finish_step(const CycleSnapshot& pose) {
   if (score_) score = score_->score(to_workbench_m(pose.actual));
   msg::StepResult r;
   r.key(key_of(config_.env.env_id, episode_, step_));
-  r.stamp_ns(steady_clock_ns());
+  r.stamp_ns(steady_clock_ns() - episode_start_ns_);  // time since the episode began, as the IDL says
   r.reward(score.reward);
   r.distance_m(score.distance_m);
   r.progress(score.progress);
@@ -239,9 +256,9 @@ bool GatewayNode::publish_observation() {
   CameraFrame frame;
   if (!camera_->latest(frame) || frame.grab_ns <= settled_ns_ || !frame.has_pose) return false;
   observation_->key(key_of(config_.env.env_id, episode_, step_));
-  observation_->stamp_ns(frame.grab_ns);
+  observation_->stamp_ns(frame.grab_ns - episode_start_ns_);
   observation_->tcp(tcp_message(frame.pose));
-  if (score_) publish_path_state(observation_->key(), frame.grab_ns, observation_->tcp());
+  if (score_) publish_path_state(observation_->key(), observation_->stamp_ns(), observation_->tcp());
   std::memcpy(observation_->pixels().data(), frame.rgb.data(), kImageBytes);
   observation_writer_.write(*observation_);
   phase_ = Phase::kAwaitAction;
@@ -293,7 +310,7 @@ void GatewayNode::publish_robot_state() {
 }
 
 void GatewayNode::end_episode(msg::EndReason reason) {
-  rsi_.command({0, 0, ++command_id_});  // a zero step: brake to rest where the TCP is
+  rsi_.command({.id = ++command_id_});  // a zero step and turn: brake to rest where the TCP is
   CycleSnapshot s;
   rsi_.snapshot(s);
   msg::Episode e = episode_message(msg::EPISODE_END);

@@ -54,6 +54,8 @@ class GatewayNode {
   void begin_episode(const msg::EnvCommand& reset);
   void handle_actions(std::chrono::nanoseconds timeout);
   void check_motion();
+  // The turn of a step about z, radians (env.heading; see the .cc).
+  double turn_for(const Eigen::Vector2d& step_workbench_m, double dyaw_rad, double camera_yaw_rad) const;
   void finish_step(const CycleSnapshot& pose);
   bool publish_observation();
   void publish_robot_state();

@@ -154,7 +154,7 @@ void RsiServer::handle_datagram(const char* data, std::size_t size, std::int64_t
   MotionCommand command;
   if (commands_.read(command) != 0 && command.id != last_command_id_) {
     last_command_id_ = command.id;
-    limiter_.set_target(command.dx_m, command.dy_m, now_s);
+    limiter_.set_target(command.dx_m, command.dy_m, now_s, command.da_deg);
   }
   if (shutdown_requested_.load(std::memory_order_relaxed) && !shutdown_applied_) {
     limiter_.begin_shutdown();
@@ -198,6 +198,8 @@ void RsiServer::handle_datagram(const char* data, std::size_t size, std::int64_t
   s.correction = correction;
   s.speed_m_s = limiter_.velocity_m_s().norm();
   s.distance_to_goal_m = limiter_.distance_to_goal_m();
+  s.turn_rate_deg_s = limiter_.turn_rate_deg_s();
+  s.turn_to_goal_deg = limiter_.turn_to_goal_deg();
   s.applied_command_id = last_command_id_;
   s.has_target = limiter_.has_target();
   s.shutting_down = shutdown_applied_;

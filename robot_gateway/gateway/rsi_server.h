@@ -26,6 +26,7 @@ namespace vpf::gateway {
 // new action; the same id again changes nothing.
 struct MotionCommand {
   double dx_m = 0, dy_m = 0;
+  double da_deg = 0;                  // turn of the tool about z (A)
   std::uint64_t id = 0;
 };
 
@@ -43,6 +44,8 @@ struct CycleSnapshot {
   Correction correction;              // what this cycle's reply asked for
   double speed_m_s = 0;               // commanded TCP speed after this cycle
   double distance_to_goal_m = 0;
+  double turn_rate_deg_s = 0;         // commanded A rate after this cycle
+  double turn_to_goal_deg = 0;
   std::uint64_t applied_command_id = 0;
   bool has_target = false, shutting_down = false;
 };

@@ -37,6 +37,12 @@ void validate(const MotionLimits& l) {
   require(std::isfinite(l.max_accel_m_s2) && l.max_accel_m_s2 > 0, "max_accel_m_s2 must be > 0");
   require(std::isfinite(l.cycle_s) && l.cycle_s >= 0.001 && l.cycle_s <= 0.1, "cycle_s must be in [0.001, 0.1]");
   require(std::isfinite(l.watchdog_s) && l.watchdog_s > 0, "watchdog_s must be > 0");
+  require(std::isfinite(l.max_turn_deg_s) && l.max_turn_deg_s > 0 && l.max_turn_deg_s <= 720,
+          "max_turn_deg_s must be in (0, 720]");
+  require(std::isfinite(l.max_turn_accel_deg_s2) && l.max_turn_accel_deg_s2 > 0, "max_turn_accel_deg_s2 must be > 0");
+  require(std::isfinite(l.a_min_deg) && std::isfinite(l.a_max_deg) && l.a_min_deg < l.a_max_deg &&
+              l.a_min_deg >= -360 && l.a_max_deg <= 360,
+          "a_min_deg < a_max_deg within [-360, 360]");
   const WorkspaceBox& b = l.box;
   require(std::isfinite(b.x_min_mm) && std::isfinite(b.x_max_mm) && b.x_min_mm < b.x_max_mm, "box x_min_mm < x_max_mm");
   require(std::isfinite(b.y_min_mm) && std::isfinite(b.y_max_mm) && b.y_min_mm < b.y_max_mm, "box y_min_mm < y_max_mm");
@@ -45,9 +51,11 @@ void validate(const MotionLimits& l) {
 
 MotionLimiter::MotionLimiter(const MotionLimits& limits) : limits_(limits) { validate(limits_); }
 
-bool MotionLimiter::set_target(double dx_m, double dy_m, double now_s) {
-  if (!std::isfinite(dx_m) || !std::isfinite(dy_m) || !std::isfinite(now_s) || shutting_down_) return false;
+bool MotionLimiter::set_target(double dx_m, double dy_m, double now_s, double da_deg) {
+  if (!std::isfinite(dx_m) || !std::isfinite(dy_m) || !std::isfinite(now_s) || !std::isfinite(da_deg) || shutting_down_)
+    return false;
   pending_m_ = {dx_m, dy_m};
+  pending_a_deg_ = da_deg;
   pending_ = true;
   last_action_s_ = now_s;
   return true;
@@ -84,6 +92,24 @@ Eigen::Vector2d MotionLimiter::desired_velocity(double now_s) const {
   return v;
 }
 
+// The turn rate for this cycle, degrees per second: toward the A goal as fast as the rate
+// limit and stopping in time allow, never faster toward an end of the A range than allows
+// stopping before it, within the angular acceleration (the translation's 1-D profile).
+double MotionLimiter::next_turn_rate(double now_s) const {
+  const double dt = limits_.cycle_s, accel = limits_.max_turn_accel_deg_s2;
+  double w = 0;
+  if (has_goal_ && !shutting_down_ && now_s - last_action_s_ <= limits_.watchdog_s) {
+    const double to_goal = goal_a_deg_ - commanded_a_deg_;
+    if (std::abs(to_goal) > 1e-9)
+      w = std::copysign(std::min(limits_.max_turn_deg_s, stoppable_speed(std::abs(to_goal), accel, dt)), to_goal);
+  }
+  w = std::min(w, stoppable_speed(limits_.a_max_deg - commanded_a_deg_, accel, dt));
+  w = std::max(w, -stoppable_speed(commanded_a_deg_ - limits_.a_min_deg, accel, dt));
+  const double max_dw = accel * dt;
+  w = std::clamp(w, turn_rate_deg_s_ - max_dw, turn_rate_deg_s_ + max_dw);
+  return std::abs(w) < 1e-12 ? 0.0 : w;
+}
+
 // The hard stop: the step never takes the commanded or the actual TCP beyond a wall (nor
 // further out when already outside). It only bites, breaking the acceleration limit in
 // favour of the box, when the actual TCP lags behind or starts outside the box.
@@ -105,6 +131,7 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
   const Eigen::Vector2d actual_m(frame.actual.x_mm * 1e-3, frame.actual.y_mm * 1e-3);
   if (!have_frame_) {
     commanded_m_ = actual_m;
+    commanded_a_deg_ = frame.actual.a_deg;
     have_frame_ = true;
   }
   if (pending_ && !shutting_down_) {  // resolve the action against where the TCP is going
@@ -116,6 +143,12 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
     if (velocity_m_s_.isZero()) from_m = commanded_m_ = actual_m;
     else if (has_goal_) from_m = goal_m_;
     const Eigen::Vector2d goal = from_m + pending_m_;
+    // The turn likewise; A stays continuous (the actual angle is taken modulo 360 to the
+    // commanded one, so a controller reporting -179 after +181 is the same place).
+    double from_a = commanded_a_deg_;
+    if (turn_rate_deg_s_ == 0) from_a = commanded_a_deg_ += std::remainder(frame.actual.a_deg - commanded_a_deg_, 360.0);
+    else if (has_goal_) from_a = goal_a_deg_;
+    goal_a_deg_ = std::clamp(from_a + pending_a_deg_, limits_.a_min_deg, limits_.a_max_deg);
     goal_m_ = {std::clamp(goal.x(), limits_.box.x_min_mm * 1e-3, limits_.box.x_max_mm * 1e-3),
                std::clamp(goal.y(), limits_.box.y_min_mm * 1e-3, limits_.box.y_max_mm * 1e-3)};
     has_goal_ = true;
@@ -139,10 +172,14 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
   velocity_m_s_ = v;
   const Eigen::Vector2d step_m = v * limits_.cycle_s;
   commanded_m_ += step_m;
+  turn_rate_deg_s_ = next_turn_rate(now_s);
+  const double turn_deg = turn_rate_deg_s_ * limits_.cycle_s;
+  commanded_a_deg_ += turn_deg;
   Correction c;
   c.x_mm = step_m.x() * 1e3;
   c.y_mm = step_m.y() * 1e3;
-  return c;  // z, A, B, C stay 0: z is held, orientation untouched
+  c.a_deg = turn_deg;
+  return c;  // z, B, C stay 0: z is held, the tool stays pointing down
 }
 
 }  // namespace vpf::gateway

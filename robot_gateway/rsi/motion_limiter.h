@@ -2,10 +2,14 @@
 // The one place where the gateway's motion limits are enforced. An action ("move the TCP by
 // dx, dy metres from where it is now") becomes, cycle by cycle, an RKorr correction in
 // relative mode (mm per cycle) that obeys the speed limit, the acceleration limit, the
-// workspace box and the per-cycle clamp; z, A, B and C are never corrected (z is held).
+// workspace box and the per-cycle clamp; z, B and C are never corrected (z is held). An
+// action may also turn the tool about z (A, degrees): a turn of its own with a rate limit, an
+// acceleration limit and a range of A, braked like the translation (a camera heading that
+// follows the path on the real arm).
 // Before the first action, after the watchdog expires and after begin_shutdown() the target
 // is dropped and the TCP decelerates to rest within the acceleration limit.
 
+#include <cmath>
 #include <cstdint>
 
 #include <Eigen/Core>
@@ -27,10 +31,16 @@ struct MotionLimits {
   double cycle_s = 0.004;        // RSI IPO_FAST; 0.012 (IPO) is also valid
   WorkspaceBox box;
   double watchdog_s = 0.5;       // no action for this long -> come to rest (> one step's travel)
+  // The tool's turn about z (A). Rate and acceleration are safety defaults well below a
+  // KR 6's wrist (A6 ~ 700 deg/s); the range is on A as commanded, continuous from the start.
+  double max_turn_deg_s = 90;
+  double max_turn_accel_deg_s2 = 720;
+  double a_min_deg = -360, a_max_deg = 360;
 };
 
 // Throws std::invalid_argument naming the bad field: speed in (0, 2], accel > 0, cycle in
-// [0.001, 0.1], box min < max on every axis, watchdog > 0, all finite.
+// [0.001, 0.1], box min < max on every axis, watchdog > 0, turn rate in (0, 720], turn
+// accel > 0, a_min < a_max within [-360, 360], all finite.
 void validate(const MotionLimits& limits);
 
 class MotionLimiter {
@@ -38,8 +48,10 @@ class MotionLimiter {
   explicit MotionLimiter(const MotionLimits& limits);  // validates
 
   // An action: move by (dx, dy) metres from the last goal while the TCP is still moving to it,
-  // else from the actual TCP (RIst) at rest. The goal is clamped into the workspace box. Returns false (and changes nothing) for non-finite input.
-  bool set_target(double dx_m, double dy_m, double now_s);
+  // else from the actual TCP (RIst) at rest, and turn A by da_deg likewise. The goals are
+  // clamped into the workspace box and the A range. Returns false (and changes nothing) for
+  // non-finite input.
+  bool set_target(double dx_m, double dy_m, double now_s, double da_deg = 0);
 
   // One RSI cycle: the correction to send for `frame`. Allocation-free. Until the first
   // frame nothing is known about the TCP, so the first call only records it and moves
@@ -49,19 +61,23 @@ class MotionLimiter {
   // From now on no target is accepted and the TCP is brought to rest.
   void begin_shutdown();
 
-  bool at_rest() const { return velocity_m_s_.isZero(); }
+  bool at_rest() const { return velocity_m_s_.isZero() && turn_rate_deg_s_ == 0; }
   bool has_target() const { return has_goal_ || pending_; }
   // How often the watchdog dropped a goal the TCP had not reached (a step cut short).
   std::uint64_t watchdog_stops() const { return watchdog_stops_; }
   Eigen::Vector2d velocity_m_s() const { return velocity_m_s_; }
   // How far the commanded TCP still is from the current goal; 0 without a goal.
   double distance_to_goal_m() const { return has_goal_ ? (goal_m_ - commanded_m_).norm() : 0.0; }
+  // The same for the turn: |A goal - A commanded| in degrees (0 without a goal), and its rate.
+  double turn_to_goal_deg() const { return has_goal_ ? std::abs(goal_a_deg_ - commanded_a_deg_) : 0.0; }
+  double turn_rate_deg_s() const { return turn_rate_deg_s_; }
   const MotionLimits& limits() const { return limits_; }
 
  private:
   double axis_accel() const;
   Eigen::Vector2d desired_velocity(double now_s) const;
   Eigen::Vector2d keep_in_box(const Eigen::Vector2d& v, const Eigen::Vector2d& actual_m) const;
+  double next_turn_rate(double now_s) const;
 
   MotionLimits limits_;
   Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();
@@ -71,6 +87,7 @@ class MotionLimiter {
   bool pending_ = false;
   Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
   bool has_goal_ = false;
+  double pending_a_deg_ = 0, goal_a_deg_ = 0, commanded_a_deg_ = 0, turn_rate_deg_s_ = 0;
   double last_action_s_ = 0;
   bool shutting_down_ = false;
   std::uint64_t watchdog_stops_ = 0;

@@ -2,7 +2,8 @@
 // actions move the TCP by what they ask and never faster than the limits; the workspace
 // box, the watchdog and shutdown bring it to rest; malformed datagrams are dropped and
 // counted while valid cycles keep being answered; an idle gateway drains other envs'
-// actions so the trainer's writer never blocks. DDS domains 150-155, 158.
+// actions so the trainer's writer never blocks; env.heading follow turns the tool toward each
+// step as vpf sim turns its camera. DDS domains 150-155, 157, 158.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -102,6 +103,33 @@ TEST(GatewayMotion, CameraFrameActionsAreTurnedByTheToolAngle) {
   emulator.join();
   EXPECT_NEAR(emulator.tcp().x_mm, 500.0, 0.6);
   EXPECT_NEAR(emulator.tcp().y_mm, 40.0, 0.6);
+}
+
+TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
+  const int port = 49658;
+  auto gateway = start_gateway(
+      write_gateway_config("follow", port, camera_section() + "env:\n  heading: follow\n"), 157,
+      gateway_temp_file("follow.json"));
+  gateway::EmulatorConfig ec = emulator_for(port);  // A = 0: image up = +x
+  EmulatorThread emulator(ec, 2500);
+  Participant trainer(test_dds(157));
+  EnvDriver driver(trainer);
+  ASSERT_TRUE(driver.wait_for_gateway(std::chrono::seconds(10)));
+  // "Forward and to the right" in the camera frame: 45 degrees right of where the camera looks.
+  // vpf sim turns at most 4 rad/s x 32 ms = 7.33 degrees per step toward it; so does the gateway.
+  const std::vector<Sample<msg::Observation>> seen = drive(driver, 3, 0.01, 0.01, msg::FRAME_CAMERA);
+  Sample<msg::Observation> after;
+  ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(5)));
+  emulator.stop();
+  emulator.join();
+  ASSERT_EQ(seen.size(), 3u);
+  const double per_step_deg = 4.0 * 0.032 * 180 / M_PI;
+  for (size_t i = 0; i < seen.size(); ++i)
+    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, 0.2) << "observation " << i;
+  EXPECT_NEAR(after.data.tcp().yaw_rad() * 180 / M_PI, -3 * per_step_deg, 0.2);
+  EXPECT_NEAR(emulator.tcp().a_deg, -3 * per_step_deg, 0.2);
+  // Each step went 45 degrees right of the camera's view at that step: y fell every time.
+  EXPECT_LT(emulator.tcp().y_mm, -3 * 14.1 * std::sin(37.0 * M_PI / 180));
 }
 
 TEST(GatewayMotion, WorkspaceBoxStopsTheTcpAtItsWall) {

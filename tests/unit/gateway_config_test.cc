@@ -27,6 +27,10 @@ TEST(GatewayConfig, ShippedExampleLoadsWithTheDocumentedDefaults) {
   EXPECT_EQ(c.camera.source, "none");
   EXPECT_TRUE(c.env.path.empty());
   EXPECT_FALSE(c.power.axis_torque_nm_per_a.has_value());
+  EXPECT_EQ(c.env.heading, "fixed");
+  EXPECT_NEAR(c.env.max_turn_per_step_deg, 4.0 * 0.032 * 180 / M_PI, 1e-3) << "vpf sim's --max-turn x control step";
+  EXPECT_DOUBLE_EQ(c.limits.max_turn_deg_s, 90);
+  EXPECT_DOUBLE_EQ(c.limits.a_min_deg, -360);
 }
 
 TEST(GatewayConfig, ReadsEverySection) {
@@ -34,7 +38,8 @@ TEST(GatewayConfig, ReadsEverySection) {
       "rsi: {port: 50000, cycle_ms: 12, sen_type: Vpf, realtime_priority: 80, cpu: 1}\n"
       "limits:\n  max_speed_m_s: 2.0\n  workspace_mm: {x: [100, 900], y: [-300, 300], z: [500, 900]}\n"
       "camera: {source: /dev/video2, fps: 15, yaw_offset_deg: 90}\n"
-      "env: {env_id: 3, path: test, workbench_origin_mm: [400, -380], max_steps: 200}\n"
+      "env: {env_id: 3, path: test, workbench_origin_mm: [400, -380], max_steps: 200, heading: follow,\n"
+      "      max_turn_per_step_deg: 5}\n"
       "motor_power: {axis_torque_nm_per_a: [1, 2, 3, 4, 5, 6]}\nstate_every_cycles: 5\n",
       "g.yaml");
   EXPECT_EQ(c.rsi.port, 50000);
@@ -48,6 +53,8 @@ TEST(GatewayConfig, ReadsEverySection) {
   ASSERT_TRUE(c.power.axis_torque_nm_per_a.has_value());
   EXPECT_DOUBLE_EQ((*c.power.axis_torque_nm_per_a)[5], 6);
   EXPECT_EQ(c.state_every_cycles, 5u);
+  EXPECT_EQ(c.env.heading, "follow");
+  EXPECT_DOUBLE_EQ(c.env.max_turn_per_step_deg, 5);
 }
 
 TEST(GatewayConfig, MistakesNameTheFileLineAndKey) {
@@ -65,6 +72,8 @@ TEST(GatewayConfig, MistakesNameTheFileLineAndKey) {
   EXPECT_EQ(error_of("rsi:\n  sen_type: 'a\"b'\n"),
             "g.yaml: rsi.sen_type: must be a plain name (it goes into <Sen Type=\"...\">)");
   EXPECT_EQ(error_of("state_every_cycles: 0\n"), "g.yaml:1: top level: state_every_cycles: must be >= 1");
+  EXPECT_EQ(error_of("env:\n  heading: sideways\n"), "g.yaml:2: env: heading: must be fixed, follow or action");
+  EXPECT_NE(error_of("limits:\n  a_range_deg: [30, -30]\n").find("a_min_deg < a_max_deg"), std::string::npos);
 }
 
 TEST(GatewayConfig, MissingFileIsNamed) {

@@ -20,6 +20,7 @@ struct Rig {
     const Correction c = limiter.step(frame, t);
     frame.actual.x_mm += c.x_mm;
     frame.actual.y_mm += c.y_mm;
+    frame.actual.a_deg += c.a_deg;
     t += limiter.limits().cycle_s;
     return c;
   }
@@ -170,6 +171,57 @@ TEST(MotionLimiter, ShutdownBringsItToRestAndRefusesNewTargets) {
     previous = v;
   }
   EXPECT_TRUE(rig.limiter.at_rest());
+}
+
+TEST(MotionLimiter, TurnsTheToolToItsGoalUnderRateAndAccelerationLimits) {
+  MotionLimits l = no_watchdog();
+  l.max_turn_deg_s = 90;
+  l.max_turn_accel_deg_s2 = 720;
+  Rig rig(l, {0, 0, 500, 10, 0, 180});
+  ASSERT_TRUE(rig.limiter.set_target(0, 0, 0, 30));
+  double rate = 0, peak = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Correction c = rig.step();
+    const double now = c.a_deg / l.cycle_s;
+    EXPECT_LE(std::abs(now), 90 + kTol) << "cycle " << i;
+    EXPECT_LE(std::abs(now - rate), 720 * l.cycle_s + kTol) << "cycle " << i;
+    EXPECT_EQ(c.x_mm, 0);
+    rate = now;
+    peak = std::max(peak, now);
+  }
+  EXPECT_NEAR(rig.frame.actual.a_deg, 40.0, 1e-6);  // 10 + 30, no overshoot
+  EXPECT_NEAR(peak, 90, 1e-6) << "30 degrees is far enough to reach the rate limit";
+  EXPECT_TRUE(rig.limiter.at_rest());
+  EXPECT_EQ(rig.limiter.turn_to_goal_deg(), 0);
+  EXPECT_FALSE(rig.limiter.set_target(0, 0, rig.t, NAN));
+}
+
+TEST(MotionLimiter, TheTurnStopsAtTheEndOfTheARangeAndBrakesOnShutdown) {
+  MotionLimits l = no_watchdog();
+  l.a_min_deg = -10;
+  l.a_max_deg = 10;
+  Rig rig(l, {0, 0, 500, 0, 0, 180});
+  ASSERT_TRUE(rig.limiter.set_target(0, 0, 0, 45));
+  double highest = 0;
+  for (int i = 0; i < 500; ++i) {
+    rig.step();
+    highest = std::max(highest, rig.frame.actual.a_deg);
+  }
+  EXPECT_LE(highest, 10 + 1e-6);
+  EXPECT_NEAR(rig.frame.actual.a_deg, 10, 1e-6);
+  // Turning the other way, then shut down mid-turn: it brakes within the acceleration limit.
+  ASSERT_TRUE(rig.limiter.set_target(0, 0, rig.t, -20));
+  for (int i = 0; i < 20; ++i) rig.step();
+  ASSERT_LT(rig.limiter.turn_rate_deg_s(), -30);
+  rig.limiter.begin_shutdown();
+  double rate = rig.limiter.turn_rate_deg_s();
+  for (int i = 0; i < 100; ++i) {
+    const double now = rig.step().a_deg / l.cycle_s;
+    EXPECT_LE(std::abs(now - rate), l.max_turn_accel_deg_s2 * l.cycle_s + kTol);
+    rate = now;
+  }
+  EXPECT_TRUE(rig.limiter.at_rest());
+  EXPECT_GE(rig.frame.actual.a_deg, -10 - 1e-6);
 }
 
 // Random limits, random actions at random times, sometimes a pause that trips the watchdog.
