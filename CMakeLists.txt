@@ -52,6 +52,22 @@ add_library(vpf_cholmod INTERFACE)
 target_include_directories(vpf_cholmod INTERFACE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(vpf_cholmod INTERFACE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
 
+# Data files (DDS profiles, robot models, example configs) are found in share/vpf beside bin/
+# (pipeline/data_paths.h), in the build tree as in an installed one: copied here, installed
+# by cmake/install.cmake.
+include(GNUInstallDirs)
+add_library(vpf_data_paths STATIC pipeline/data_paths.cc)
+target_link_libraries(vpf_data_paths PUBLIC vpf_root_includes PRIVATE vpf_warnings)
+set(VPF_BUILD_DATA_DIR ${CMAKE_BINARY_DIR}/share/vpf)
+function(vpf_data_files destination)   # copies into the build tree's share/vpf/<destination>
+  foreach(file ${ARGN})
+    get_filename_component(name ${file} NAME)
+    configure_file(${CMAKE_SOURCE_DIR}/${file} ${VPF_BUILD_DATA_DIR}/${destination}/${name} COPYONLY)
+  endforeach()
+endfunction()
+vpf_data_files(profiles pipeline/profiles/vpf_dds_profiles.xml)
+vpf_data_files(robots sim_publisher/robots/irb4600.urdf sim_publisher/robots/kr6r900.urdf)
+
 add_library(vpf_bullet INTERFACE)
 target_include_directories(vpf_bullet INTERFACE ${BULLET_INCLUDE_DIRS})
 target_link_libraries(vpf_bullet INTERFACE ${BULLET_LIBRARIES})
@@ -73,6 +89,10 @@ else()
   add_subdirectory(robot_gateway)
   add_subdirectory(trainer)
   add_subdirectory(cli)
+endif()
+
+if(NOT VPF_SIM_LIBS_ONLY)
+  include(cmake/install.cmake)
 endif()
 
 if(VPF_BUILD_TESTS)

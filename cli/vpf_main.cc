@@ -33,6 +33,7 @@ constexpr KnownCommand kCommands[] = {
     {"demo", "the whole method end to end: collect, SL-only vs hybrid, evaluate, Table IV"},
     {"gateway", "KUKA RSI <-> DDS bridge for the robot PC"},
     {"export", "export a trajectory for the real robot (krl: a KRL program of LIN moves)"},
+    {"rsi-emulator", "a simulated KUKA controller speaking RSI, to dry-run the gateway without a robot"},
 };
 
 fs::path own_directory() {

@@ -3,6 +3,4 @@
 add_library(vpf_pipeline STATIC
   cli_args.cc command_main.cc dds_options.cc participant.cc reader.cc
   sample_identity.cc stop.cc topics.cc writer.cc)
-target_link_libraries(vpf_pipeline PUBLIC vpf_idl vpf_root_includes Threads::Threads PRIVATE vpf_warnings)
-target_compile_definitions(vpf_pipeline PRIVATE
-  VPF_DDS_PROFILES_FILE="${CMAKE_CURRENT_SOURCE_DIR}/profiles/vpf_dds_profiles.xml")
+target_link_libraries(vpf_pipeline PUBLIC vpf_idl vpf_root_includes vpf_data_paths Threads::Threads PRIVATE vpf_warnings)

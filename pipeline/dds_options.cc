@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "pipeline/cli_args.h"
+#include "pipeline/data_paths.h"
 #include "pipeline/errors.h"
 
 namespace vpf {
@@ -31,7 +32,7 @@ uint32_t parse_domain_id(const std::string& text, const std::string& where) {
   return static_cast<uint32_t>(value);
 }
 
-std::string default_profiles_file() { return VPF_DDS_PROFILES_FILE; }
+std::string default_profiles_file() { return data_file("profiles/vpf_dds_profiles.xml"); }
 
 DdsOptions dds_options_from(const CliArgs& args, const std::string& participant_name) {
   DdsOptions options;

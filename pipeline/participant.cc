@@ -1,5 +1,7 @@
 #include "pipeline/participant.h"
 
+#include <filesystem>
+#include <mutex>
 #include <set>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
@@ -21,6 +23,9 @@ void load_profiles_once(const std::string& file) {
   static std::set<std::string> loaded;
   std::lock_guard lock(mutex);
   if (loaded.count(file)) return;
+  if (!std::filesystem::exists(file))
+    throw InputError("DDS profile file '" + file + "' does not exist (vpf's data folder: VPF_DATA_DIR, or share/vpf "
+                     "beside the executables' bin/; see pipeline/data_paths.h)");
   if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
     throw InputError("DDS profile file '" + file + "' could not be parsed");
   loaded.insert(file);

@@ -22,3 +22,7 @@ target_link_libraries(vpf_gateway
 
 add_executable(vpf-gateway gateway_main.cc)
 target_link_libraries(vpf-gateway PRIVATE vpf_gateway vpf_warnings)
+
+# `vpf rsi-emulator`: the controller emulator as a program, for dry runs on the robot PC.
+add_executable(vpf-rsi-emulator rsi_emulator_main.cc)
+target_link_libraries(vpf-rsi-emulator PRIVATE vpf_rsi vpf_pipeline vpf_warnings)

@@ -8,5 +8,4 @@ add_library(vpf_robot STATIC
 )
 target_link_libraries(vpf_robot
   PUBLIC vpf_root_includes Eigen3::Eigen urdfdom::urdfdom_model vpf_bullet
-  PRIVATE vpf_warnings)
-target_compile_definitions(vpf_robot PUBLIC VPF_ROBOTS_DIR="${CMAKE_SOURCE_DIR}/sim_publisher/robots")
+  PRIVATE vpf_warnings vpf_data_paths)

@@ -7,6 +7,8 @@
 
 #include <urdf_parser/urdf_parser.h>
 
+#include "pipeline/data_paths.h"
+
 namespace vpf::sim {
 namespace {
 
@@ -185,7 +187,7 @@ std::string robot_urdf_path(const std::string& robot_name) {
   const auto& names = known_robot_names();
   if (std::find(names.begin(), names.end(), robot_name) == names.end())
     throw std::runtime_error("unknown robot '" + robot_name + "'; valid names: irb4600, kr6r900");
-  return std::string(VPF_ROBOTS_DIR) + "/" + robot_name + ".urdf";
+  return data_file("robots/" + robot_name + ".urdf");
 }
 
 }  // namespace vpf::sim

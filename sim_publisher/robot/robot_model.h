@@ -60,7 +60,7 @@ struct RobotModel {
 RobotModel load_robot_model(const std::string& urdf_path);
 
 // The URDF shipped for a robot name: "irb4600" (ABB IRB 4600-40/2.55) or "kr6r900" (KUKA
-// KR 6 R900 sixx), in VPF_ROBOTS_DIR. Throws std::runtime_error listing the valid names.
+// KR 6 R900 sixx), in the data folder's robots/ (pipeline/data_paths.h). Throws std::runtime_error listing the valid names.
 std::string robot_urdf_path(const std::string& robot_name);
 const std::array<std::string, 2>& known_robot_names();
 

@@ -12,13 +12,14 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   endif()
   add_executable(vpf_it_${test_name} ${test_source})
   target_link_libraries(vpf_it_${test_name} PRIVATE vpf_sim vpf_recorder vpf_rsi vpf_test_process vpf_warnings GTest::gtest_main)
-  target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                             VPF_BUILD_DIR="${CMAKE_BINARY_DIR}" VPF_CMAKE_COMMAND="${CMAKE_COMMAND}")
   # The processes under test must be built first.
   add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-monitor vpf-record vpf-replay vpf-bag)
   if(VPF_BUILD_BENCH)   # defined later (bench/ comes after tests/); some tests run it
     add_dependencies(vpf_it_${test_name} vpf_bench_observation_delivery)
   endif()
-  foreach(optional_tool vpf-gateway vpf-train vpf-eval vpf-demo)   # as their issues land
+  foreach(optional_tool vpf-gateway vpf-rsi-emulator vpf-export vpf-train vpf-eval vpf-demo)   # as their issues land
     if(TARGET ${optional_tool})
       add_dependencies(vpf_it_${test_name} ${optional_tool})
     endif()
