@@ -1,7 +1,8 @@
 #pragma once
-// `vpf eval`: a policy (a checkpoint, or the sim's expert) closed loop in the in-process
-// simulation, paper §7: per-run progress on stderr, the eval JSON (vpf_report format),
-// a one-screen summary on stdout, optionally the Fig. 8 / Fig. 9 PNGs. Torch-free header.
+// `vpf eval`: a policy (a checkpoint, or the sim's expert) closed loop, paper §7, in the
+// in-process simulation or, with --drive-env K, against a running env over DDS
+// (env_eval_runner.h): per-run progress on stderr, the eval JSON (vpf_report format), a
+// one-screen summary on stdout, optionally the Fig. 8 / Fig. 9 PNGs. Torch-free header.
 // `vpf eval --compare A.json B.json` is report::run_compare (eval_main.cc dispatches).
 
 #include <string>
