@@ -49,6 +49,12 @@ std::vector<DirectionCue> previous_step_cues(const ExpertSamples& samples) {
     if (previous == steps.end()) return {0.0f, 0.0f};
     return direction_cue(previous->second[0], previous->second[1]);
   };
+  // K of an episode: its corrective ids over its on-path steps, rounded up (0: none to go by).
+  const auto corrective_per_step = [&](const Episode& episode) -> uint32_t {
+    const auto& steps = on_path[episode];
+    const uint32_t step_count = steps.empty() ? 0 : steps.rbegin()->first + 1;
+    return step_count ? (last_corrective[episode] + step_count) / step_count : 0;
+  };
   std::vector<DirectionCue> cues;
   cues.reserve(samples.size());
   for (size_t i = 0; i < samples.size(); ++i) {
@@ -58,9 +64,7 @@ std::vector<DirectionCue> previous_step_cues(const ExpertSamples& samples) {
       cues.push_back(cue_before(episode, id.step));
       continue;
     }
-    const auto& steps = on_path[episode];
-    const uint32_t step_count = steps.empty() ? 0 : steps.rbegin()->first + 1;
-    const uint32_t per_step = step_count ? (last_corrective[episode] + 1 + step_count - 1) / step_count : 0;
+    const uint32_t per_step = corrective_per_step(episode);
     if (per_step == 0) {
       cues.push_back({0.0f, 0.0f});
       continue;

@@ -10,16 +10,6 @@
 namespace vpf::eval {
 namespace {
 
-const char* end_reason_name(msg::EndReason reason) {
-  switch (reason) {
-    case msg::END_PATH_COMPLETE: return "path_complete";
-    case msg::END_OFF_TRACK: return "off_track";
-    case msg::END_STEP_LIMIT: return "step_limit";
-    case msg::END_STOPPED: return "stopped";
-    default: return "none";
-  }
-}
-
 void check_options(const EvalOptions& options) {
   if (options.runs < 1) throw InputError("eval: --runs must be at least 1, got " + std::to_string(options.runs));
   if (options.direction < -1 || options.direction > 1)
@@ -49,6 +39,16 @@ sim::SimConfig world_config(const EvalOptions& options) {
 }  // namespace
 
 std::string direction_name(int direction) { return direction < 0 ? "-x" : "+x"; }
+
+const char* end_reason_name(msg::EndReason reason) {
+  switch (reason) {
+    case msg::END_PATH_COMPLETE: return "path_complete";
+    case msg::END_OFF_TRACK: return "off_track";
+    case msg::END_STEP_LIMIT: return "step_limit";
+    case msg::END_STOPPED: return "stopped";
+    default: return "none";
+  }
+}
 
 EvalRunner::EvalRunner(const EvalOptions& options) : options_(options) {
   check_options(options_);

@@ -23,6 +23,7 @@
 
 #include <Eigen/Core>
 
+#include "idl/vpf_topics.h"
 #include "sim_publisher/env/sim_config.h"
 #include "trainer/report/eval_result.h"
 
@@ -89,5 +90,9 @@ report::EvalResult to_eval_result(const EvalOptions& options, const std::vector<
 
 // "+x" for direction >= 0, "-x" below.
 std::string direction_name(int direction);
+
+// An env's end reason as the eval file writes it: "path_complete", "off_track", "step_limit",
+// "stopped", "none".
+const char* end_reason_name(msg::EndReason reason);
 
 }  // namespace vpf::eval

@@ -23,6 +23,14 @@ std::string without_ppo_lines(const std::string& text) {
   return out;
 }
 
+// An input beside the image, [n, dims] copied from `values`; undefined when the network takes
+// none (dims 0). A network that takes one but gets none is the caller's bug.
+torch::Tensor side_input(const float* values, int64_t n, int64_t dims, const char* what) {
+  if (dims == 0) return {};
+  if (!values) throw std::invalid_argument(std::string("PpoAgent: the network takes ") + what + ", but none was given");
+  return torch::from_blob(const_cast<float*>(values), {n, dims}, torch::kFloat32).clone();
+}
+
 std::unique_ptr<torch::optim::Adam> make_adam(torch::nn::Module& net, double lr, double eps) {
   torch::optim::AdamOptions options(lr);
   options.eps(eps);  // betas: PyTorch's defaults [ours]
@@ -72,15 +80,11 @@ PpoAgent::Sd PpoAgent::exploration_sd(const PpoConfig& c) const {
 }
 
 torch::Tensor PpoAgent::state_input(const float* states, int64_t n) const {
-  if (critic->state_dims() == 0) return {};
-  if (!states) throw std::invalid_argument("PpoAgent: the critic sees the path state, but none was given");
-  return torch::from_blob(const_cast<float*>(states), {n, critic->state_dims()}, torch::kFloat32).clone();
+  return side_input(states, n, critic->state_dims(), "the path state (critic)");
 }
 
 torch::Tensor PpoAgent::cue_input(const float* cues, int64_t n) const {
-  if (actor->cue_dims() == 0) return {};
-  if (!cues) throw std::invalid_argument("PpoAgent: the actor takes a direction cue, but none was given");
-  return torch::from_blob(const_cast<float*>(cues), {n, actor->cue_dims()}, torch::kFloat32).clone();
+  return side_input(cues, n, actor->cue_dims(), "a direction cue (actor)");
 }
 
 torch::Tensor PpoAgent::value_of(const torch::Tensor& x, const torch::Tensor& state) {

@@ -79,8 +79,11 @@ SlRunOptions sl_options_from(const CliArgs& a) {
   o.config.seed = a.get_uint("seed");
   o.config.realism = checked_realism(a.get("realism"));
   o.config.direction_cue = a.get("direction-cue");
-  if (o.config.direction_cue != "none" && o.config.direction_cue != "previous-step")
-    throw UsageError("option '--direction-cue' must be none or previous-step, got '" + o.config.direction_cue + "'");
+  try {
+    parse_cue_kind(o.config.direction_cue, "option '--direction-cue'");
+  } catch (const InputError& e) {
+    throw UsageError(e.what());  // a flag, not a file: exit 2
+  }
   o.config.cue_jitter_deg = in_range(a, "cue-jitter-deg", 0, 90);
   const std::string format = a.get("memory-format");
   if (format != "channels-last" && format != "nchw")

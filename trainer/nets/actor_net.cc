@@ -1,5 +1,7 @@
 #include "trainer/nets/actor_net.h"
 
+#include "trainer/nets/joined_forward.h"
+
 #include <torch/nn/modules/activation.h>
 #include <torch/nn/modules/conv.h>
 #include <torch/nn/modules/linear.h>
@@ -47,17 +49,7 @@ ActorImpl::ActorImpl(int64_t cue_dims) : cue_dims_(cue_dims) {
 
 torch::Tensor ActorImpl::forward(const torch::Tensor& images, const torch::Tensor& cue) {
   if (cue_dims_ == 0) return layers_->forward(images);
-  torch::Tensor x = images;
-  bool joined = false;
-  for (auto& layer : *layers_) {
-    x = layer.forward(x);
-    // After "flatten" (the first 2-D output), in x's dtype (bf16 under autocast).
-    if (!joined && x.dim() == 2) {
-      x = torch::cat({x, cue_layers_->forward(cue.to(x.scalar_type())).to(x.scalar_type())}, 1);
-      joined = true;
-    }
-  }
-  return x;
+  return forward_joined(layers_, images, cue_layers_->forward(cue));
 }
 
 }  // namespace vpf::trainer

@@ -6,6 +6,7 @@
 #include <torch/nn/modules/pooling.h>
 
 #include "trainer/nets/actor_net.h"
+#include "trainer/nets/joined_forward.h"
 
 namespace vpf::trainer {
 namespace {
@@ -38,17 +39,7 @@ CriticImpl::CriticImpl(int64_t state_dims) : state_dims_(state_dims) {
 
 torch::Tensor CriticImpl::forward(const torch::Tensor& images, const torch::Tensor& state) {
   if (state_dims_ == 0) return layers_->forward(images);
-  torch::Tensor x = images;
-  bool flattened = false;
-  for (auto& layer : *layers_) {
-    x = layer.forward(x);
-    // After "flatten" (the only 2-D output before the dense layers), in x's dtype (bf16 under autocast).
-    if (!flattened && x.dim() == 2) {
-      x = torch::cat({x, state.to(x.scalar_type())}, 1);
-      flattened = true;
-    }
-  }
-  return x;
+  return forward_joined(layers_, images, state);
 }
 
 }  // namespace vpf::trainer

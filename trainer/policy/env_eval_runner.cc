@@ -18,16 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-const char* end_reason_name(msg::EndReason reason) {
-  switch (reason) {
-    case msg::END_PATH_COMPLETE: return "path_complete";
-    case msg::END_OFF_TRACK: return "off_track";
-    case msg::END_STEP_LIMIT: return "step_limit";
-    case msg::END_STOPPED: return "stopped";
-    default: return "none";
-  }
-}
-
 // The episode of one run as the env reports it.
 struct Episode {
   uint32_t id = 0;
@@ -194,7 +184,7 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
   r.steps = run->steps_done;
   r.mean_error_mm = r.steps ? run->distance_sum_m / r.steps * 1e3 : 0;
   r.completed = run->reason == msg::END_PATH_COMPLETE;
-  r.end_reason = end_reason_name(run->reason);
+  r.end_reason = eval::end_reason_name(run->reason);
   r.seed = seed;
   const auto end = impl_->ends.find(run->id);
   r.duration_s = end != impl_->ends.end() ? end->second.duration_s() : run->last_stamp_s;
