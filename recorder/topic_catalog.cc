@@ -48,6 +48,8 @@ const std::vector<TopicInfo>& vpf_topics() {
       info<msg::PathState>(episode_from_key<msg::PathState>),
       info<msg::StepResult>(episode_from_key<msg::StepResult>),
       info<msg::RobotState>(episode_from_key<msg::RobotState>),
+      info<msg::CameraFrame>(no_episode),
+      info<msg::EnvInfo>(no_episode),
       info<msg::Episode>(episode_from_episode),
       info<msg::EnvCommand>(no_episode),
       info<msg::TrainerStatus>(no_episode),

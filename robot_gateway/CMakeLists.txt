@@ -13,6 +13,7 @@ add_library(vpf_gateway STATIC
   gateway/gateway_config.cc
   gateway/rsi_server.cc
   gateway/camera_source.cc
+  gateway/dds_camera_source.cc
   gateway/path_score.cc
   gateway/gateway_node.cc
   gateway/gateway_summary.cc)

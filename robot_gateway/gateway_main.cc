@@ -15,6 +15,7 @@
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
 #include "robot_gateway/gateway/camera_source.h"
+#include "robot_gateway/gateway/dds_camera_source.h"
 #include "robot_gateway/gateway/gateway_config.h"
 #include "robot_gateway/gateway/gateway_node.h"
 #include "robot_gateway/gateway/gateway_summary.h"
@@ -28,7 +29,7 @@ constexpr double kShutdownLimitS = 3.0;  // the longest we keep answering to bri
 void add_options(CliArgs& args) {
   args.add_option("config", "FILE", "gateway configuration (YAML; see robot_gateway/config/gateway.yaml)");
   args.add_option("rsi-port", "PORT", "override rsi.port");
-  args.add_option("camera", "SOURCE", "override camera.source (none, a device, an image or video file)");
+  args.add_option("camera", "SOURCE", "override camera.source (none, a device, an image or video file, dds)");
   args.add_option("duration", "S", "stop after S seconds (0: until Ctrl-C or COMMAND_CLOSE)", "0");
   args.add_option("summary-json", "FILE", "write the run's counters as JSON when the gateway stops");
   args.add_switch("quiet", "no status line every second");
@@ -82,9 +83,10 @@ int run(const CliArgs& args) {
   if (config.rsi.realtime_priority > 0 && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
     std::fprintf(stderr, "vpf gateway: warning: mlockall failed (%s): page faults may delay replies\n", std::strerror(errno));
   RsiServer rsi(config);
-  std::unique_ptr<CameraSource> camera;
-  if (config.camera.source != "none") camera = std::make_unique<CameraSource>(config.camera, rsi);
   Participant participant(dds_options_from(args, "vpf gateway"));
+  std::unique_ptr<FrameSource> camera;
+  if (config.camera.source == "dds") camera = std::make_unique<DdsCameraSource>(participant, config.env.env_id);
+  else if (config.camera.source != "none") camera = std::make_unique<CameraSource>(config.camera, rsi);
   GatewayNode node(config, participant, rsi, camera.get());
   rsi.start();
   if (!rsi.scheduling_warning().empty()) std::fprintf(stderr, "vpf gateway: warning: %s\n", rsi.scheduling_warning().c_str());

@@ -23,9 +23,11 @@ limits:                       # enforced in one place: robot_gateway/rsi/motion_
   a_range_deg: [-360, 360]    # A as commanded, continuous from where it starts (the controller limits A6 too)
 
 camera:
-  source: none                # none | /dev/video0 | 0 | image.png | video.mp4
+  source: none                # none | /dev/video0 | 0 | image.png | video.mp4 | dds (vpf/camera_frame)
   fps: 30
   yaw_offset_deg: 0           # image "up" relative to the tool's A angle
+  footprint_mm: 96            # side of the square the camera sees on the bench: measure it
+  frame_timeout_s: 1.0        # no new frame this long: brake and end the episode
 
 env:                          # the robot as a twin of `vpf sim --mode env`
   env_id: 0
@@ -39,6 +41,7 @@ env:                          # the robot as a twin of `vpf sim --mode env`
   heading: fixed              # fixed | follow | action, as vpf sim --heading (follow: the default policies')
   max_turn_per_step_deg: 7.3339  # vpf sim's 4 rad/s x 32 ms
   settle_turn_deg: 0.1
+  robot: kr6r900              # advertised on vpf/env_info
 
 # motor_power:
 #   axis_torque_nm_per_a: [k1, k2, k3, k4, k5, k6]   # k_t x gear ratio; enables axis power

@@ -5,7 +5,6 @@
 // grabbed (so an observation says where the robot was when the picture was taken).
 // Not real-time: it never touches the RSI cycle thread, only reads its snapshots.
 
-#include <array>
 #include <atomic>
 #include <cstdint>
 #include <mutex>
@@ -15,26 +14,16 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "robot_gateway/gateway/frame_source.h"
 #include "robot_gateway/gateway/gateway_config.h"
 #include "robot_gateway/gateway/rsi_server.h"
 
 namespace vpf::gateway {
 
-inline constexpr int kImageSidePx = 64;
-inline constexpr std::size_t kImageBytes = kImageSidePx * kImageSidePx * 3;
-
-struct CameraFrame {
-  std::array<std::uint8_t, kImageBytes> rgb{};  // row-major, row 0 at the top
-  std::int64_t grab_ns = 0;                     // steady clock
-  std::uint64_t number = 0;                     // 1, 2, ... (0: no frame yet)
-  CycleSnapshot pose;                           // the newest RSI cycle at grab time
-  bool has_pose = false;
-};
-
 // Shrinks any BGR/gray image to 64x64 RGB (INTER_AREA: averages, no aliasing).
 void to_observation_pixels(const cv::Mat& image, std::uint8_t* rgb_out);
 
-class CameraSource {
+class CameraSource : public FrameSource {
  public:
   // Opens the source now, so a bad device or file is an InputError at start-up.
   CameraSource(const CameraConfig& config, const RsiServer& rsi);
@@ -42,13 +31,12 @@ class CameraSource {
   CameraSource(const CameraSource&) = delete;
   CameraSource& operator=(const CameraSource&) = delete;
 
-  void start();
-  void stop();
-  // Copies the newest frame; false before the first one.
-  bool latest(CameraFrame& out) const;
-  std::uint64_t frames_grabbed() const { return grabbed_.load(); }
+  void start() override;
+  void stop() override;
+  bool latest(CameraFrame& out) const override;
+  std::uint64_t frames_grabbed() const override { return grabbed_.load(); }
   std::uint64_t grab_failures() const { return failures_.load(); }
-  const std::string& description() const { return description_; }
+  const std::string& description() const override { return description_; }
 
  private:
   void run();

@@ -157,6 +157,8 @@ void read_camera(Section s, GatewayConfig& c) {
   s.read("source", c.camera.source);
   s.read_finite("fps", c.camera.fps, 0.1, 1000);
   s.read_finite("yaw_offset_deg", c.camera.yaw_offset_deg, -360, 360);
+  s.read_finite("footprint_mm", c.camera.footprint_mm, 1, 10000);
+  s.read_finite("frame_timeout_s", c.camera.frame_timeout_s, 0.01, 600);
   s.finish();
 }
 
@@ -169,6 +171,7 @@ void read_env(Section s, GatewayConfig& c) {
   s.read("path", c.env.path);
   s.read_array("workbench_origin_mm", c.env.workbench_origin_mm);
   s.read_finite("off_track_m", c.env.off_track_m, 1e-4, 10);
+  s.read("robot", c.env.robot);
   if (YAML::Node n = s.take("heading"); Section::given(n)) {
     std::string heading;
     try {

@@ -28,11 +28,18 @@ struct RsiConfig {
 };
 
 struct CameraConfig {
-  // "none", a V4L2 device ("/dev/video0" or its index "0"), an image file (a still scene)
-  // or a video file (played in a loop): anything cv::VideoCapture / cv::imread open.
+  // "none", a V4L2 device ("/dev/video0" or its index "0"), an image file (a still scene),
+  // a video file (played in a loop): anything cv::VideoCapture / cv::imread open; or "dds":
+  // frames from the vpf/camera_frame topic (a capture program, or `vpf sim --mode camera`).
   std::string source = "none";
   double fps = 30;                 // frames grabbed per second (files: the playback rate)
   double yaw_offset_deg = 0;       // image "up" relative to the tool's A angle
+  // Side of the square the camera sees on the workbench (measure it: a ruler under the
+  // camera). A policy trained with another footprint is refused (vpf/env_info).
+  double footprint_mm = 96;
+  // No new frame for this long while an episode waits for one: the gateway brakes, ends
+  // the episode as stopped and says why.
+  double frame_timeout_s = 1.0;
 };
 
 struct EnvConfig {
@@ -55,6 +62,7 @@ struct EnvConfig {
   std::string heading = "fixed";
   double max_turn_per_step_deg = 7.3339;
   double settle_turn_deg = 0.1;    // a step counts as done once A is this close to its goal too
+  std::string robot = "kr6r900";   // advertised on vpf/env_info (a note, not a refusal: sim-to-real)
 };
 
 struct PowerConfig {

@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "pipeline/clock.h"
+#include "pipeline/conventions.h"
 #include "sim_publisher/camera/camera_config.h"
 
 namespace vpf::gateway {
@@ -33,7 +34,7 @@ const char* end_reason_name(msg::EndReason reason) {
 
 }  // namespace
 
-GatewayNode::GatewayNode(const GatewayConfig& config, Participant& participant, RsiServer& rsi, CameraSource* camera)
+GatewayNode::GatewayNode(const GatewayConfig& config, Participant& participant, RsiServer& rsi, FrameSource* camera)
     : config_(config),
       rsi_(rsi),
       camera_(camera),
@@ -42,11 +43,40 @@ GatewayNode::GatewayNode(const GatewayConfig& config, Participant& participant, 
       path_state_writer_(participant),
       robot_state_writer_(participant),
       episode_writer_(participant),
+      env_info_writer_(participant),
       actions_(participant),
       commands_(participant),
       observation_(std::make_unique<msg::Observation>()),
       path_spec_(config.env.path) {
+  publish_env_info();
   state_thread_ = std::thread([this] { state_loop(); });
+}
+
+Conventions gateway_conventions(const GatewayConfig& config) {
+  Conventions c;
+  c.heading = config.env.heading;
+  c.camera_footprint_m = config.camera.footprint_mm * 1e-3;
+  c.image_width_px = c.image_height_px = kImageSidePx;
+  c.control_step_s = 0;  // a step lasts until the TCP has settled
+  c.max_turn_per_step_rad = config.env.max_turn_per_step_deg * kDegToRad;
+  c.robot = config.env.robot;
+  return c;
+}
+
+void GatewayNode::publish_env_info() {
+  msg::EnvInfo info;
+  info.env_id(config_.env.env_id);
+  info.kind("gateway");
+  fill_env_info(gateway_conventions(config_), info);
+  info.refused(refused_);
+  env_info_writer_.write(info);
+}
+
+void GatewayNode::refuse_reset(const std::string& why) {
+  ++counters_.refused_resets;  // a bad reset must not end the gateway
+  std::fprintf(stderr, "vpf gateway: reset refused: %s\n", why.c_str());
+  refused_ = why;
+  publish_env_info();
 }
 
 GatewayNode::~GatewayNode() {
@@ -80,7 +110,10 @@ void GatewayNode::poll() {
     case Phase::kAwaitAction: handle_actions(kActionWait); break;
     case Phase::kMoving: check_motion(); break;
     case Phase::kAwaitFrame:
-      if (!publish_observation()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      if (!publish_observation()) {
+        check_camera_alive();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
       break;
     case Phase::kIdle: break;
   }
@@ -102,19 +135,24 @@ void GatewayNode::handle_commands(std::chrono::nanoseconds timeout) {
 }
 
 void GatewayNode::begin_episode(const msg::EnvCommand& reset) {
-  if (camera_ == nullptr) {
-    ++counters_.refused_resets;
-    std::fprintf(stderr, "vpf gateway: reset refused: no camera configured (camera.source: none), so no observations\n");
-    return;
-  }
+  if (camera_ == nullptr) return refuse_reset("no camera configured (camera.source: none), so no observations");
   const std::string spec = reset.path().empty() ? path_spec_ : reset.path();
   try {
+    if (!reset.policy_conventions().empty()) {
+      const Conventions policy = conventions_from_text(reset.policy_conventions(), "vpf/env_command");
+      const std::string mismatch = convention_mismatch(policy, gateway_conventions(config_));
+      if (!mismatch.empty())
+        return refuse_reset("the policy's conventions differ from this gateway's (" + config_.source_file + "): " +
+                            mismatch);
+    }
     if (!spec.empty()) score_.emplace(load_gateway_path(spec, reset.direction() < 0 ? -1 : +1), config_.env.off_track_m);
     else score_.reset();
   } catch (const std::exception& e) {
-    ++counters_.refused_resets;  // a bad reset must not end the gateway
-    std::fprintf(stderr, "vpf gateway: reset refused: %s\n", e.what());
-    return;
+    return refuse_reset(e.what());
+  }
+  if (!refused_.empty()) {  // an accepted reset clears the last refusal
+    refused_.clear();
+    publish_env_info();
   }
   // The real robot cannot jump to the path's start: the episode starts where the TCP is.
   path_spec_ = spec;
@@ -257,12 +295,25 @@ bool GatewayNode::publish_observation() {
   if (!camera_->latest(frame) || frame.grab_ns <= settled_ns_ || !frame.has_pose) return false;
   observation_->key(key_of(config_.env.env_id, episode_, step_));
   observation_->stamp_ns(frame.grab_ns - episode_start_ns_);
-  observation_->tcp(tcp_message(frame.pose));
+  observation_->tcp(frame.pose_is_workbench ? frame.workbench_tcp : tcp_message(frame.pose));
   if (score_) publish_path_state(observation_->key(), observation_->stamp_ns(), observation_->tcp());
   std::memcpy(observation_->pixels().data(), frame.rgb.data(), kImageBytes);
   observation_writer_.write(*observation_);
   phase_ = Phase::kAwaitAction;
   return true;
+}
+
+// The arm is at rest here (the step settled), so braking only holds it; the episode ends so
+// that the driver hears of it instead of waiting for an observation that will not come.
+void GatewayNode::check_camera_alive() {
+  const double waited_s = (steady_clock_ns() - settled_ns_) * 1e-9;
+  if (waited_s < config_.camera.frame_timeout_s) return;
+  ++counters_.camera_stops;
+  std::fprintf(stderr,
+               "vpf gateway: error: no camera frame newer than the last step from %s for %.2f s "
+               "(camera.frame_timeout_s): braking, episode %u ends as stopped\n",
+               camera_->description().c_str(), waited_s, episode_);
+  end_episode(msg::END_STOPPED);
 }
 
 // Before the observation (as vpf sim does), at the pose the frame was grabbed with.

@@ -14,10 +14,11 @@
 #include <memory>
 #include <optional>
 
+#include "pipeline/conventions.h"
 #include "pipeline/participant.h"
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
-#include "robot_gateway/gateway/camera_source.h"
+#include "robot_gateway/gateway/frame_source.h"
 #include "robot_gateway/gateway/gateway_config.h"
 #include "robot_gateway/gateway/path_score.h"
 #include "robot_gateway/gateway/rsi_server.h"
@@ -26,12 +27,15 @@ namespace vpf::gateway {
 
 struct NodeCounters {
   std::uint64_t episodes = 0, steps = 0, stale_actions = 0, invalid_actions = 0;
-  std::uint64_t refused_resets = 0, ignored_turns = 0, step_timeouts = 0, robot_states = 0;
+  std::uint64_t refused_resets = 0, ignored_turns = 0, step_timeouts = 0, robot_states = 0, camera_stops = 0;
 };
+
+// What this gateway advertises on vpf/env_info, from its config.
+Conventions gateway_conventions(const GatewayConfig& config);
 
 class GatewayNode {
  public:
-  GatewayNode(const GatewayConfig& config, Participant& participant, RsiServer& rsi, CameraSource* camera);
+  GatewayNode(const GatewayConfig& config, Participant& participant, RsiServer& rsi, FrameSource* camera);
   ~GatewayNode();
 
   // One pass: commands, actions, step completion, robot state. Waits at most ~2 ms.
@@ -58,6 +62,9 @@ class GatewayNode {
   double turn_for(const Eigen::Vector2d& step_workbench_m, double dyaw_rad, double camera_yaw_rad) const;
   void finish_step(const CycleSnapshot& pose);
   bool publish_observation();
+  void check_camera_alive();  // no new frame for camera.frame_timeout_s: brake, end the episode
+  void refuse_reset(const std::string& why);
+  void publish_env_info();
   void publish_robot_state();
   void state_loop();
   void end_episode(msg::EndReason reason);
@@ -68,12 +75,14 @@ class GatewayNode {
 
   GatewayConfig config_;
   RsiServer& rsi_;
-  CameraSource* camera_;  // null: no camera, so no episodes (robot state only)
+  FrameSource* camera_;  // null: no camera, so no episodes (robot state only)
   Writer<msg::Observation> observation_writer_;
   Writer<msg::StepResult> step_result_writer_;
   Writer<msg::PathState> path_state_writer_;  // only with a path (env.path or the reset's)
   Writer<msg::RobotState> robot_state_writer_;
   Writer<msg::Episode> episode_writer_;
+  Writer<msg::EnvInfo> env_info_writer_;
+  std::string refused_;  // the last refusal, for vpf/env_info
   Reader<msg::Action> actions_;
   Reader<msg::EnvCommand> commands_;
   std::unique_ptr<msg::Observation> observation_;  // 12 KB: reused

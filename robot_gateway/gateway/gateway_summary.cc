@@ -4,7 +4,7 @@
 
 namespace vpf::gateway {
 
-std::string summary_json(const RsiServer& rsi, const GatewayNode& node, bool at_rest, const CameraSource* camera) {
+std::string summary_json(const RsiServer& rsi, const GatewayNode& node, bool at_rest, const FrameSource* camera) {
   const RsiCounters& c = rsi.counters();
   const NodeCounters& n = node.counters();
   std::ostringstream out;
@@ -26,7 +26,7 @@ std::string summary_json(const RsiServer& rsi, const GatewayNode& node, bool at_
       << ",\"steps\":" << n.steps << ",\"stale_actions\":" << n.stale_actions
       << ",\"invalid_actions\":" << n.invalid_actions << ",\"refused_resets\":" << n.refused_resets
       << ",\"step_timeouts\":" << n.step_timeouts << ",\"robot_states\":" << n.robot_states
-      << ",\"camera_frames\":" << (camera ? camera->frames_grabbed() : 0)
+      << ",\"camera_frames\":" << (camera ? camera->frames_grabbed() : 0) << ",\"camera_stops\":" << n.camera_stops
       << ",\"at_rest\":" << (at_rest ? "true" : "false") << "}";
   return out.str();
 }

@@ -6,7 +6,8 @@
 # participant profile per role (vpf_secure_<role>), to use with
 #   --dds-profiles OUT_DIR/vpf_secure_profiles.xml --dds-profile vpf_secure_<role>
 # Roles: gateway (robot PC: publishes observations/results/states, applies actions),
-#        trainer (publishes actions and env commands), monitor (reads everything).
+#        trainer (publishes actions and env commands), camera (a capture program or the
+#        camera twin: publishes camera frames, reads robot states), monitor (reads everything).
 # Governance: unauthenticated participants may not join; every topic is read- and
 # write-access controlled; payloads are encrypted (AES-GCM).
 set -euo pipefail
@@ -22,7 +23,7 @@ if [ ! -f ca_key.pem ]; then
   openssl req -new -x509 -key ca_key.pem -out ca_cert.pem -days "$DAYS" -subj "$SUBJ/CN=vpf DDS CA" 2>/dev/null
 fi
 
-for role in gateway trainer monitor; do
+for role in gateway trainer camera monitor; do
   [ -f "${role}_cert.pem" ] && continue
   openssl ecparam -name prime256v1 -genkey -noout -out "${role}_key.pem"
   openssl req -new -key "${role}_key.pem" -out "${role}.csr" -subj "$SUBJ/CN=vpf $role" 2>/dev/null
@@ -82,8 +83,9 @@ grant() {  # role, publish topics, subscribe topics
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">'
   echo '  <permissions>'
-  grant gateway "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode" "vpf/action vpf/env_command"
-  grant trainer "vpf/action vpf/env_command vpf/trainer_status" "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode"
+  grant gateway "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode vpf/env_info" "vpf/action vpf/env_command vpf/camera_frame"
+  grant trainer "vpf/action vpf/env_command vpf/trainer_status" "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode vpf/env_info"
+  grant camera "vpf/camera_frame" "vpf/robot_state"
   grant monitor "" "vpf/*"
   echo '  </permissions>'
   echo '</dds>'
@@ -129,8 +131,8 @@ XML
   echo "      <transport_id>${PREFIX}_shm</transport_id><type>SHM</type>"
   echo '      <segment_size>67108864</segment_size><port_queue_capacity>1024</port_queue_capacity>'
   echo '    </transport_descriptor></transport_descriptors>'
-  for role in gateway trainer monitor; do profile "$role"; done
+  for role in gateway trainer camera monitor; do profile "$role"; done
   echo '  </profiles>'
   echo '</dds>'
 } > vpf_secure_profiles.xml
-echo "vpf DDS security material in $OUT (profiles: ${PREFIX}_gateway, ${PREFIX}_trainer, ${PREFIX}_monitor)"
+echo "vpf DDS security material in $OUT (profiles: ${PREFIX}_gateway, ${PREFIX}_trainer, ${PREFIX}_camera, ${PREFIX}_monitor)"

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "pipeline/clock.h"
+#include "pipeline/errors.h"
 #include "pipeline/reader.h"
 #include "pipeline/stop.h"
 #include "pipeline/writer.h"
@@ -30,6 +31,7 @@ class EnvSession {
 
   RunSummary run() {
     const int64_t start_ns = steady_clock_ns();
+    writers_.publish_env_info(config_);
     if (config_.autostart) begin({config_.path, config_.direction, config_.seed, msg::MODE_ROLLOUT, 0});
     if (!config_.quiet)
       std::fprintf(stderr, "vpf sim [env %u]: ready, waiting for %s on vpf/env_command\n", config_.env_id,
@@ -62,15 +64,29 @@ class EnvSession {
           }
           if (running_) end_episode(true);
           try {
+            check_policy_conventions(s.data.policy_conventions());
             begin({s.data.path().empty() ? current_path_ : s.data.path(), s.data.direction() < 0 ? -1 : +1,
                    s.data.seed(), s.data.mode(), s.data.max_steps()});
           } catch (const std::exception& e) {
             // A bad reset (unknown path file, unreachable path) must not end the environment.
             ++summary_.rejected_resets;
             std::fprintf(stderr, "vpf sim [env %u]: reset refused: %s\n", config_.env_id, e.what());
+            writers_.publish_env_info(config_, e.what());
+            refused_ = true;
+            return;
           }
+          if (refused_) writers_.publish_env_info(config_);  // an accepted reset clears the refusal
+          refused_ = false;
         },
         timeout);
+  }
+
+  // A reset from a policy trained under other conventions: refused (InputError, one line).
+  void check_policy_conventions(const std::string& text) const {
+    if (text.empty()) return;
+    const std::string mismatch =
+        convention_mismatch(conventions_from_text(text, "vpf/env_command"), sim_conventions(config_));
+    if (!mismatch.empty()) throw InputError("the policy's conventions differ from this sim's: " + mismatch);
   }
 
   void handle_actions(std::chrono::milliseconds timeout) {
@@ -149,7 +165,7 @@ class EnvSession {
   uint64_t seed_ = 0;
   msg::EpisodeMode mode_ = msg::MODE_ROLLOUT;
   uint32_t episode_ = 0, next_episode_ = 0, step_ = 0;
-  bool running_ = false, closed_ = false;
+  bool running_ = false, closed_ = false, refused_ = false;
   int64_t episode_start_ns_ = 0;
 };
 

@@ -80,8 +80,12 @@ StartJitter start_jitter_from(const CliArgs& args) {
 
 void add_sim_options(CliArgs& a) {
   const SimConfig d;
-  a.add_option("mode", "expert|env", "expert: publish demonstrations; env: lock-step RL environment", "expert");
+  a.add_option("mode", "expert|env|camera",
+               "expert: publish demonstrations; env: lock-step RL environment; camera: the camera twin of env K "
+               "(renders vpf/robot_state poses into vpf/camera_frame)",
+               "expert");
   a.add_option("env-id", "K", "id of this environment (several sims can share a domain)", "0");
+  a.add_option("camera-fps", "F", "camera mode: frames per second at most", "60");
   a.add_option("robot", "irb4600|kr6r900", "robot model (its URDF ships in sim_publisher/robots)", d.robot);
   a.add_option("urdf", "FILE", "use this URDF instead of the shipped one");
   a.add_option("path", "train|test|NAME|generated[:S]|FILE.csv",
@@ -132,7 +136,7 @@ void add_sim_options(CliArgs& a) {
 
 SimConfig sim_config_from(const CliArgs& a) {
   SimConfig c;
-  c.mode = one_of<SimMode>(a, "mode", {{"expert", SimMode::expert}, {"env", SimMode::env}});
+  c.mode = one_of<SimMode>(a, "mode", {{"expert", SimMode::expert}, {"env", SimMode::env}, {"camera", SimMode::camera}});
   c.env_id = static_cast<uint32_t>(a.get_uint("env-id"));
   c.robot = one_of<std::string>(a, "robot", {{"irb4600", "irb4600"}, {"kr6r900", "kr6r900"}});
   c.urdf_file = a.get("urdf");
@@ -169,6 +173,8 @@ SimConfig sim_config_from(const CliArgs& a) {
   c.corrective_offset_m = non_negative(a, "corrective-offset");
   c.corrective_yaw_rad = non_negative(a, "corrective-yaw") * M_PI / 180.0;
   c.rate_hz = non_negative(a, "rate-hz");
+  c.camera_fps = positive(a, "camera-fps");
+  if (c.camera_fps > 1000) throw UsageError("option '--camera-fps' must be at most 1000");
   c.wait_subscribers = static_cast<uint32_t>(a.get_uint("wait-subscribers"));
   c.wait_timeout_s = non_negative(a, "wait-timeout");
   c.render_to_dir = a.get("render-to");

@@ -12,15 +12,30 @@ uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size
   return static_cast<uint32_t>(std::max(by_length, static_cast<double>(waypoint_count + 10)));
 }
 
+const char* heading_name(HeadingMode heading) {
+  return heading == HeadingMode::fixed ? "fixed" : heading == HeadingMode::follow ? "follow" : "action";
+}
+
+Conventions sim_conventions(const SimConfig& c) {
+  Conventions conventions;
+  conventions.heading = heading_name(c.heading);
+  conventions.camera_footprint_m = c.camera.footprint_m;
+  conventions.image_width_px = conventions.image_height_px = static_cast<uint32_t>(c.camera.resolution_px);
+  conventions.control_step_s = c.control_step_s;
+  conventions.max_turn_per_step_rad = c.max_turn_rad_s * c.control_step_s;
+  conventions.robot = c.robot;
+  return conventions;
+}
+
 std::string describe(const SimConfig& c) {
-  const char* heading = c.heading == HeadingMode::fixed ? "fixed" : c.heading == HeadingMode::follow ? "follow" : "action";
+  const char* heading = heading_name(c.heading);
   char text[1024];
   std::snprintf(text, sizeof text,
                 "mode %s, env %u, robot %s%s%s, path %s (%s%s), episodes %u, seed %llu\n"
                 "  control step %.0f ms (%d physics sub-steps), max speed %.2f m/s, heading %s, actions in the %s frame\n"
                 "  camera %dx%d px over %.0f mm, brightness x%.2f, noise sd %.1f; workbench %s, line %.1f mm%s\n"
                 "  episode ends: off track > %.0f mm, %s steps; start jitter +-%.1f mm, +-%.1f deg",
-                c.mode == SimMode::expert ? "expert" : "env", c.env_id, c.robot.c_str(),
+                c.mode == SimMode::expert ? "expert" : c.mode == SimMode::env ? "env" : "camera", c.env_id, c.robot.c_str(),
                 c.urdf_file.empty() ? "" : " from ", c.urdf_file.c_str(), c.path.c_str(),
                 c.alternate_directions ? "both directions" : c.direction > 0 ? "+x" : "-x",
                 c.smoothing_weight > 0 ? ", smoothed" : "", c.episodes, static_cast<unsigned long long>(c.seed),

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "pipeline/conventions.h"
 #include "sim_publisher/camera/camera_config.h"
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/camera/workbench_randomisation.h"
@@ -14,7 +15,7 @@
 
 namespace vpf::sim {
 
-enum class SimMode { expert, env };
+enum class SimMode { expert, env, camera };
 
 // Who turns the camera about z (paper §1 "Which way is forward?").
 enum class HeadingMode {
@@ -81,6 +82,7 @@ struct SimConfig {
   RealismProfile realism;
 
   double rate_hz = 0;              // expert mode pacing; 0 = as fast as readers take it
+  double camera_fps = 60;          // camera mode: frames per second at most
   uint32_t wait_subscribers = 1;   // expert mode: wait for this many observation readers
   double wait_timeout_s = 30;
   std::string render_to_dir;       // non-empty: also write every frame as PNG there
@@ -97,5 +99,8 @@ struct SimConfig {
 constexpr double kUsualStep_m = 0.015;
 uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size_t waypoint_count);
 std::string describe(const SimConfig& config);  // one line per group, for the start banner
+const char* heading_name(HeadingMode heading);   // "fixed", "follow", "action"
+// What this world's images and steps follow, as vpf/env_info advertises and checkpoints record.
+Conventions sim_conventions(const SimConfig& config);
 
 }  // namespace vpf::sim

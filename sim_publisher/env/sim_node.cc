@@ -109,6 +109,7 @@ bool publish_corrective(const SimConfig& config, SimWorld& world, uint32_t episo
 RunSummary run_expert(const SimConfig& config, Participant& participant) {
   SimWorld world(config);
   SimWriters writers(participant);
+  writers.publish_env_info(config);  // before any sample: the trainer records it in checkpoints
   Writer<msg::Action> actions(participant);
   Reader<msg::EnvCommand> commands(participant);
   FrameDump frames(config.render_to_dir);

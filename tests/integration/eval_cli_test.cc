@@ -225,7 +225,7 @@ TEST_F(EvalCli, ACheckpointDrivesTheRobotGateway) {
   const std::string config = write_gateway_config(
       "eval", port,
       "camera:\n  source: " + write_camera_image() + "\n  fps: 100\nenv:\n  path: " + path.string() +
-          "\n  workbench_origin_mm: [500, 0]\n");
+          "\n  workbench_origin_mm: [500, 0]\n  heading: follow\n");  // as the checkpoint learnt
   auto gateway = start_gateway(config, 173, (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 15000);
   const fs::path json = dir / "robot.json";

@@ -31,6 +31,20 @@ TEST(GatewayConfig, ShippedExampleLoadsWithTheDocumentedDefaults) {
   EXPECT_NEAR(c.env.max_turn_per_step_deg, 4.0 * 0.032 * 180 / M_PI, 1e-3) << "vpf sim's --max-turn x control step";
   EXPECT_DOUBLE_EQ(c.limits.max_turn_deg_s, 90);
   EXPECT_DOUBLE_EQ(c.limits.a_min_deg, -360);
+  EXPECT_DOUBLE_EQ(c.camera.footprint_mm, 96) << "vpf sim's --camera-footprint";
+  EXPECT_DOUBLE_EQ(c.camera.frame_timeout_s, 1.0);
+  EXPECT_EQ(c.env.robot, "kr6r900");
+}
+
+TEST(GatewayConfig, ACameraOverDdsWithItsFootprintAndTimeout) {
+  const GatewayConfig c = parse_gateway_config(
+      "camera: {source: dds, footprint_mm: 120, frame_timeout_s: 0.25}\nenv: {robot: kr16}\n", "g.yaml");
+  EXPECT_EQ(c.camera.source, "dds");
+  EXPECT_DOUBLE_EQ(c.camera.footprint_mm, 120);
+  EXPECT_DOUBLE_EQ(c.camera.frame_timeout_s, 0.25);
+  EXPECT_EQ(c.env.robot, "kr16");
+  EXPECT_NE(error_of("camera: {frame_timeout_s: 0}\n").find("frame_timeout_s"), std::string::npos);
+  EXPECT_NE(error_of("camera: {footprint_mm: -5}\n").find("footprint_mm"), std::string::npos);
 }
 
 TEST(GatewayConfig, ReadsEverySection) {

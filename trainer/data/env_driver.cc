@@ -1,5 +1,6 @@
 #include "trainer/data/env_driver.h"
 
+#include <map>
 #include <optional>
 
 #include "pipeline/reader.h"
@@ -8,7 +9,7 @@
 namespace vpf::trainer {
 
 struct EnvDriver::Impl {
-  Impl(Participant& p, bool read_path_state) : commands(p), actions(p), observations(p), results(p) {
+  Impl(Participant& p, bool read_path_state) : commands(p), actions(p), observations(p), results(p), env_infos(p) {
     if (read_path_state) path_states.emplace(p);
   }
   Writer<msg::EnvCommand> commands;
@@ -16,6 +17,8 @@ struct EnvDriver::Impl {
   Reader<msg::Observation> observations;
   Reader<msg::StepResult> results;
   std::optional<Reader<msg::PathState>> path_states;
+  Reader<msg::EnvInfo> env_infos;
+  std::map<uint32_t, msg::EnvInfo> newest_info;  // by env id
 };
 
 EnvDriver::EnvDriver(Participant& participant, std::vector<uint32_t> env_ids, bool read_path_state)
@@ -41,7 +44,22 @@ void EnvDriver::reset(size_t env_index, const ResetSpec& spec) {
   command.seed(spec.seed);
   command.mode(spec.mode);
   command.max_steps(spec.max_steps);
+  command.policy_conventions(spec.policy_conventions);
   impl_->commands.write(command);
+}
+
+std::optional<msg::EnvInfo> EnvDriver::env_info(size_t env_index, std::chrono::milliseconds timeout) {
+  const uint32_t env_id = env_ids_.at(env_index);
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  do {
+    impl_->env_infos.take_each([&](const Sample<msg::EnvInfo>& s) { impl_->newest_info[s.data.env_id()] = s.data; },
+                               std::chrono::milliseconds(20));
+    // Keep taking until the deadline only while this env's has not come.
+    if (impl_->newest_info.count(env_id)) break;
+  } while (std::chrono::steady_clock::now() < deadline);
+  const auto it = impl_->newest_info.find(env_id);
+  if (it == impl_->newest_info.end()) return std::nullopt;
+  return it->second;
 }
 
 void EnvDriver::send(const msg::Action& action) { impl_->actions.write(action); }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct ResetSpec {
   uint64_t seed = 0;
   uint32_t max_steps = 0;  // 0: the env's default
   msg::EpisodeMode mode = msg::MODE_ROLLOUT;  // MODE_EVAL: a policy without exploration (vpf eval --drive-env)
+  std::string policy_conventions;  // the policy's (pipeline/conventions.h text): the env refuses a mismatch
 };
 
 class EnvDriver {
@@ -46,6 +48,9 @@ class EnvDriver {
               const std::function<void(size_t, const msg::StepResult&)>& on_result, std::chrono::nanoseconds timeout,
               const std::function<void(size_t, const msg::PathState&)>& on_path_state = nullptr);
   bool reads_path_state() const;
+  // The newest vpf/env_info of the env at env_index (transient-local: it arrives on
+  // matching), waiting up to `timeout` for the first; nullopt when none came.
+  std::optional<msg::EnvInfo> env_info(size_t env_index, std::chrono::milliseconds timeout);
 
   const std::vector<uint32_t>& env_ids() const { return env_ids_; }
   uint32_t domain_id() const { return domain_id_; }

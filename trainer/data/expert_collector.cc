@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstring>
 #include <numeric>
+#include <set>
 
+#include "pipeline/conventions.h"
 #include "pipeline/errors.h"
 #include "pipeline/reader.h"
 #include "pipeline/stop.h"
@@ -43,10 +45,11 @@ void sort_by_key(ExpertSamples& s) {
 }  // namespace
 
 struct ExpertCollector::Readers {
-  explicit Readers(Participant& p) : observations(p), actions(p), episodes(p) {}
+  explicit Readers(Participant& p) : observations(p), actions(p), episodes(p), env_infos(p) {}
   Reader<msg::Observation> observations;
   Reader<msg::Action> actions;
   Reader<msg::Episode> episodes;
+  Reader<msg::EnvInfo> env_infos;
 };
 
 ExpertCollector::ExpertCollector(Participant& participant, const CollectOptions& options)
@@ -89,6 +92,9 @@ ExpertSamples ExpertCollector::collect() {
           ended_steps_[{s.data.env_id(), s.data.episode()}] = s.data.steps();
         },
         std::chrono::nanoseconds(0));
+    readers_->env_infos.take_each(
+        [&](const Sample<msg::EnvInfo>& s) { env_conventions_[s.data.env_id()] = to_text(conventions_of(s.data)); },
+        std::chrono::nanoseconds(0));
     pair_ready(out);
     stats_.episodes_ended = static_cast<uint32_t>(ended_steps_.size());
     stats_.episodes_complete = complete_episodes();
@@ -118,6 +124,7 @@ ExpertSamples ExpertCollector::collect() {
   stats_.unpaired = pending_pixels_.size() + pending_actions_.size();
   stats_.wall_s = seconds_since(start);
   sort_by_key(out);
+  out.conventions = data_conventions(out);
   return out;
 }
 
@@ -137,6 +144,24 @@ void ExpertCollector::pair_ready(ExpertSamples& out) {
     pending_pixels_.erase(obs);
     it = pending_actions_.erase(it);
   }
+}
+
+std::string ExpertCollector::data_conventions(const ExpertSamples& samples) const {
+  std::string found;
+  uint32_t found_env = 0;
+  std::set<uint32_t> env_ids;
+  for (const StepId& id : samples.keys) env_ids.insert(id.env_id);
+  for (const uint32_t env_id : env_ids) {
+    const auto it = env_conventions_.find(env_id);
+    if (it == env_conventions_.end()) continue;  // an env (or a recording) without vpf/env_info
+    if (!found.empty() && it->second != found)
+      throw InputError("vpf/env_info: the expert data comes from envs under different conventions (env " +
+                       std::to_string(found_env) + ": " + found + "; env " + std::to_string(env_id) + ": " +
+                       it->second + "): collect one set of conventions per data set");
+    found = it->second;
+    found_env = env_id;
+  }
+  return found;
 }
 
 uint32_t ExpertCollector::complete_episodes() const {

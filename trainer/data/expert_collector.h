@@ -8,7 +8,8 @@
 // once the collector is built. collect() returns when the wanted number of expert
 // episodes has ended with every step paired, when max_samples pairs are in, when
 // nothing arrived for idle_timeout_s, or on SIGINT. No data at all within
-// wait_timeout_s is an InputError; so are expert actions in two different frames.
+// wait_timeout_s is an InputError; so are expert actions in two different frames, and
+// data from envs whose vpf/env_info conventions differ.
 
 #include <cstdint>
 #include <map>
@@ -48,6 +49,9 @@ class ExpertCollector {
   struct Readers;
   void pair_ready(ExpertSamples& out);
   uint32_t complete_episodes() const;
+  // The conventions of the envs whose samples were collected (their vpf/env_info); InputError
+  // when two of them differ.
+  std::string data_conventions(const ExpertSamples& samples) const;
 
   CollectOptions options_;
   std::unique_ptr<Readers> readers_;
@@ -56,6 +60,7 @@ class ExpertCollector {
   std::map<StepId, std::array<double, 2>> pending_actions_;
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> ended_steps_;   // (env, episode) -> steps
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> paired_steps_;  // (env, episode) -> pairs
+  std::map<uint32_t, std::string> env_conventions_;                  // env id -> conventions text
 };
 
 }  // namespace vpf::trainer

@@ -16,6 +16,7 @@
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
+#include "trainer/data/env_conventions.h"
 #include "trainer/data/rollout_collector.h"
 #include "trainer/data/status_publisher.h"
 #include "trainer/learning/ppo_agent.h"
@@ -140,7 +141,14 @@ int run_ppo_command(int argc, const char* const* argv) {
   const bool critic_sees_state = critic_state_dims(c) > 0;
   EnvDriver driver(participant, o.env_ids, critic_sees_state);
   driver.wait_matched(std::chrono::milliseconds(static_cast<int64_t>(std::min(o.wait_timeout_s, 5.0) * 1000)));
+  // A policy must not learn from images of other conventions than it was trained on.
+  for (size_t i = 0; i < o.env_ids.size(); ++i) {
+    const std::string note =
+        check_env_conventions(driver, i, agent.sl_config.conventions, start_file, std::chrono::seconds(3));
+    if (!note.empty()) std::fprintf(stderr, "vpf train ppo: note: %s\n", note.c_str());
+  }
   CollectorOptions co;
+  co.reset.policy_conventions = agent.sl_config.conventions;
   co.reset.path = c.path;
   co.reset.max_steps = static_cast<uint32_t>(c.max_steps);
   co.reset.seed = c.seed * 1000003ull;

@@ -7,6 +7,7 @@
 
 #include "pipeline/duration_text.h"
 #include "pipeline/command_main.h"
+#include "pipeline/conventions.h"
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
@@ -26,16 +27,25 @@ std::string checkpoint_name(const std::string& dir, int64_t epochs_done) {
 }
 
 // A fresh state (split seeded, scaling fitted on the training split) or the checkpoint's.
-std::unique_ptr<SlState> make_state(const SlRunOptions& o, const std::string& data_frame) {
+std::unique_ptr<SlState> make_state(const SlRunOptions& o, const ExpertSamples& samples) {
+  const std::string& data_frame = samples.action_frame;
   if (o.resume_file.empty()) {
     SlConfig config = o.config;
     config.action_frame = data_frame;
+    config.conventions = samples.conventions;
     return std::make_unique<SlState>(config, OutputScaling());
   }
   std::unique_ptr<SlState> state = load_sl_checkpoint(o.resume_file);
   if (state->config.action_frame != data_frame)
     throw InputError("checkpoint '" + o.resume_file + "' learnt " + state->config.action_frame +
                      "-frame actions, but the expert now sends " + data_frame + "-frame actions");
+  const std::string mismatch =
+      convention_mismatch(conventions_from_text(state->config.conventions, o.resume_file),
+                          conventions_from_text(samples.conventions, "vpf/env_info"));
+  if (!mismatch.empty())
+    throw InputError("checkpoint '" + o.resume_file + "' learnt under other conventions than the expert data now: " +
+                     mismatch);
+  if (state->config.conventions.empty()) state->config.conventions = samples.conventions;
   if (o.epochs_given) state->config.epochs = o.config.epochs;
   if (o.checkpoint_at_given) state->config.checkpoint_at = o.config.checkpoint_at;
   if (o.precision_given) state->config.precision = o.config.precision;
@@ -82,7 +92,11 @@ int run_sl_command(int argc, const char* const* argv) {
   if (samples.size() < 2)
     throw InputError("only " + std::to_string(samples.size()) + " expert pair(s) arrived; need at least 2 to train");
 
-  std::unique_ptr<SlState> state = make_state(o, samples.action_frame);
+  std::unique_ptr<SlState> state = make_state(o, samples);
+  if (samples.conventions.empty())
+    std::fprintf(stderr,
+                 "vpf train sl: warning: no vpf/env_info came with the data, so the checkpoint records no conventions "
+                 "(heading, camera footprint, ...) and eval cannot check them\n");
   const auto [train, test] = split_dataset(to_dataset(samples), state->config.test_fraction, state->config.seed);
   if (o.resume_file.empty()) state->scaling = fit_output_scaling(train);
   const SlData data(train, test, state->scaling);

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "pipeline/conventions.h"
 #include "pipeline/errors.h"
 #include "trainer/data/direction_cue.h"
 
@@ -36,7 +37,8 @@ std::string to_text(const SlConfig& c) {
       << "action_frame = " << c.action_frame << "\n"
       << "realism = " << c.realism << "\n"
       << "direction_cue = " << c.direction_cue << "\n"
-      << "cue_jitter_deg = " << number(c.cue_jitter_deg) << "\n";
+      << "cue_jitter_deg = " << number(c.cue_jitter_deg) << "\n"
+      << "conventions = " << c.conventions << "\n";
   return out.str();
 }
 
@@ -62,6 +64,7 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
       {"realism", [&c](const std::string& v) { c.realism = v; }},
       {"direction_cue", [&c](const std::string& v) { c.direction_cue = v; }},
       {"cue_jitter_deg", as_double(c.cue_jitter_deg)},
+      {"conventions", [&c](const std::string& v) { c.conventions = v; }},
   };
   std::istringstream in(text);
   std::string line;
@@ -83,6 +86,7 @@ SlConfig sl_config_from_text(const std::string& text, const std::string& where) 
   if (c.action_frame != "camera" && c.action_frame != "workbench")
     throw InputError(where + ": action_frame must be camera or workbench, got '" + c.action_frame + "'");
   parse_cue_kind(c.direction_cue, where);
+  conventions_from_text(c.conventions, where);  // throws for a malformed one
   if (!(c.cue_jitter_deg >= 0 && c.cue_jitter_deg <= 90))
     throw InputError(where + ": cue_jitter_deg must be in [0, 90], got " + number(c.cue_jitter_deg));
   return c;

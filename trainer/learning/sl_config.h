@@ -34,6 +34,9 @@ struct SlConfig {
   // [ours] The actor's direction cue (data/direction_cue.h): "none" (paper Table I) or
   // "previous-step", for the paper's fixed camera heading. Older checkpoints: none.
   std::string direction_cue = "none";
+  // The conventions of the envs the data came from (pipeline/conventions.h text, from their
+  // vpf/env_info); empty: unknown (data without env_info, or a checkpoint older than that).
+  std::string conventions;
   // [ours] SL augmentation of the cue: each sample's turned by U(-J, J) degrees per epoch.
   double cue_jitter_deg = 30;
 };

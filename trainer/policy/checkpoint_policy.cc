@@ -48,6 +48,7 @@ CheckpointPolicy load_checkpoint_policy(const std::string& file, int threads) {
   policy.has_critic = info.has_critic;
   policy.scaling_text = info.scaling.describe();
   policy.direction_cue = config.direction_cue;
+  policy.conventions = config.conventions;
   policy.act = [model](const uint8_t* rgb, const Eigen::Vector2d& previous_step_m) {
     torch::NoGradGuard no_grad;
     const torch::Tensor input = trainer::images_to_input(trainer::pixels_to_tensor(rgb, 1), true);

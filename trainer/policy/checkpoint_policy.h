@@ -22,6 +22,7 @@ struct CheckpointPolicy {
   bool has_critic = false;   // written by PPO (actor + critic) rather than SL
   std::string scaling_text;  // OutputScaling::describe(), for the start banner
   std::string direction_cue; // "none" or "previous-step" (data/direction_cue.h)
+  std::string conventions;   // of the envs it learnt from (pipeline/conventions.h text); "": unknown
   // 64 x 64 x 3 RGB bytes (row 0 at the top) and the step it took last (metres, zero at an
   // episode's first step; read only by an actor with a direction cue) -> (dx, dy) in metres.
   // Not thread-safe.

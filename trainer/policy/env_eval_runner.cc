@@ -9,6 +9,7 @@
 #include "pipeline/errors.h"
 #include "pipeline/reader.h"
 #include "pipeline/stop.h"
+#include "trainer/data/env_conventions.h"
 #include "trainer/data/env_driver.h"
 
 namespace vpf::policy {
@@ -43,6 +44,7 @@ struct EnvEvalRunner::Impl {
   // Axis power per (episode, step) as vpf/robot_state reported it; kept for the current run.
   std::map<std::pair<uint32_t, uint32_t>, std::array<double, msg::AXIS_COUNT>> power_w;
   std::map<uint32_t, msg::Episode> ends;  // END markers by episode
+  std::optional<uint32_t> newest_begin;   // the env's newest BEGIN marker (its history included)
 
   void take_side_topics(uint32_t env_id) {
     robot_states.take_each(
@@ -55,7 +57,9 @@ struct EnvEvalRunner::Impl {
         std::chrono::nanoseconds(0));
     episodes.take_each(
         [&](const Sample<msg::Episode>& s) {
-          if (s.data.env_id() == env_id && s.data.event() == msg::EPISODE_END) ends[s.data.episode()] = s.data;
+          if (s.data.env_id() != env_id) return;
+          if (s.data.event() == msg::EPISODE_END) ends[s.data.episode()] = s.data;
+          else if (!newest_begin || s.data.episode() > *newest_begin) newest_begin = s.data.episode();
         },
         std::chrono::nanoseconds(0));
   }
@@ -69,9 +73,44 @@ EnvEvalRunner::EnvEvalRunner(Participant& participant, const DriveEnvOptions& op
                      std::to_string(impl_->driver.domain_id()) + " within " +
                      std::to_string(static_cast<int>(options_.wait_timeout_s)) + " s (is `vpf sim --mode env --env-id " +
                      std::to_string(options_.env_id) + "` or `vpf gateway` running on that domain?)");
+  // The episode markers the env sent before us (transient-local history): not our runs'.
+  const auto history_until = Clock::now() + std::chrono::milliseconds(300);
+  while (Clock::now() < history_until) {
+    impl_->take_side_topics(options_.env_id);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  episodes_before_ = impl_->newest_begin;
+  impl_->ends.clear();
+  // An env publishes its info at start, so it is there as soon as the env has matched.
+  conventions_note_ = trainer::check_env_conventions(impl_->driver, 0, options_.policy_conventions, options_.checkpoint,
+                                                     std::chrono::seconds(3));
 }
 
 EnvEvalRunner::~EnvEvalRunner() = default;
+
+// An episode the env ended as stopped mid-run (the gateway's camera stopped, its operator
+// shut it down), or a reset it refused (vpf/env_info says why): one clear error, not a wait
+// for the timeout.
+void EnvEvalRunner::fail_if_stopped_or_refused(std::optional<uint32_t> episode, uint32_t steps_done,
+                                               double since_reset_s, const std::string& env_text) {
+  if (episode) {
+    const auto end = impl_->ends.find(*episode);
+    if (end != impl_->ends.end() && end->second.reason() == msg::END_STOPPED)
+      throw InputError(env_text + " stopped episode " + std::to_string(*episode) + " after " +
+                       std::to_string(steps_done) + " step(s) (its log says why, e.g. a camera that stopped)");
+    return;
+  }
+  // Our reset began an episode that ended before its first observation (no camera frame).
+  for (const auto& [id, end] : impl_->ends) {
+    const bool ours = (!episodes_before_ || id > *episodes_before_) && (!last_episode_ || id > *last_episode_);
+    if (ours && end.reason() == msg::END_STOPPED)
+      throw InputError(env_text + " stopped episode " + std::to_string(id) +
+                       " before its first observation (its log says why, e.g. a camera that sends no frames)");
+  }
+  if (since_reset_s < 0.5 * options_.resend_s) return;  // give the env time to answer first
+  const std::optional<msg::EnvInfo> info = impl_->driver.env_info(0, std::chrono::milliseconds(0));
+  if (info && !info->refused().empty()) throw InputError(env_text + " refused the reset: " + info->refused());
+}
 
 void EnvEvalRunner::close_env() { impl_->driver.close_all(); }
 
@@ -82,6 +121,7 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
   spec.seed = seed;
   spec.max_steps = options_.max_steps;
   spec.mode = msg::MODE_EVAL;
+  spec.policy_conventions = options_.policy_conventions;
   trainer::EnvDriver& driver = impl_->driver;
   driver.reset(0, spec);
   std::optional<Episode> run;
@@ -128,6 +168,8 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
     if (stop_requested()) throw InputError("stopped by a signal during a run on " + env_text);
     driver.poll(on_observation, on_result, std::chrono::milliseconds(5));
     impl_->take_side_topics(options_.env_id);  // also so their reliable writers never block
+    fail_if_stopped_or_refused(run ? std::optional<uint32_t>(run->id) : std::nullopt, run ? run->steps_done : 0,
+                               seconds_since(sent_at), env_text);
     if (run && run->has_obs && !run->in_flight) {
       const auto start = Clock::now();
       const Eigen::Vector2d step_m = policy(run->obs.pixels().data(), run->previous_step_m);

@@ -33,12 +33,15 @@ struct DriveEnvOptions {
   msg::ActionFrame frame = msg::FRAME_CAMERA;  // of the policy's steps (the checkpoint's)
   double wait_timeout_s = 30;     // an env silent this long (or never there) is an error
   double resend_s = 1.0;
+  std::string checkpoint;          // for messages
+  std::string policy_conventions;  // the checkpoint's: checked against the env's vpf/env_info
 };
 
 class EnvEvalRunner {
  public:
   // Waits (up to wait_timeout_s) until env K's readers and writers have matched; none is an
-  // InputError naming the env id and the domain.
+  // InputError naming the env id and the domain. Then checks the env's conventions against
+  // the policy's (trainer/data/env_conventions.h): a difference is an InputError.
   EnvEvalRunner(Participant& participant, const DriveEnvOptions& options);
   ~EnvEvalRunner();
   EnvEvalRunner(const EnvEvalRunner&) = delete;
@@ -49,13 +52,18 @@ class EnvEvalRunner {
   // Wall time of every policy call so far (ms), for the latency percentiles.
   const std::vector<double>& inference_ms() const { return inference_ms_; }
   void close_env();  // COMMAND_CLOSE: the env exits (vpf eval leaves it running by default)
+  const std::string& conventions_note() const { return conventions_note_; }  // "" or a line for the banner
 
  private:
   struct Impl;
+  void fail_if_stopped_or_refused(std::optional<uint32_t> episode, uint32_t steps_done, double since_reset_s,
+                                  const std::string& env_text);
   DriveEnvOptions options_;
   std::unique_ptr<Impl> impl_;
   std::optional<uint32_t> last_episode_;  // the env's newest episode seen, across runs
+  std::optional<uint32_t> episodes_before_;  // the env's newest episode before this runner
   std::vector<double> inference_ms_;
+  std::string conventions_note_;
 };
 
 }  // namespace vpf::policy

@@ -11,6 +11,7 @@
 #include "pipeline/duration_text.h"
 #include "pipeline/command_main.h"
 #include "pipeline/dds_options.h"
+#include "pipeline/conventions.h"
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
@@ -74,7 +75,7 @@ namespace {
 // A checkpoint as the eval policy, with its banner and the cell it learnt in.
 struct LoadedPolicy {
   eval::Policy act;
-  std::string action_frame, realism;
+  std::string action_frame, realism, conventions;
 };
 
 LoadedPolicy load_policy(const EvalRequest& request) {
@@ -84,7 +85,7 @@ LoadedPolicy load_policy(const EvalRequest& request) {
                  request.policy_file.c_str(), static_cast<long long>(loaded.epoch),
                  loaded.has_critic ? "actor + critic" : "actor", loaded.action_frame.c_str(),
                  loaded.direction_cue.c_str(), loaded.scaling_text.c_str());
-  return {std::move(loaded.act), loaded.action_frame, loaded.realism};
+  return {std::move(loaded.act), loaded.action_frame, loaded.realism, loaded.conventions};
 }
 
 // Wall time of every policy call (the JSON's inference latency).
@@ -150,6 +151,19 @@ sim::Path path_for_figures(const std::string& spec) {
   }
 }
 
+// The in-process world against what the checkpoint learnt under: refused when they differ.
+void check_world_conventions(const std::string& policy_text, const EvalRequest& request) {
+  if (policy_text.empty()) return;  // a checkpoint from data without vpf/env_info
+  const Conventions policy = conventions_from_text(policy_text, "checkpoint '" + request.policy_file + "'");
+  const Conventions world = sim::sim_conventions(request.eval.sim);
+  const std::string mismatch = convention_mismatch(policy, world);
+  if (!mismatch.empty())
+    throw InputError("checkpoint '" + request.policy_file + "' was trained under other conventions than this eval's "
+                     "sim: " + mismatch + "; give vpf eval the sim options it was trained with (" + to_text(policy) + ")");
+  const std::string note = robot_note(policy, world);
+  if (!note.empty() && !request.quiet) std::fprintf(stderr, "vpf eval: note: %s\n", note.c_str());
+}
+
 int run_in_process(const EvalRequest& request) {
   // The world first: a bad path, URDF or workbench image fails before a checkpoint loads.
   eval::EvalRunner runner(request.eval);
@@ -162,6 +176,7 @@ int run_in_process(const EvalRequest& request) {
   } else {
     LoadedPolicy loaded = load_policy(request);
     check_action_frame(loaded.action_frame, request.eval.sim.camera_frame_actions, request.policy_file);
+    check_world_conventions(loaded.conventions, request);
     policy = std::move(loaded.act);
     // Evaluating in another cell than the one trained in is a real experiment (sim-to-real
     // in miniature), so it is said, not refused.
@@ -193,10 +208,14 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   options.max_steps = request.eval.max_steps;
   options.frame = loaded.action_frame == "camera" ? msg::FRAME_CAMERA : msg::FRAME_WORKBENCH;
   options.wait_timeout_s = request.env_wait_s;
+  options.checkpoint = request.policy_file;
+  options.policy_conventions = loaded.conventions;
   const std::string env_text = "env " + std::to_string(options.env_id) + " on DDS domain " +
                                std::to_string(participant.options().domain_id);
   if (!request.quiet) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
   EnvEvalRunner runner(participant, options);
+  if (!runner.conventions_note().empty() && !request.quiet)
+    std::fprintf(stderr, "vpf eval: note: %s\n", runner.conventions_note().c_str());
   const std::vector<eval::RunTrace> traces =
       run_each(request, [&](int direction, uint64_t seed) { return runner.run_one(loaded.act, direction, seed); });
   if (request.close_env) runner.close_env();

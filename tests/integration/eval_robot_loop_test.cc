@@ -1,0 +1,249 @@
+// The robot loop without hardware, each part a real process: a checkpoint -> vpf eval
+// --drive-env -> DDS -> vpf gateway -> RSI -> the project's controller emulator ->
+// vpf/robot_state -> the camera twin (vpf sim --mode camera) -> vpf/camera_frame -> the
+// gateway -> vpf/observation. The TCP follows the path about as well as the same checkpoint
+// does in vpf's own simulation. A camera that stops brakes the arm and ends the run with one
+// clear error; a checkpoint trained under other conventions is refused by eval and by the
+// gateway itself.
+// DDS domains: 180 (training the checkpoint), 181-183 (one gateway each); RSI ports 49661-49663.
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <thread>
+
+#include "pipeline/participant.h"
+#include "pipeline/reader.h"
+#include "pipeline/writer.h"
+#include "tests/integration/child_process.h"
+#include "tests/integration/dds_test_support.h"
+#include "tests/integration/gateway_test_support.h"
+
+namespace vpf::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vpf_robot_loop_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<double> numbers_after(const std::string& text, const std::string& key) {
+  std::vector<double> values;
+  const std::regex pattern("\"" + key + "\"\\s*:\\s*(-?[0-9.eE+-]+)");
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), pattern); it != std::sregex_iterator(); ++it)
+    values.push_back(std::stod((*it)[1]));
+  return values;
+}
+
+// 36 cm from the workbench origin along +x with a gentle bend (no slope at the start, so the
+// emulator's A = 0 faces along it): where the emulated robot starts, the path starts.
+std::string write_bend_path(const fs::path& dir) {
+  const fs::path file = dir / "bend.csv";
+  std::ofstream out(file);
+  out << "x_m,y_m\n";
+  for (int i = 0; i <= 24; ++i) {
+    const double x = 0.015 * i;
+    out << x << "," << 0.03 * (1 - std::cos(5.0 * x)) << "\n";
+  }
+  return file.string();
+}
+
+// One checkpoint for the file's test cases (each runs as its own process; they never overlap,
+// see tests/integration/CMakeLists.txt), cached in the build tree (the folder names what made
+// it): SL (bf16, 10 epochs) from 2 expert episodes of the bend with 3 corrective samples per
+// step, over DDS, so it records the sim's conventions. About 25 s here; 0.5 mm in the sim.
+const std::string& checkpoint() {
+  static const std::string file = [] {
+    const fs::path dir = fs::path(VPF_BUILD_DIR) / "test_cache" / "robot_loop_ep2_corr3_bf16";
+    const fs::path ckpt = dir / "sl" / "actor_sl_epoch0010.ckpt";
+    if (fs::exists(ckpt)) return ckpt.string();
+    fs::create_directories(dir);
+    const std::string path = write_bend_path(dir);
+    ChildProcess trainer("vpf-train", {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at",
+                                       "0", "--threads", "2", "--precision", "bf16", "--out", (dir / "sl").string(),
+                                       "--quiet"});
+    ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--corrective", "3", "--domain",
+                                 "180", "--quiet"});
+    EXPECT_EQ(sim.wait(std::chrono::seconds(120)), 0) << sim.stderr_text();
+    EXPECT_EQ(trainer.wait(std::chrono::seconds(300)), 0) << trainer.stderr_text();
+    return ckpt.string();
+  }();
+  return file;
+}
+
+// A gateway whose pictures come over DDS, its RSI port and domain, and extra env lines.
+std::string dds_camera_config(const std::string& name, int port, const std::string& path, const std::string& env_extra) {
+  return write_gateway_config(name, port,
+                              "camera:\n  source: dds\n  frame_timeout_s: 0.5\nenv:\n  path: " + path +
+                                  "\n  workbench_origin_mm: [500, 0]\n  step_timeout_s: 5\n" + env_extra);
+}
+
+class RobotLoop : public ::testing::Test {
+ protected:
+  void SetUp() override { ASSERT_TRUE(fs::exists(checkpoint())) << "the suite's checkpoint was not trained"; }
+};
+
+TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
+  const fs::path dir = temp_dir("follow");
+  const std::string path = write_bend_path(dir);
+  std::string err, out;
+  const fs::path sim_json = dir / "sim.json";
+  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "1", "--direction", "+x",
+                                    "--json", sim_json.string(), "--quiet"},
+                       &err, &out, std::chrono::seconds(60)),
+            0)
+      << err;
+  const std::vector<double> sim_mm = numbers_after(read_text(sim_json), "mean_error_mm");
+  ASSERT_EQ(sim_mm.size(), 1u);
+
+  const int port = 49661;
+  auto gateway = start_gateway(dds_camera_config("loop", port, path, "  heading: follow\n"), 181,
+                               (dir / "gateway.json").string());
+  EmulatorThread emulator(emulator_for(port), 60000);
+  ChildProcess camera("vpf-sim", {"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "181", "--quiet"});
+  const fs::path robot_json = dir / "robot.json";
+  const int code = run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "181", "--path",
+                                           path, "--runs", "1", "--direction", "+x", "--json", robot_json.string()},
+                              &err, &out, std::chrono::seconds(150));
+  camera.signal(SIGTERM);
+  EXPECT_EQ(camera.wait(std::chrono::seconds(10)), 0) << camera.stderr_text();
+  gateway->signal(SIGTERM);
+  EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
+  emulator.stop();
+  emulator.join();
+  ASSERT_EQ(code, 0) << err << gateway->stderr_text();
+  const std::string text = read_text(robot_json);
+  const std::vector<double> robot_mm = numbers_after(text, "mean_error_mm");
+  ASSERT_EQ(robot_mm.size(), 1u) << text;
+  EXPECT_LE(robot_mm[0], 1.5 * sim_mm[0] + 1.0) << "robot " << robot_mm[0] << " mm vs sim " << sim_mm[0] << " mm";
+  EXPECT_GT(numbers_after(text, "steps").front(), 10) << text;
+  EXPECT_GT(emulator.tcp().x_mm, 500 + 250.0) << "the robot went along the path";
+  const std::string summary = read_text(dir / "gateway.json");
+  EXPECT_GT(summary_value(summary, "camera_frames"), 10) << summary;
+  EXPECT_EQ(summary_value(summary, "camera_stops"), 0) << summary;
+  fs::remove_all(dir);
+}
+
+TEST_F(RobotLoop, ACameraThatStopsBrakesTheArmAndIsOneClearError) {
+  const fs::path dir = temp_dir("camera_stop");
+  const std::string path = write_bend_path(dir);
+  const int port = 49662;
+  auto gateway = start_gateway(dds_camera_config("stop", port, path, "  heading: follow\n"), 182,
+                               (dir / "gateway.json").string());
+  EmulatorThread emulator(emulator_for(port), 60000);
+  auto camera = std::make_unique<ChildProcess>(
+      "vpf-sim", std::vector<std::string>{"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "182",
+                                          "--quiet"});
+  ChildProcess eval("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "182", "--path", path,
+                                 "--runs", "1", "--direction", "+x", "--env-wait", "20", "--quiet"});
+  // The camera dies once the arm has moved a few steps along the path.
+  for (int i = 0; i < 600 && emulator.tcp().x_mm < 540; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_GE(emulator.tcp().x_mm, 540) << gateway->stderr_text();
+  camera->signal(SIGKILL);
+  camera->wait(std::chrono::seconds(5));
+  EXPECT_EQ(eval.wait(std::chrono::seconds(30)), 1);
+  const std::string err = eval.stderr_text();
+  EXPECT_NE(err.find("stopped episode"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  // At rest where the camera stopped: well short of the path's end (36 cm).
+  const double stopped_x_mm = emulator.tcp().x_mm;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_NEAR(emulator.tcp().x_mm, stopped_x_mm, 0.5) << "the arm keeps still";
+  EXPECT_LT(stopped_x_mm, 500 + 300.0);
+  gateway->signal(SIGTERM);
+  EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
+  emulator.stop();
+  emulator.join();
+  EXPECT_NE(gateway->stderr_text().find("no camera frame"), std::string::npos) << gateway->stderr_text();
+  EXPECT_NE(gateway->stderr_text().find("braking"), std::string::npos) << gateway->stderr_text();
+  const std::string summary = read_text(dir / "gateway.json");
+  EXPECT_EQ(summary_value(summary, "camera_stops"), 1) << summary;
+  EXPECT_GT(summary_value(summary, "steps"), 1) << summary;
+
+  // No camera at all: the first observation never comes, and that is one clear error too.
+  std::string none_err;
+  auto gateway2 = start_gateway(dds_camera_config("stop2", port, path, "  heading: follow\n"), 182,
+                                (dir / "gateway2.json").string());
+  EmulatorThread emulator2(emulator_for(port), 60000);
+  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "182", "--path", path,
+                                    "--runs", "1", "--direction", "+x", "--env-wait", "20", "--quiet"},
+                       &none_err, nullptr, std::chrono::seconds(60)),
+            1);
+  EXPECT_NE(none_err.find("before its first observation"), std::string::npos) << none_err;
+  gateway2->signal(SIGTERM);
+  EXPECT_EQ(gateway2->wait(std::chrono::seconds(10)), 0) << gateway2->stderr_text();
+  emulator2.stop();
+  emulator2.join();
+  fs::remove_all(dir);
+}
+
+TEST_F(RobotLoop, ACheckpointOfOtherConventionsIsRefusedByEvalAndByTheGateway) {
+  const fs::path dir = temp_dir("conventions");
+  const std::string path = write_bend_path(dir);
+  const int port = 49663;
+  // The gateway keeps the tool's heading (env.heading: fixed); the checkpoint learnt `follow`.
+  auto gateway = start_gateway(dds_camera_config("conventions", port, path, ""), 183, (dir / "gateway.json").string());
+  EmulatorThread emulator(emulator_for(port), 60000);
+  std::string err;
+  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "183", "--path", path,
+                                    "--runs", "1", "--quiet"},
+                       &err, nullptr, std::chrono::seconds(60)),
+            1);
+  EXPECT_NE(err.find(checkpoint()), std::string::npos) << err;
+  EXPECT_NE(err.find("heading follow (policy) vs fixed (env)"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+
+  // Another client that skips the check: the gateway refuses the reset and says why.
+  {
+    Participant participant(test_dds(183));
+    Writer<msg::EnvCommand> commands(participant);
+    Reader<msg::EnvInfo> infos(participant);
+    ASSERT_TRUE(commands.wait_for_readers(1, std::chrono::seconds(10)));
+    msg::EnvCommand reset;
+    reset.env_id(0);
+    reset.kind(msg::COMMAND_RESET);
+    reset.direction(1);
+    reset.mode(msg::MODE_EVAL);
+    reset.policy_conventions("heading=follow;camera_footprint_m=0.096;image_px=64x64;control_step_s=0.032");
+    commands.write(reset);
+    std::string refused;
+    for (int i = 0; i < 100 && refused.empty(); ++i)
+      infos.take_each([&](const Sample<msg::EnvInfo>& s) { refused = s.data.refused(); }, std::chrono::milliseconds(50));
+    EXPECT_NE(refused.find("heading follow (policy) vs fixed (env)"), std::string::npos) << refused;
+  }
+  gateway->signal(SIGTERM);
+  EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
+  emulator.stop();
+  emulator.join();
+  EXPECT_NE(gateway->stderr_text().find("reset refused"), std::string::npos) << gateway->stderr_text();
+  const std::string summary = read_text(dir / "gateway.json");
+  EXPECT_EQ(summary_value(summary, "episodes"), 0) << summary;
+
+  // In-process, eval's own sim under other conventions is refused the same way.
+  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "1", "--camera-footprint",
+                                    "0.12", "--quiet"},
+                       &err, nullptr, std::chrono::seconds(60)),
+            1);
+  EXPECT_NE(err.find("camera footprint 96 mm (policy) vs 120 mm (env)"), std::string::npos) << err;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vpf::testing
