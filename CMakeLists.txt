@@ -74,15 +74,16 @@ target_link_libraries(vpf_bullet INTERFACE ${BULLET_LIBRARIES})
 
 # VPF_SIM_LIBS_ONLY builds just the three DDS-free simulation libraries and their
 # tests: a quick loop for working on robot / path / camera maths.
-option(VPF_SIM_LIBS_ONLY "Build only sim_publisher/{robot,path,camera} and their tests" OFF)
+option(VPF_SIM_LIBS_ONLY "Build only sim_publisher/{robot,camera}, task/path and their tests" OFF)
 if(VPF_SIM_LIBS_ONLY)
   add_subdirectory(sim_publisher/robot)
-  add_subdirectory(sim_publisher/path)
+  add_subdirectory(task)
   add_subdirectory(sim_publisher/camera)
   set(VPF_BUILD_BENCH OFF)
 else()
   add_subdirectory(idl)
   add_subdirectory(pipeline)
+  add_subdirectory(task)
   add_subdirectory(sim_publisher)
   add_subdirectory(monitor)
   add_subdirectory(recorder)

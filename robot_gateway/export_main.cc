@@ -6,7 +6,7 @@
 #include "pipeline/command_main.h"
 #include "pipeline/errors.h"
 #include "robot_gateway/krl/krl_export.h"
-#include "sim_publisher/path/path_io.h"
+#include "task/path/path_io.h"
 
 int main(int argc, char** argv) {
   using namespace vpf;
@@ -31,12 +31,12 @@ int main(int argc, char** argv) {
 
     // A followed trajectory may hold tiny or repeated steps and points outside the
     // drawn area: only the format, finite values and at least 2 points are required.
-    sim::PathLimits limits;
+    task::PathLimits limits;
     limits.min_spacing_m = 0.0;
     limits.max_spacing_m = 1e9;
     limits.area_min_m = {-1e3, -1e3};
     limits.area_max_m = {1e3, 1e3};
-    const sim::Path trajectory = sim::load_path_csv(args.get("trajectory"), limits);
+    const task::Path trajectory = task::load_path_csv(args.get("trajectory"), limits);
 
     gateway::KrlExportOptions options;
     options.program_name = args.get("name");

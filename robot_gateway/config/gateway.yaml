@@ -34,7 +34,7 @@ env:                          # the robot as a twin of `vpf sim --mode env`
   step_timeout_s: 2.0
   settle_speed_m_s: 0.002
   settle_distance_m: 0.0005
-  max_steps: 1000
+  max_steps: 0                # 0: as vpf sim (3 x path length / 15 mm); 1000 without a path
   path: ""                    # train | test | FILE.csv: rewards (Eq. 9) and distances (Eq. 10)
   workbench_origin_mm: [0, 0] # workbench (0, 0) in the robot base frame; axes parallel
   off_track_m: 0.1

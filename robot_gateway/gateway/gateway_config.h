@@ -47,7 +47,9 @@ struct EnvConfig {
   double step_timeout_s = 2.0;     // an action not reached within this: the step ends anyway
   double settle_speed_m_s = 0.002; // an action counts as done once the TCP is this slow...
   double settle_distance_m = 0.0005;  // ... and this close to its goal
-  std::uint32_t max_steps = 1000;  // episode step limit (truncated)
+  // Episode step limit (truncated); 0: as vpf sim, 3 x the path's length / 15 mm (at least
+  // waypoints + 10), and 1000 without a path.
+  std::uint32_t max_steps = 0;
   // Optional path (a vpf path CSV in workbench metres) for Eq. 9 rewards and Eq. 10
   // distances; the workbench origin in the robot base frame maps it onto the robot.
   std::string path;

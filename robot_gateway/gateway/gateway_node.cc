@@ -7,13 +7,16 @@
 
 #include "pipeline/clock.h"
 #include "pipeline/conventions.h"
-#include "sim_publisher/camera/camera_config.h"
+#include "task/path/path_geometry.h"
+#include "task/path_spec.h"
+#include "task/camera_frame.h"
 
 namespace vpf::gateway {
 namespace {
 
 constexpr auto kActionWait = std::chrono::milliseconds(2);
 constexpr double kDegToRad = M_PI / 180.0;
+constexpr std::uint32_t kStepsWithoutPath = 1000;  // the step limit with no path to finish
 
 msg::StepKey key_of(std::uint32_t env, std::uint32_t episode, std::uint32_t step) {
   msg::StepKey k;
@@ -61,6 +64,23 @@ Conventions gateway_conventions(const GatewayConfig& config) {
   c.max_turn_per_step_rad = config.env.max_turn_per_step_deg * kDegToRad;
   c.robot = config.env.robot;
   return c;
+}
+
+task::EpisodeRules gateway_episode_rules(const GatewayConfig& config, std::uint32_t max_steps) {
+  task::EpisodeRules rules;
+  rules.off_track_m = config.env.off_track_m;
+  rules.max_steps = max_steps;
+  return rules;
+}
+
+std::uint32_t gateway_max_steps(const GatewayConfig& config, std::uint32_t reset_max_steps, const task::Path* path) {
+  if (reset_max_steps != 0) return reset_max_steps;
+  if (config.env.max_steps != 0) return config.env.max_steps;
+  return path ? task::default_max_steps(task::path_length_m(*path), path->waypoints_m.size()) : kStepsWithoutPath;
+}
+
+task::Path load_gateway_path(const std::string& spec, int direction) {
+  return task::in_direction(task::load_task_path(task::resolved_path_spec(spec, 0), task::PathOptions{}), direction);
 }
 
 void GatewayNode::publish_env_info() {
@@ -137,6 +157,7 @@ void GatewayNode::handle_commands(std::chrono::nanoseconds timeout) {
 void GatewayNode::begin_episode(const msg::EnvCommand& reset) {
   if (camera_ == nullptr) return refuse_reset("no camera configured (camera.source: none), so no observations");
   const std::string spec = reset.path().empty() ? path_spec_ : reset.path();
+  task::Path path;
   try {
     if (!reset.policy_conventions().empty()) {
       const Conventions policy = conventions_from_text(reset.policy_conventions(), "vpf/env_command");
@@ -145,8 +166,7 @@ void GatewayNode::begin_episode(const msg::EnvCommand& reset) {
         return refuse_reset("the policy's conventions differ from this gateway's (" + config_.source_file + "): " +
                             mismatch);
     }
-    if (!spec.empty()) score_.emplace(load_gateway_path(spec, reset.direction() < 0 ? -1 : +1), config_.env.off_track_m);
-    else score_.reset();
+    if (!spec.empty()) path = load_gateway_path(spec, reset.direction() < 0 ? -1 : +1);
   } catch (const std::exception& e) {
     return refuse_reset(e.what());
   }
@@ -159,12 +179,14 @@ void GatewayNode::begin_episode(const msg::EnvCommand& reset) {
   reset_ = reset;
   episode_ = next_episode_++;
   step_ = 0;
-  max_steps_ = reset.max_steps() != 0 ? reset.max_steps() : config_.env.max_steps;
+  max_steps_ = gateway_max_steps(config_, reset.max_steps(), spec.empty() ? nullptr : &path);
   total_reward_ = distance_sum_m_ = 0;
   CycleSnapshot s;
   rsi_.snapshot(s);
-  episode_energy_start_j_ = s.energy_j;
+  episode_energy_start_j_ = step_energy_start_j_ = s.energy_j;
   state_energy_start_j_ = s.energy_j;
+  has_path_ = !spec.empty();
+  if (has_path_) tracker_.begin(path, gateway_episode_rules(config_, max_steps_), to_workbench_m(s.actual));
   episode_start_ns_ = settled_ns_ = steady_clock_ns();
   ++counters_.episodes;
   episode_writer_.write(episode_message(msg::EPISODE_BEGIN));
@@ -206,7 +228,7 @@ void GatewayNode::handle_actions(std::chrono::nanoseconds timeout) {
         const double yaw_rad = (s.actual.a_deg + config_.camera.yaw_offset_deg) * kDegToRad;
         Eigen::Vector2d step_m(a.dx_m(), a.dy_m());
         if (a.frame() == msg::FRAME_CAMERA)
-          step_m = step_m.x() * sim::image_right(yaw_rad) + step_m.y() * sim::image_up(yaw_rad);
+          step_m = step_m.x() * task::image_right(yaw_rad) + step_m.y() * task::image_up(yaw_rad);
         const double turn_deg = turn_for(step_m, a.dyaw_rad(), yaw_rad) / kDegToRad;
         rsi_.command({.dx_m = step_m.x(), .dy_m = step_m.y(), .da_deg = turn_deg, .id = ++command_id_});
         move_start_ns_ = steady_clock_ns();
@@ -258,9 +280,15 @@ Eigen::Vector2d GatewayNode::to_workbench_m(const CartesianPose& p) const {
 }
 
 void GatewayNode::finish_step(const CycleSnapshot& pose) {
-  StepScore score;
+  // With a path, the simulation's own rules score the step (task/episode_tracker.h).
+  task::StepOutcome score;
   score.distance_m = std::nan("");
-  if (score_) score = score_->score(to_workbench_m(pose.actual));
+  if (has_path_)
+    score = tracker_.on_step(to_workbench_m(pose.actual), (steady_clock_ns() - move_start_ns_) * 1e-9,
+                             pose.energy_j - step_energy_start_j_);
+  else if (step_ + 1 >= max_steps_)
+    score.reason = msg::END_STEP_LIMIT;
+  step_energy_start_j_ = pose.energy_j;
   msg::StepResult r;
   r.key(key_of(config_.env.env_id, episode_, step_));
   r.stamp_ns(steady_clock_ns() - episode_start_ns_);  // time since the episode began, as the IDL says
@@ -268,10 +296,7 @@ void GatewayNode::finish_step(const CycleSnapshot& pose) {
   r.distance_m(score.distance_m);
   r.progress(score.progress);
   r.tcp(tcp_message(pose));
-  msg::EndReason reason = msg::END_NONE;
-  if (score.complete) reason = msg::END_PATH_COMPLETE;
-  else if (score.off_track) reason = msg::END_OFF_TRACK;
-  else if (step_ + 1 >= max_steps_) reason = msg::END_STEP_LIMIT;
+  const msg::EndReason reason = score.reason;
   r.reason(reason);
   r.done(reason == msg::END_PATH_COMPLETE || reason == msg::END_OFF_TRACK);
   r.truncated(reason == msg::END_STEP_LIMIT);
@@ -296,7 +321,7 @@ bool GatewayNode::publish_observation() {
   observation_->key(key_of(config_.env.env_id, episode_, step_));
   observation_->stamp_ns(frame.grab_ns - episode_start_ns_);
   observation_->tcp(frame.pose_is_workbench ? frame.workbench_tcp : tcp_message(frame.pose));
-  if (score_) publish_path_state(observation_->key(), observation_->stamp_ns(), observation_->tcp());
+  if (has_path_) publish_path_state(observation_->key(), observation_->stamp_ns(), observation_->tcp());
   std::memcpy(observation_->pixels().data(), frame.rgb.data(), kImageBytes);
   observation_writer_.write(*observation_);
   phase_ = Phase::kAwaitAction;
@@ -318,7 +343,8 @@ void GatewayNode::check_camera_alive() {
 
 // Before the observation (as vpf sim does), at the pose the frame was grabbed with.
 void GatewayNode::publish_path_state(const msg::StepKey& key, int64_t stamp_ns, const msg::TcpPose& tcp) {
-  const sim::PathRelativePose rel = score_->relative({tcp.x_m(), tcp.y_m()}, tcp.yaw_rad());
+  const task::PathRelativePose rel = task::relative_to_path(tracker_.path_index(), {tcp.x_m(), tcp.y_m()}, tcp.yaw_rad(),
+                                                            tracker_.arc_length_m(), tracker_.progress_window_m());
   msg::PathState state;
   state.key(key);
   state.stamp_ns(stamp_ns);

@@ -20,8 +20,9 @@
 #include "pipeline/writer.h"
 #include "robot_gateway/gateway/frame_source.h"
 #include "robot_gateway/gateway/gateway_config.h"
-#include "robot_gateway/gateway/path_score.h"
 #include "robot_gateway/gateway/rsi_server.h"
+#include "task/episode_tracker.h"
+#include "task/path/path.h"
 
 namespace vpf::gateway {
 
@@ -32,6 +33,15 @@ struct NodeCounters {
 
 // What this gateway advertises on vpf/env_info, from its config.
 Conventions gateway_conventions(const GatewayConfig& config);
+// The episode rules (Eq. 9/10 scoring, progress, ends) the gateway scores a path with: the
+// simulation's (task/episode_tracker.h), with the gateway's off-track limit and step limit.
+task::EpisodeRules gateway_episode_rules(const GatewayConfig& config, std::uint32_t max_steps);
+// An episode's step limit: the reset's, else env.max_steps, else the task's default for the
+// path (as vpf sim), else 1000 without a path.
+std::uint32_t gateway_max_steps(const GatewayConfig& config, std::uint32_t reset_max_steps, const task::Path* path);
+// "train", "test", "generated:S" or a CSV file, in travel order (task/path_spec.h, no reach
+// limit: the controller's workspace box is the limit here). Throws InputError.
+task::Path load_gateway_path(const std::string& spec, int direction);
 
 class GatewayNode {
  public:
@@ -91,10 +101,12 @@ class GatewayNode {
   bool closed_ = false;
   std::uint32_t episode_ = 0, next_episode_ = 0, step_ = 0, max_steps_ = 0;
   msg::EnvCommand reset_;
-  std::optional<PathScore> score_;
+  bool has_path_ = false;          // env.path or the reset's: then tracker_ scores each step
+  task::EpisodeTracker tracker_;
   std::string path_spec_;
   std::uint64_t command_id_ = 0;
   std::uint64_t watchdog_stops_seen_ = 0;  // to warn when a step is cut short
+  double step_energy_start_j_ = 0;
   std::int64_t move_start_ns_ = 0, settled_ns_ = 0, episode_start_ns_ = 0;
   double episode_energy_start_j_ = 0, total_reward_ = 0, distance_sum_m_ = 0;
   std::uint64_t last_state_cycle_ = 0;                  // state thread only

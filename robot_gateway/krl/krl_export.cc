@@ -5,12 +5,12 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "sim_publisher/path/path_smoothing.h"
+#include "task/path/path_smoothing.h"
 
 namespace vpf::gateway {
 namespace {
 
-void check(const KrlExportOptions& o, const sim::Path& trajectory) {
+void check(const KrlExportOptions& o, const task::Path& trajectory) {
   if (trajectory.waypoints_m.size() < 2) throw std::invalid_argument("the trajectory needs at least 2 points");
   if (!(o.speed_m_s > 0 && o.speed_m_s <= 2.0))
     throw std::invalid_argument("speed must be in (0, 2] m/s ($VEL.CP limit of the KR AGILUS)");
@@ -33,11 +33,11 @@ std::string pose(double x_mm, double y_mm, const KrlExportOptions& o) {
 
 }  // namespace
 
-std::string krl_program(const sim::Path& trajectory, const KrlExportOptions& o) {
+std::string krl_program(const task::Path& trajectory, const KrlExportOptions& o) {
   check(o, trajectory);
-  sim::Path path = trajectory;
-  if (o.resample_spacing_m > 0) path = sim::resample_path(path, o.resample_spacing_m);
-  if (o.smoothing_weight > 0) path = sim::smooth_path(path, o.smoothing_weight);
+  task::Path path = trajectory;
+  if (o.resample_spacing_m > 0) path = task::resample_path(path, o.resample_spacing_m);
+  if (o.smoothing_weight > 0) path = task::smooth_path(path, o.smoothing_weight);
 
   std::string src;
   char line[256];

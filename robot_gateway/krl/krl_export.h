@@ -11,7 +11,7 @@
 
 #include <string>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
 namespace vpf::gateway {
 
@@ -33,6 +33,6 @@ struct KrlExportOptions {
 
 // Throws std::invalid_argument for options a controller would refuse (speed outside
 // 0 < v <= 2 m/s, a bad program name, ...).
-std::string krl_program(const sim::Path& trajectory, const KrlExportOptions& options);
+std::string krl_program(const task::Path& trajectory, const KrlExportOptions& options);
 
 }  // namespace vpf::gateway

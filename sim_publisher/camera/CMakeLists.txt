@@ -8,5 +8,5 @@ add_library(vpf_camera STATIC
   workbench.cc
   workbench_randomisation.cc)
 target_link_libraries(vpf_camera
-  PUBLIC vpf_root_includes Eigen3::Eigen ${OpenCV_LIBS} vpf_path
+  PUBLIC vpf_root_includes Eigen3::Eigen ${OpenCV_LIBS} vpf_path vpf_camera_frame
   PRIVATE vpf_warnings)

@@ -18,6 +18,8 @@
 
 #include <Eigen/Core>
 
+#include "task/camera_frame.h"  // image_up, image_right: the convention above
+
 namespace vpf::sim {
 
 struct CameraConfig {
@@ -39,10 +41,6 @@ struct CameraConfig {
 // (across the square image): 2·h·tan(fov/2). E.g. 0.2 m and 27° → 0.096 m.
 // Throws std::invalid_argument unless height_m > 0 and 0 < fov_rad < π.
 double footprint_for(double height_m, double fov_rad);
-
-// Image-up and image-right unit vectors in the workbench frame (see the convention above).
-Eigen::Vector2d image_up(double yaw_rad);
-Eigen::Vector2d image_right(double yaw_rad);
 
 // Where workbench point `point_m` appears in the image of a camera at (x_m, y_m, yaw_rad),
 // as (col, row) in the pixel-centre convention; may lie outside [−0.5, N−0.5].

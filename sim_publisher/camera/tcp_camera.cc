@@ -70,7 +70,7 @@ cv::Matx33d TcpCamera::homography(double x_m, double y_m, double yaw_rad) const 
                                        0.0, -metres_per_px, metres_per_px * centre_px,
                                        0.0, 0.0, 1.0);
   // (right, up) → workbench metres: columns are the image-right and image-up directions.
-  const Eigen::Vector2d right = image_right(yaw_rad), up = image_up(yaw_rad);
+  const Eigen::Vector2d right = task::image_right(yaw_rad), up = task::image_up(yaw_rad);
   const cv::Matx33d workbench_from_camera(right.x(), up.x(), x_m,
                                           right.y(), up.y(), y_m,
                                           0.0, 0.0, 1.0);

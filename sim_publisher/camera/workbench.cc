@@ -27,7 +27,7 @@ void check_style(const WorkbenchStyle& style) {
 
 }  // namespace
 
-WorkbenchTexture draw_workbench(const Path& path, const WorkbenchStyle& style) {
+WorkbenchTexture draw_workbench(const task::Path& path, const WorkbenchStyle& style) {
   check_style(style);
   const int cols = static_cast<int>(std::lround(style.width_m * style.pixels_per_m));
   const int rows = static_cast<int>(std::lround(style.height_m * style.pixels_per_m));

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
 namespace vpf::sim {
 
@@ -52,7 +52,7 @@ struct WorkbenchStyle {
 // texel is computed from its distance to the polyline, not from integer-thickness strokes).
 // An empty path gives a bare bench. Throws std::invalid_argument for a non-positive size,
 // scale or line width.
-WorkbenchTexture draw_workbench(const Path& path, const WorkbenchStyle& style);
+WorkbenchTexture draw_workbench(const task::Path& path, const WorkbenchStyle& style);
 
 // A photograph (or any image file OpenCV reads) of a real workbench, e.g. the paper's test
 // texture. `pixels_per_m` is the photo's scale and `origin_px` the (col, row) of workbench

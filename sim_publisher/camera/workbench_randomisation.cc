@@ -108,13 +108,13 @@ WorkbenchStyle randomised_style(const WorkbenchStyle& style, const WorkbenchRand
   return out;
 }
 
-WorkbenchTexture randomised_workbench(const Path& path, const WorkbenchStyle& style,
+WorkbenchTexture randomised_workbench(const task::Path& path, const WorkbenchStyle& style,
                                       const WorkbenchRandomisation& random, std::mt19937& rng) {
   const WorkbenchStyle drawn = randomised_style(style, random, rng);
   if (!random.enabled) return draw_workbench(path, style);
 
   // Smudges go under the line (ink over stains), so draw the bench without the line first.
-  WorkbenchTexture texture = draw_workbench(Path{path.name, {}}, drawn);
+  WorkbenchTexture texture = draw_workbench(task::Path{path.name, {}}, drawn);
   paint_distractors(texture.rgb, texture.pixels_per_m, drawn.background_rgb,
                     random.distractor_count, rng);
   std::vector<Eigen::Vector2d> points_px;

@@ -47,7 +47,7 @@ WorkbenchStyle randomised_style(const WorkbenchStyle& style, const WorkbenchRand
 
 // The workbench with `path` drawn in a random appearance. Throws std::invalid_argument for
 // inconsistent ranges (negative jitter, width min > max, ...).
-WorkbenchTexture randomised_workbench(const Path& path, const WorkbenchStyle& style,
+WorkbenchTexture randomised_workbench(const task::Path& path, const WorkbenchStyle& style,
                                       const WorkbenchRandomisation& random, std::mt19937& rng);
 
 }  // namespace vpf::sim

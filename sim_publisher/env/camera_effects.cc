@@ -5,7 +5,7 @@
 namespace vpf::sim {
 
 PlanarPose camera_pose(const PlanarPose& tcp, const CameraMount& mount) {
-  const Eigen::Vector2d offset_m = camera_to_workbench({mount.x_m, mount.y_m}, tcp.yaw_rad);
+  const Eigen::Vector2d offset_m = task::camera_to_workbench({mount.x_m, mount.y_m}, tcp.yaw_rad);
   return {tcp.x_m + offset_m.x(), tcp.y_m + offset_m.y(), tcp.yaw_rad + mount.yaw_rad};
 }
 

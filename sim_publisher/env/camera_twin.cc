@@ -16,9 +16,8 @@
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/env/blur_camera.h"
 #include "sim_publisher/env/camera_effects.h"
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/path_io.h"
-#include "sim_publisher/path/path_smoothing.h"
+#include "sim_publisher/env/sim_world.h"
+#include "task/path_spec.h"
 
 namespace vpf::sim {
 namespace {
@@ -28,14 +27,9 @@ struct StampedPose {
   PlanarPose tcp;
 };
 
-Path twin_path(const SimConfig& config) {
-  for (const auto& name : builtin_path_names())
-    if (config.path == name)
-      return config.resample_spacing_m > 0 ? resample_path(builtin_path(name), config.resample_spacing_m)
-                                           : builtin_path(name);
-  // The robot's reach is the gateway's business here: no reach limit.
-  return config.resample_spacing_m > 0 ? load_path_csv(config.path, PathLimits{}, config.resample_spacing_m)
-                                       : load_path_csv(config.path, PathLimits{});
+// As the sim loads it, less the robot's reach: that is the gateway's and the controller's.
+task::Path twin_path(const SimConfig& config) {
+  return task::load_task_path(task::resolved_path_spec(config.path, config.seed), path_options(config, nullptr));
 }
 
 WorkbenchTexture twin_workbench(const SimConfig& config) {

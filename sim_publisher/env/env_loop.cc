@@ -132,7 +132,7 @@ class EnvSession {
 
   void apply(const msg::Action& action) {
     const msg::StepKey key = action.key();
-    const StepOutcome outcome =
+    const task::StepOutcome outcome =
         world_.apply({action.dx_m(), action.dy_m()}, action.frame() == msg::FRAME_CAMERA, action.dyaw_rad());
     writers_.step_result.write(step_result_message(world_, key, outcome));
     writers_.robot_state.write(robot_state_message(world_, key));
@@ -144,7 +144,7 @@ class EnvSession {
   void end_episode(bool stopped) {
     if (stopped) world_.stop_episode();
     writers_.episode.write(episode_message(world_, config_.env_id, episode_, msg::EPISODE_END, mode_, seed_));
-    const EpisodeTracker& e = world_.episode();
+    const task::EpisodeTracker& e = world_.episode();
     if (!config_.quiet)
       std::fprintf(stderr, "vpf sim [env %u]: episode %u: %u steps, mean distance %.2f mm, reward %.0f (%.1f s wall)\n",
                    config_.env_id, episode_, e.steps(), e.mean_distance_m() * 1e3, e.total_reward(),

@@ -26,7 +26,7 @@ void fill_observation(SimWorld& world, const msg::StepKey& key, msg::Observation
   world.observe(out.pixels().data());
 }
 
-msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& key, const StepOutcome& outcome) {
+msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& key, const task::StepOutcome& outcome) {
   msg::StepResult result;
   result.key(key);
   result.stamp_ns(world.sim_time_ns());
@@ -41,8 +41,8 @@ msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& k
 }
 
 msg::PathState path_state_message(const SimWorld& world, const msg::StepKey& key) {
-  const EpisodeTracker& episode = world.episode();
-  const PathRelativePose rel = relative_to_path(episode.path_index(), world.tcp().position_m(), world.tcp().yaw_rad,
+  const task::EpisodeTracker& episode = world.episode();
+  const task::PathRelativePose rel = task::relative_to_path(episode.path_index(), world.tcp().position_m(), world.tcp().yaw_rad,
                                                 episode.arc_length_m(), episode.progress_window_m());
   msg::PathState state;
   state.key(key);
@@ -72,7 +72,7 @@ msg::RobotState robot_state_message(const SimWorld& world, const msg::StepKey& k
 
 msg::Episode episode_message(const SimWorld& world, uint32_t env_id, uint32_t episode, msg::EpisodeEvent event,
                              msg::EpisodeMode mode, uint64_t seed) {
-  const EpisodeTracker& tracker = world.episode();
+  const task::EpisodeTracker& tracker = world.episode();
   msg::Episode message;
   message.env_id(env_id);
   message.episode(episode);

@@ -14,7 +14,7 @@ constexpr uint32_t kCorrectiveStepBase = 1u << 24;
 msg::StepKey step_key(uint32_t env_id, uint32_t episode, uint32_t step);
 msg::TcpPose tcp_message(const SimWorld& world);
 void fill_observation(SimWorld& world, const msg::StepKey& key, msg::Observation& out);
-msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& key, const StepOutcome& outcome);
+msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& key, const task::StepOutcome& outcome);
 // vpf/path_state: the measured TCP relative to the path, for the observation of `key`.
 msg::PathState path_state_message(const SimWorld& world, const msg::StepKey& key);
 msg::RobotState robot_state_message(const SimWorld& world, const msg::StepKey& key);

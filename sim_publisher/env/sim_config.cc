@@ -1,5 +1,7 @@
 #include "sim_publisher/env/sim_config.h"
 
+#include "task/episode_tracker.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,9 +9,7 @@
 namespace vpf::sim {
 
 uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size_t waypoint_count) {
-  if (config.max_steps) return config.max_steps;
-  const double by_length = std::ceil(3.0 * path_length_m / kUsualStep_m);
-  return static_cast<uint32_t>(std::max(by_length, static_cast<double>(waypoint_count + 10)));
+  return config.max_steps ? config.max_steps : task::default_max_steps(path_length_m, waypoint_count);
 }
 
 const char* heading_name(HeadingMode heading) {

@@ -90,13 +90,8 @@ struct SimConfig {
   bool quiet = false;
 };
 
-// The step limit of an episode [ours]: config.max_steps when set, else three times the steps
-// a policy moving at the usual speed needs, 3 x length / kUsualStep_m (15 mm: the training
-// path's mean waypoint spacing, what SL policies learn to advance per step), and never fewer
-// than waypoints + 10, so the expert (one step per waypoint) always has room. Based on the
-// length, not the waypoint count, so a densely or sparsely sampled CSV of the same path
-// gets the same limit, and a slow policy ends at the limit on any path.
-constexpr double kUsualStep_m = 0.015;
+// The step limit of an episode [ours]: config.max_steps when set, else the task's default for
+// the path (task::default_max_steps: 3 x length / 15 mm, at least waypoints + 10).
 uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size_t waypoint_count);
 std::string describe(const SimConfig& config);  // one line per group, for the start banner
 const char* heading_name(HeadingMode heading);   // "fixed", "follow", "action"

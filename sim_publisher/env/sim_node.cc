@@ -50,7 +50,7 @@ const char* reason_text(msg::EndReason reason) {
 
 void print_episode_line(const SimConfig& config, const SimWorld& world, uint32_t episode, double wall_s) {
   if (config.quiet) return;
-  const EpisodeTracker& e = world.episode();
+  const task::EpisodeTracker& e = world.episode();
   std::fprintf(stderr,
                "vpf sim [env %u]: episode %u '%s' %s: %u steps, %s, mean distance %.2f mm, reward %.0f, "
                "energy %.1f J, %.2f s simulated in %.2f s (%.0f steps/s)\n",
@@ -145,7 +145,7 @@ RunSummary run_expert(const SimConfig& config, Participant& participant) {
       const msg::Action action = expert_action_message(world, key, config.camera_frame_actions);
       if (!writers.observation.write(observation) || !actions.write(action)) break;
       frames.write(observation);
-      const StepOutcome outcome = world.apply({action.dx_m(), action.dy_m()}, config.camera_frame_actions, 0.0);
+      const task::StepOutcome outcome = world.apply({action.dx_m(), action.dy_m()}, config.camera_frame_actions, 0.0);
       writers.step_result.write(step_result_message(world, key, outcome));
       writers.robot_state.write(robot_state_message(world, key));
       pace(config, start_ns, summary.steps + step + 1);
@@ -163,7 +163,7 @@ RunSummary run_expert(const SimConfig& config, Participant& participant) {
   return summary;
 }
 
-void RunSummary::add_episode(const EpisodeTracker& episode) {
+void RunSummary::add_episode(const task::EpisodeTracker& episode) {
   const double distance_sum_m = mean_distance_m * steps + episode.mean_distance_m() * episode.steps();
   steps += episode.steps();
   mean_distance_m = steps ? distance_sum_m / steps : 0.0;

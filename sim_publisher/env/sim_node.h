@@ -11,7 +11,7 @@
 // next Observation or Episode END (then it waits for the next reset).
 
 #include "pipeline/participant.h"
-#include "sim_publisher/env/episode_tracker.h"
+#include "task/episode_tracker.h"
 #include "sim_publisher/env/sim_config.h"
 
 namespace vpf::sim {
@@ -26,7 +26,7 @@ struct RunSummary {
   uint64_t stale_actions = 0;   // env mode: actions for a step that was not current
   uint64_t invalid_actions = 0; // env mode: actions with NaN / infinite values, ignored
   uint64_t rejected_resets = 0; // env mode: resets naming a path that could not be loaded
-  void add_episode(const EpisodeTracker& episode);
+  void add_episode(const task::EpisodeTracker& episode);
 };
 
 RunSummary run_expert(const SimConfig& config, Participant& participant);

@@ -12,10 +12,11 @@
 #include "sim_publisher/camera/workbench_randomisation.h"
 #include "sim_publisher/env/blur_camera.h"
 #include "sim_publisher/env/servo_model.h"
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/generated_paths.h"
-#include "sim_publisher/path/path_io.h"
-#include "sim_publisher/path/path_smoothing.h"
+#include "task/path_spec.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/generated_paths.h"
+#include "task/path/path_io.h"
+#include "task/path/path_smoothing.h"
 #include "sim_publisher/robot/kinematics.h"
 
 namespace vpf::sim {
@@ -23,28 +24,30 @@ namespace {
 
 constexpr double kPaperYaw_rad = M_PI / 2;  // image up = workbench +y: the paper's fixed view
 
-bool is_builtin(const std::string& spec) {
-  for (const auto& name : builtin_path_names())
-    if (spec == name) return true;
-  return false;
-}
-
-// A "generated" spec names the path of one seed ("generated:S"); others name themselves.
-std::string resolved_path_spec(const std::string& spec, uint64_t seed) {
-  try {
-    const std::optional<uint64_t> generated = generated_path_seed(spec, seed);
-    return generated ? "generated:" + std::to_string(*generated) : spec;
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
-}
-
-double heading_of_first_segment(const Path& path) {
+double heading_of_first_segment(const task::Path& path) {
   const Eigen::Vector2d d = path.waypoints_m[1] - path.waypoints_m[0];
   return std::atan2(d.y(), d.x());
 }
 
 }  // namespace
+
+task::PathOptions path_options(const SimConfig& config, const SimWorld* world) {
+  task::PathOptions options;
+  options.resample_spacing_m = config.resample_spacing_m;
+  options.smoothing_weight = config.smoothing_weight;
+  // Reach is checked with the paper's camera orientation; other yaws only turn the wrist.
+  if (world) options.limits.reachable = [world](const Eigen::Vector2d& p) { return world->reachable(p, kPaperYaw_rad); };
+  options.context = "for robot " + config.robot;
+  return options;
+}
+
+task::EpisodeRules sim_episode_rules(const SimConfig& config, const task::Path& path, uint32_t max_steps) {
+  task::EpisodeRules rules;
+  rules.off_track_m = config.off_track_m;
+  rules.max_steps = max_steps ? max_steps : effective_max_steps(config, task::path_length_m(path), path.waypoints_m.size());
+  rules.completion_tolerance_m = config.completion_tolerance_m;
+  return rules;
+}
 
 SimWorld::SimWorld(const SimConfig& config)
     : config_(config),
@@ -58,7 +61,7 @@ SimWorld::SimWorld(const SimConfig& config)
   // One simulation is one core: parallel rollouts come from several sims (--env-id).
   cv::setNumThreads(1);
   // Load (and so validate) the configured path now: bad input fails before any DDS wait.
-  loaded_path_spec_ = resolved_path_spec(config_.path, config_.seed);
+  loaded_path_spec_ = task::resolved_path_spec(config_.path, config_.seed);
   path_file_order_ = load_path(loaded_path_spec_);
 }
 
@@ -69,28 +72,7 @@ bool SimWorld::reachable(const Eigen::Vector2d& point_m, double yaw_rad) const {
                              ik_seed_for(model_, placement_, point_m.x(), point_m.y(), yaw_rad));
 }
 
-Path SimWorld::load_path(const std::string& spec) const {
-  PathLimits limits;
-  // Reach is checked with the paper's camera orientation; other yaws only turn the wrist.
-  limits.reachable = [this](const Eigen::Vector2d& p) { return reachable(p, kPaperYaw_rad); };
-  Path path;
-  if (const std::optional<uint64_t> generated = generated_path_seed(spec, 0)) {  // "generated:S" by now
-    path = generated_path(*generated);
-    validate_path(path, limits, "path '" + spec + "' for robot " + config_.robot);
-  } else if (is_builtin(spec)) {
-    path = builtin_path(spec);
-    if (config_.resample_spacing_m > 0) path = resample_path(path, config_.resample_spacing_m);
-    validate_path(path, limits, "built-in path '" + spec + "' for robot " + config_.robot);
-  } else {
-    path = config_.resample_spacing_m > 0 ? load_path_csv(spec, limits, config_.resample_spacing_m)
-                                          : load_path_csv(spec, limits);
-  }
-  if (config_.smoothing_weight > 0) {
-    path = smooth_path(path, config_.smoothing_weight);
-    validate_path(path, limits, spec + " (smoothed)");
-  }
-  return path;
-}
+task::Path SimWorld::load_path(const std::string& spec) const { return task::load_task_path(spec, path_options(config_, this)); }
 
 void SimWorld::rebuild_workbench(uint64_t seed) {
   if (config_.workbench_image) {
@@ -110,14 +92,14 @@ void SimWorld::rebuild_workbench(uint64_t seed) {
 }
 
 void SimWorld::begin_episode(const std::string& requested_spec, int direction, uint64_t seed, uint32_t max_steps) {
-  const std::string path_spec = resolved_path_spec(requested_spec, seed);  // "generated": this episode's draw
+  const std::string path_spec = task::resolved_path_spec(requested_spec, seed);  // "generated": this episode's draw
   const bool new_path = path_spec != loaded_path_spec_ || !has_camera();
   if (path_spec != loaded_path_spec_) {
     path_file_order_ = load_path(path_spec);
     loaded_path_spec_ = path_spec;
   }
   direction_ = direction < 0 ? -1 : +1;
-  path_ = direction_ > 0 ? path_file_order_ : reversed(path_file_order_);
+  path_ = direction_ > 0 ? path_file_order_ : task::reversed(path_file_order_);
   if (new_path || config_.randomisation.enabled || !has_camera()) {
     if (new_path && !config_.workbench_image) texture_.reset();
     rebuild_workbench(seed);
@@ -132,12 +114,7 @@ void SimWorld::begin_episode(const std::string& requested_spec, int direction, u
   next_waypoint_ = 1;
   if (realistic_) begin_realism(seed);
 
-  EpisodeRules rules;
-  rules.off_track_m = config_.off_track_m;
-  rules.max_steps =
-      max_steps ? max_steps : effective_max_steps(config_, path_length_m(path_), path_.waypoints_m.size());
-  rules.completion_tolerance_m = config_.completion_tolerance_m;
-  tracker_.begin(path_, rules, start);
+  tracker_.begin(path_, sim_episode_rules(config_, path_, max_steps), start);
 }
 
 void SimWorld::move_robot_to(const PlanarPose& pose) {
@@ -158,9 +135,9 @@ void SimWorld::observe(uint8_t* rgb_out) {
                   config_.camera.noise_sd > 0 ? &noise_rng_ : nullptr);
 }
 
-StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
+task::StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
   if (realistic_) return apply_realistic(step_m, camera_frame, dyaw_rad);
-  const Eigen::Vector2d step_workbench = camera_frame ? camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
+  const Eigen::Vector2d step_workbench = camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
   const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
   const IkResult ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_command_);
   // Out of reach: the robot stays at its last reachable set-point (the episode rules
@@ -192,7 +169,7 @@ void SimWorld::stop_episode() { tracker_.stop(); }
 Eigen::Vector2d SimWorld::expert_step(bool camera_frame) const {
   const size_t target = std::min(next_waypoint_, path_.waypoints_m.size() - 1);
   const Eigen::Vector2d step = path_.waypoints_m[target] - commanded_tcp_.position_m();
-  return camera_frame ? workbench_to_camera(step, commanded_tcp_.yaw_rad) : step;
+  return camera_frame ? task::workbench_to_camera(step, commanded_tcp_.yaw_rad) : step;
 }
 
 PlanarPose SimWorld::perturbed_pose(double lateral_m, double dyaw_rad) const {
@@ -219,7 +196,7 @@ void SimWorld::observe_at(const PlanarPose& pose, uint8_t* rgb_out) {
 Eigen::Vector2d SimWorld::expert_step_from(const PlanarPose& pose, bool camera_frame) const {
   const size_t target = std::min(next_waypoint_, path_.waypoints_m.size() - 1);
   const Eigen::Vector2d step = path_.waypoints_m[target] - pose.position_m();
-  return camera_frame ? workbench_to_camera(step, pose.yaw_rad) : step;
+  return camera_frame ? task::workbench_to_camera(step, pose.yaw_rad) : step;
 }
 
 bool SimWorld::expert_done() const {

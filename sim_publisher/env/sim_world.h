@@ -24,14 +24,15 @@
 #include <Eigen/Core>
 
 #include "sim_publisher/env/camera_effects.h"
-#include "sim_publisher/env/episode_tracker.h"
 #include "sim_publisher/env/pose_history.h"
 #include "sim_publisher/env/sim_config.h"
 #include "sim_publisher/env/tcp_motion.h"
-#include "sim_publisher/path/path.h"
 #include "sim_publisher/robot/bullet_robot.h"
 #include "sim_publisher/robot/placement.h"
 #include "sim_publisher/robot/robot_model.h"
+#include "task/episode_tracker.h"
+#include "task/path/path.h"
+#include "task/path_spec.h"
 
 namespace vpf::sim {
 
@@ -44,6 +45,13 @@ struct AxisState {  // one control step's joint readings, from Bullet
   JointVector position_rad, velocity_rad_s, torque_nm, power_w;
 };
 
+class SimWorld;
+
+// How the sim loads a path (resampling, smoothing, and with `world` the robot's reach).
+task::PathOptions path_options(const SimConfig& config, const SimWorld* world);
+// The episode rules the sim scores with: max_steps 0 = the config's limit for this path.
+task::EpisodeRules sim_episode_rules(const SimConfig& config, const task::Path& path, uint32_t max_steps);
+
 class SimWorld {
  public:
   explicit SimWorld(const SimConfig& config);  // loads the robot; throws on a bad URDF
@@ -55,7 +63,7 @@ class SimWorld {
   void begin_episode(const std::string& path_spec, int direction, uint64_t seed, uint32_t max_steps = 0);
 
   void observe(uint8_t* rgb_out);  // 64 x 64 x 3 RGB at the current TCP pose
-  StepOutcome apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
+  task::StepOutcome apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
   void stop_episode();  // ends a running episode as END_STOPPED (reset / shutdown)
 
   // The expert's label for the current state: the step to the next waypoint (from the goal).
@@ -77,8 +85,8 @@ class SimWorld {
   bool realistic() const { return realistic_; }       // config.realism is not ideal
   double tcp_height_m() const;
   const AxisState& axes() const { return axes_; }
-  const EpisodeTracker& episode() const { return tracker_; }
-  const Path& path() const { return path_; }
+  const task::EpisodeTracker& episode() const { return tracker_; }
+  const task::Path& path() const { return path_; }
   int direction() const { return direction_; }
   int64_t sim_time_ns() const;
   const SimConfig& config() const { return config_; }
@@ -86,7 +94,7 @@ class SimWorld {
   bool reachable(const Eigen::Vector2d& point_m, double yaw_rad) const;
 
  private:
-  Path load_path(const std::string& path_spec) const;
+  task::Path load_path(const std::string& path_spec) const;
   void rebuild_workbench(uint64_t seed);
   void move_robot_to(const PlanarPose& pose);
   bool has_camera() const { return camera_ || blur_camera_; }
@@ -94,7 +102,7 @@ class SimWorld {
   double step_start_s() const;                 // sim time at the start of the next step
   // Realism (sim_world_realism.cc).
   void begin_realism(uint64_t seed);
-  StepOutcome apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
+  task::StepOutcome apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
   void observe_realistic(const PlanarPose& shift, uint8_t* rgb_out);
   int servo_cycles() const;
 
@@ -104,7 +112,7 @@ class SimWorld {
   std::unique_ptr<BulletRobot> bullet_;
   JointVector q_command_;
   std::string loaded_path_spec_;
-  Path path_file_order_, path_;
+  task::Path path_file_order_, path_;
   int direction_ = +1;
   std::unique_ptr<WorkbenchTexture> texture_;
   std::unique_ptr<TcpCamera> camera_;
@@ -112,7 +120,7 @@ class SimWorld {
   PlanarPose commanded_tcp_, measured_tcp_;
   size_t next_waypoint_ = 1;
   AxisState axes_;
-  EpisodeTracker tracker_;
+  task::EpisodeTracker tracker_;
   // Realism state (unused when ideal).
   bool realistic_ = false;
   std::unique_ptr<ServoModel> servo_;

@@ -34,10 +34,10 @@ void SimWorld::begin_realism(uint64_t seed) {
   lighting_ = draw_lighting(r, config_.camera.brightness_gain, rng);
 }
 
-StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
+task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
   // The step is added to the goal, chained from the previous goal as the robot gateway does
   // while the TCP still moves. An unreachable goal is not taken (the TCP stops short).
-  const Eigen::Vector2d step_workbench = camera_frame ? camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
+  const Eigen::Vector2d step_workbench = camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
   const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
   const IkResult goal_ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_goal_);
   if (goal_ik.converged) {

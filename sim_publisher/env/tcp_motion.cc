@@ -8,14 +8,6 @@
 
 namespace vpf::sim {
 
-Eigen::Vector2d camera_to_workbench(const Eigen::Vector2d& step_camera_m, double yaw_rad) {
-  return step_camera_m.x() * image_right(yaw_rad) + step_camera_m.y() * image_up(yaw_rad);
-}
-
-Eigen::Vector2d workbench_to_camera(const Eigen::Vector2d& step_workbench_m, double yaw_rad) {
-  return {step_workbench_m.dot(image_right(yaw_rad)), step_workbench_m.dot(image_up(yaw_rad))};
-}
-
 Eigen::Vector2d limit_step(const Eigen::Vector2d& step_m, double max_step_m) {
   const double length_m = step_m.norm();
   if (!(length_m > max_step_m)) return step_m;

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include "sim_publisher/env/sim_config.h"
+#include "task/camera_frame.h"  // camera_to_workbench, workbench_to_camera
 
 namespace vpf::sim {
 
@@ -15,10 +16,6 @@ struct PlanarPose {  // TCP on the workbench; yaw = heading of the camera's imag
   double x_m = 0, y_m = 0, yaw_rad = 0;
   Eigen::Vector2d position_m() const { return {x_m, y_m}; }
 };
-
-// Camera frame: x along image right, y along image up (see camera_config.h).
-Eigen::Vector2d camera_to_workbench(const Eigen::Vector2d& step_camera_m, double yaw_rad);
-Eigen::Vector2d workbench_to_camera(const Eigen::Vector2d& step_workbench_m, double yaw_rad);
 
 // Shortens a step longer than max_step_m, keeping its direction.
 Eigen::Vector2d limit_step(const Eigen::Vector2d& step_m, double max_step_m);

@@ -11,7 +11,7 @@
 
 #include "pipeline/writer.h"
 #include "sim_publisher/env/messages.h"
-#include "sim_publisher/path/builtin_paths.h"
+#include "task/path/builtin_paths.h"
 #include "tests/integration/child_process.h"
 #include "tests/integration/dds_test_support.h"
 
@@ -74,7 +74,7 @@ TEST(SimEnvLockstep, DrivenStepByStepToThePathEnd) {
   reset.mode(msg::MODE_EVAL);
   ASSERT_TRUE(commands.write(reset));
 
-  const sim::Path path = sim::builtin_test_path();
+  const task::Path path = task::builtin_test_path();
   std::vector<uint32_t> other_envs;
   uint32_t steps = 0;
   for (;; ++steps) {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "pipeline/writer.h"
-#include "sim_publisher/path/builtin_paths.h"
+#include "task/path/builtin_paths.h"
 #include "tests/integration/child_process.h"
 #include "tests/integration/dds_test_support.h"
 
@@ -29,7 +29,7 @@ TEST(SimExpertDelivery, TestPathEpisodeArrivesCompleteAndInOrder) {
   Reader<msg::Episode> episodes(participant);
 
   ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", "test", "--domain", domain_arg(kDomain), "--quiet"});
-  const size_t expected_steps = sim::builtin_test_path().waypoints_m.size() - 1;  // 145
+  const size_t expected_steps = task::builtin_test_path().waypoints_m.size() - 1;  // 145
 
   std::vector<Sample<msg::Observation>> obs;
   std::vector<Sample<msg::Action>> act;

@@ -57,7 +57,7 @@ TEST(CameraBuffers, RenderReusesItsBuffersAfterWarmUp) {
   WorkbenchRandomisation random;
   random.enabled = true;
   const WorkbenchTexture texture = randomised_workbench(
-      Path{"wave", {{-0.5, 0.0}, {0.0, 0.2}, {0.5, -0.2}}}, WorkbenchStyle{}, random, rng);
+      task::Path{"wave", {{-0.5, 0.0}, {0.0, 0.2}, {0.5, -0.2}}}, WorkbenchStyle{}, random, rng);
   const std::vector<Pose> poses = trajectory(200);
 
   struct Case { const char* name; int supersample; double gain, noise; };

@@ -32,7 +32,7 @@ TEST(CameraGeometry, ProjectionFollowsTheConventionAndInverts) {
 }
 
 TEST(CameraGeometry, BadConfigsAreRejected) {
-  const WorkbenchTexture texture = draw_workbench(Path{"line", {{0.0, -0.1}, {0.0, 0.1}}}, WorkbenchStyle{});
+  const WorkbenchTexture texture = draw_workbench(task::Path{"line", {{0.0, -0.1}, {0.0, 0.1}}}, WorkbenchStyle{});
   for (auto change : {+[](CameraConfig& c) { c.footprint_m = 0; }, +[](CameraConfig& c) { c.resolution_px = 0; },
                       +[](CameraConfig& c) { c.supersample = 0; }, +[](CameraConfig& c) { c.noise_sd = -1; },
                       +[](CameraConfig& c) { c.brightness_gain = -0.1; }}) {
@@ -49,15 +49,15 @@ TEST(CameraGeometry, BadConfigsAreRejected) {
 
 TEST(CameraGeometry, UpAndRightAreARightHandedViewFromAbove) {
   for (double yaw : {0.0, 0.5, kPi / 2, -2.0}) {
-    const Eigen::Vector2d up = image_up(yaw), right = image_right(yaw);
+    const Eigen::Vector2d up = task::image_up(yaw), right = task::image_right(yaw);
     EXPECT_NEAR(up.norm(), 1.0, 1e-12);
     EXPECT_NEAR(up.dot(right), 0.0, 1e-12);
     // right × up = +z: turning from image right to image up is counter-clockwise seen from
     // above, as from x to y, so the image is not mirrored.
     EXPECT_NEAR(right.x() * up.y() - right.y() * up.x(), 1.0, 1e-12);
   }
-  EXPECT_TRUE(image_up(kPi / 2).isApprox(Eigen::Vector2d{0, 1}, 1e-12));
-  EXPECT_TRUE(image_right(kPi / 2).isApprox(Eigen::Vector2d{1, 0}, 1e-12));
+  EXPECT_TRUE(task::image_up(kPi / 2).isApprox(Eigen::Vector2d{0, 1}, 1e-12));
+  EXPECT_TRUE(task::image_right(kPi / 2).isApprox(Eigen::Vector2d{1, 0}, 1e-12));
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 namespace vpf::sim {
 namespace {
 
-const Path kPath{"diagonal", {{-0.3, -0.3}, {0.0, 0.0}, {0.3, 0.1}}};
+const task::Path kPath{"diagonal", {{-0.3, -0.3}, {0.0, 0.0}, {0.3, 0.1}}};
 
 WorkbenchRandomisation on() {
   WorkbenchRandomisation r;
@@ -88,7 +88,7 @@ TEST(CameraRandomisation, GrainAndLightingVaryTheBackground) {
   random.background_jitter = random.line_jitter = 0;
   random.distractor_count = 0;
   std::mt19937 rng(3);
-  const WorkbenchTexture t = randomised_workbench(Path{"none", {}}, WorkbenchStyle{}, random, rng);
+  const WorkbenchTexture t = randomised_workbench(task::Path{"none", {}}, WorkbenchStyle{}, random, rng);
   cv::Scalar mean, sd;
   cv::meanStdDev(t.rgb(cv::Rect(600, 500, 8, 8)), mean, sd);  // small patch: mostly grain
   EXPECT_GT(sd[1], 2.0);

@@ -49,8 +49,8 @@ Blob blob(const Frame& f) {
   return b;
 }
 
-Path straight(Eigen::Vector2d a, Eigen::Vector2d b) { return Path{"straight", {a, b}}; }
-Path vertical_line(double x) { return straight({x, -0.4}, {x, 0.4}); }
+task::Path straight(Eigen::Vector2d a, Eigen::Vector2d b) { return task::Path{"straight", {a, b}}; }
+task::Path vertical_line(double x) { return straight({x, -0.4}, {x, 0.4}); }
 
 const WorkbenchStyle kStyle{};
 const CameraConfig kConfig{};
@@ -103,7 +103,7 @@ TEST(CameraRender, LineAlongXIsHorizontalAtYawHalfPiAndVerticalAtYawZero) {
 
 TEST(CameraRender, DotAppearsAtProjectedPositionForAnyPose) {
   const Eigen::Vector2d dot_m{0.02, 0.01};
-  const TcpCamera camera(draw_workbench(Path{"dot", {dot_m}}, kStyle), kConfig);
+  const TcpCamera camera(draw_workbench(task::Path{"dot", {dot_m}}, kStyle), kConfig);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> offset(-0.025, 0.025), yaw(-kPi, kPi);
   for (int i = 0; i < 20; ++i) {

@@ -34,7 +34,7 @@ class TempDir {
 };
 
 TEST(CameraWorkbench, DrawnTextureIsCentredAndScaled) {
-  const WorkbenchTexture t = draw_workbench(Path{"empty", {}}, WorkbenchStyle{});
+  const WorkbenchTexture t = draw_workbench(task::Path{"empty", {}}, WorkbenchStyle{});
   EXPECT_EQ(t.rgb.cols, 1200);
   EXPECT_EQ(t.rgb.rows, 1040);
   EXPECT_EQ(t.rgb.type(), CV_8UC3);
@@ -49,7 +49,7 @@ TEST(CameraWorkbench, DrawnTextureIsCentredAndScaled) {
 TEST(CameraWorkbench, LineHasExactWidthColourAndRoundCaps) {
   WorkbenchStyle style;
   style.line_width_m = 0.0045;  // 4.5 px: not a whole number of pixels
-  const WorkbenchTexture t = draw_workbench(Path{"l", {{-0.1, 0.0}, {0.1, 0.0}, {0.1, 0.1}}}, style);
+  const WorkbenchTexture t = draw_workbench(task::Path{"l", {{-0.1, 0.0}, {0.1, 0.0}, {0.1, 0.1}}}, style);
   const cv::Vec3b line = style.line_rgb, bg = style.background_rgb;
   auto weight = [&](int col, int row) {
     return (bg[1] - t.rgb.at<cv::Vec3b>(row, col)[1]) / double(bg[1] - line[1]);
@@ -73,8 +73,8 @@ TEST(CameraWorkbench, LineHasExactWidthColourAndRoundCaps) {
 TEST(CameraWorkbench, BadStylesAndPathsAreRejected) {
   WorkbenchStyle style;
   style.line_width_m = 0;
-  EXPECT_THROW(draw_workbench(Path{}, style), std::invalid_argument);
-  EXPECT_THROW(draw_workbench(Path{"nan", {{std::nan(""), 0.0}}}, WorkbenchStyle{}), std::invalid_argument);
+  EXPECT_THROW(draw_workbench(task::Path{}, style), std::invalid_argument);
+  EXPECT_THROW(draw_workbench(task::Path{"nan", {{std::nan(""), 0.0}}}, WorkbenchStyle{}), std::invalid_argument);
 }
 
 TEST(CameraWorkbench, LoadErrorsNameTheFile) {

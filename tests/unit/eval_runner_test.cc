@@ -14,7 +14,7 @@
 #include "pipeline/errors.h"
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/env/sim_world.h"
-#include "sim_publisher/path/path_io.h"
+#include "task/path/path_io.h"
 #include "trainer/eval/eval_figures.h"
 #include "trainer/report/eval_json.h"
 
@@ -22,15 +22,15 @@ namespace vpf::eval {
 namespace {
 
 // A straight line along x, 60 cm, waypoints 1 cm apart.
-sim::Path straight_line() {
-  sim::Path path{"straight", {}};
+task::Path straight_line() {
+  task::Path path{"straight", {}};
   for (int i = 0; i <= 60; ++i) path.waypoints_m.emplace_back(-0.3 + 0.01 * i, 0.05);
   return path;
 }
 
 std::string straight_line_csv() {
   const std::string file = ::testing::TempDir() + "/vpf_eval_straight.csv";
-  sim::save_path_csv(straight_line(), file);
+  task::save_path_csv(straight_line(), file);
   return file;
 }
 

@@ -11,8 +11,8 @@
 namespace vpf::gateway {
 namespace {
 
-sim::Path wavy_line(size_t n) {
-  sim::Path path{"wavy", {}};
+task::Path wavy_line(size_t n) {
+  task::Path path{"wavy", {}};
   for (size_t i = 0; i < n; ++i) path.waypoints_m.emplace_back(-0.3 + 0.01 * i, 0.02 * std::sin(0.2 * i));
   return path;
 }
@@ -64,7 +64,7 @@ TEST(KrlExport, StructureSpeedAndOneLinPerPoint) {
 }
 
 TEST(KrlExport, SmoothingRemovesJitterButKeepsTheEnds) {
-  sim::Path jittery = wavy_line(80);
+  task::Path jittery = wavy_line(80);
   for (size_t i = 1; i + 1 < jittery.waypoints_m.size(); ++i) jittery.waypoints_m[i].y() += (i % 2 ? 0.002 : -0.002);
   KrlExportOptions options;
   options.smoothing_weight = 5.0;

@@ -5,11 +5,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/path_geometry.h"
-#include "sim_publisher/path/path_validation.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/path_geometry.h"
+#include "task/path/path_validation.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 double point_segment_distance(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
@@ -150,4 +150,4 @@ TEST(BuiltinPaths, ReversedRunsTheOtherWay) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/extra_paths.h"
-#include "sim_publisher/path/path_geometry.h"
-#include "sim_publisher/path/path_validation.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/extra_paths.h"
+#include "task/path/path_geometry.h"
+#include "task/path/path_validation.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 // Sum of heading changes along the path (rad, signed) and the tightest turn radius.
@@ -62,4 +62,4 @@ TEST(ExtraPaths, UnknownNameListsTheValidOnes) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim_publisher/path/generated_paths.h"
-#include "sim_publisher/path/path_geometry.h"
+#include "task/path/generated_paths.h"
+#include "task/path/path_geometry.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 double turn_rad(const Path& p, size_t i) {  // heading change at waypoint i
@@ -69,4 +69,4 @@ TEST(PathGenerated, EveryDrawKeepsTheRules) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

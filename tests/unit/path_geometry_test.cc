@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/path_geometry.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/path_geometry.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 const Path kLine{"line", {{0.0, 0.0}, {1.0, 0.0}}};
@@ -160,4 +160,4 @@ TEST(PathGeometry, AgreesWithDenseSamplingOnTheTrainingPath) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -8,10 +8,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/path_io.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/path_io.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 using testing::HasSubstr;
@@ -206,4 +206,4 @@ TEST_F(PathIoTest, SparseFileCanBeResampledOnLoad) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

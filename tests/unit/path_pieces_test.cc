@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_publisher/path/path_pieces.h"
+#include "task/path/path_pieces.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 TEST(PathPieces, LinesAreSampledAtEqualSpacingWithJunctionsKept) {
@@ -53,4 +53,4 @@ TEST(PathPieces, RejectsGapsAndTooFewSteps) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_publisher/path/reward.h"
+#include "task/path/reward.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 TEST(StepReward, PaperBands) {
@@ -62,4 +62,4 @@ TEST(StepReward, RejectsImpossibleDistances) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

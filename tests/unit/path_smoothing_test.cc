@@ -6,10 +6,10 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "sim_publisher/path/path_geometry.h"
-#include "sim_publisher/path/path_smoothing.h"
+#include "task/path/path_geometry.h"
+#include "task/path/path_smoothing.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 // Sum of squared second differences: the curvature term the smoother penalises.
@@ -152,4 +152,4 @@ TEST(SmoothPath, HandlesTwentyThousandPoints) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -11,15 +11,15 @@ namespace {
 
 TEST(TcpMotion, CameraFrameAtPaperYawIsTheWorkbenchFrame) {
   const Eigen::Vector2d step(0.01, 0.02);
-  EXPECT_TRUE(camera_to_workbench(step, M_PI / 2).isApprox(step, 1e-12));
+  EXPECT_TRUE(task::camera_to_workbench(step, M_PI / 2).isApprox(step, 1e-12));
 }
 
 TEST(TcpMotion, ForwardInTheCameraFrameIsTheHeading) {
   const double yaw = 0.3;
-  const Eigen::Vector2d forward = camera_to_workbench({0.0, 0.01}, yaw);
+  const Eigen::Vector2d forward = task::camera_to_workbench({0.0, 0.01}, yaw);
   EXPECT_NEAR(forward.x(), 0.01 * std::cos(yaw), 1e-12);
   EXPECT_NEAR(forward.y(), 0.01 * std::sin(yaw), 1e-12);
-  const Eigen::Vector2d back = workbench_to_camera(forward, yaw);
+  const Eigen::Vector2d back = task::workbench_to_camera(forward, yaw);
   EXPECT_NEAR(back.x(), 0.0, 1e-12);
   EXPECT_NEAR(back.y(), 0.01, 1e-12);
 }

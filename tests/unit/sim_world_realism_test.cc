@@ -8,8 +8,8 @@
 
 #include "sim_publisher/env/pose_history.h"
 #include "sim_publisher/env/sim_world.h"
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/path_io.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/path_io.h"
 
 namespace vpf::sim {
 namespace {
@@ -35,7 +35,7 @@ Digest expert_run(const SimConfig& config, const std::string& path, int directio
   for (int k = 0; k < steps && !world.episode().ended(); ++k) {
     world.observe(rgb.data());
     d.images.insert(d.images.end(), rgb.begin(), rgb.end());
-    const StepOutcome o = world.apply(world.expert_step(true), true, 0.0);
+    const task::StepOutcome o = world.apply(world.expert_step(true), true, 0.0);
     d.numbers.insert(d.numbers.end(), {o.distance_m, o.reward, o.progress, world.tcp().x_m, world.tcp().y_m,
                                        world.tcp().yaw_rad, world.axes().power_w.sum()});
   }
@@ -107,14 +107,14 @@ TEST(SimWorldRealism, ExpertModeEndsWithThePathCompleteAfterSettling) {
   config.path = "test";
   SimWorld world(config);
   world.begin_episode("test", -1, 1);
-  StepOutcome outcome;
+  task::StepOutcome outcome;
   uint32_t steps = 0;
   while (!world.expert_done()) {  // the loop of `vpf sim --mode expert`
     outcome = world.apply(world.expert_step(true), true, 0.0);
     ++steps;
   }
   EXPECT_EQ(outcome.reason, msg::END_PATH_COMPLETE);
-  const size_t waypoint_steps = builtin_test_path().waypoints_m.size() - 1;
+  const size_t waypoint_steps = task::builtin_test_path().waypoints_m.size() - 1;
   EXPECT_GE(steps, waypoint_steps);
   EXPECT_LE(steps, waypoint_steps + 5);  // a few zero steps while the TCP settles
   std::printf("expert mode, kr6-rsi test -x: %u steps for %zu waypoint steps\n", steps, waypoint_steps);
@@ -123,9 +123,9 @@ TEST(SimWorldRealism, ExpertModeEndsWithThePathCompleteAfterSettling) {
 TEST(SimWorldRealism, TheKr6UnderKr6RsiFollowsTheTestPathSqueezedIntoItsReach) {
   // The profile leaves the kinematic model alone: the KR6 reaches only 1.0 x 0.44 m.
   const std::string file = ::testing::TempDir() + "/vpf_kr6_realism_path.csv";
-  Path squeezed = builtin_test_path();
+  task::Path squeezed = task::builtin_test_path();
   for (auto& p : squeezed.waypoints_m) p.y() *= 0.5;
-  save_path_csv(squeezed, file);
+  task::save_path_csv(squeezed, file);
   SimConfig config = with_realism("kr6-rsi");
   config.robot = "kr6r900";
   config.path = file;
@@ -162,7 +162,7 @@ TEST(SimWorldRealism, TheMountShiftsAndTurnsTheView) {
   mounted.begin_episode("test", +1, 1);
   ideal.begin_episode("test", +1, 1);
   const PlanarPose tcp = ideal.tcp();
-  const Eigen::Vector2d right = camera_to_workbench({0.003, 0.0}, tcp.yaw_rad);
+  const Eigen::Vector2d right = task::camera_to_workbench({0.003, 0.0}, tcp.yaw_rad);
   std::vector<uint8_t> seen(12288), expected(12288);
   mounted.observe(seen.data());
   ideal.observe_at({tcp.x_m + right.x(), tcp.y_m + right.y(), tcp.yaw_rad + 0.02}, expected.data());

@@ -8,8 +8,8 @@
 
 #include "pipeline/errors.h"
 
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/path_io.h"
+#include "task/path/builtin_paths.h"
+#include "task/path/path_io.h"
 
 namespace vpf::sim {
 namespace {
@@ -27,9 +27,9 @@ class SimWorldExpert : public ::testing::TestWithParam<WorldCase> {};
 std::string path_for(const std::string& robot) {
   if (robot != "kr6r900") return "test";
   const std::string file = ::testing::TempDir() + "/vpf_kr6_test_path.csv";
-  Path squeezed = builtin_test_path();
+  task::Path squeezed = task::builtin_test_path();
   for (auto& p : squeezed.waypoints_m) p.y() *= 0.5;
-  save_path_csv(squeezed, file);
+  task::save_path_csv(squeezed, file);
   return file;
 }
 
@@ -43,13 +43,13 @@ TEST_P(SimWorldExpert, FollowsTheTestPathWithinAMillimetre) {
   for (int direction : {+1, -1}) {
     world.begin_episode(config.path, direction, 1);
     double worst_m = 0;
-    StepOutcome outcome;
+    task::StepOutcome outcome;
     while (!world.expert_done()) {
       outcome = world.apply(world.expert_step(config.camera_frame_actions), config.camera_frame_actions, 0.0);
       worst_m = std::max(worst_m, outcome.distance_m);
     }
     EXPECT_EQ(outcome.reason, msg::END_PATH_COMPLETE);
-    EXPECT_EQ(world.episode().steps(), builtin_test_path().waypoints_m.size() - 1);
+    EXPECT_EQ(world.episode().steps(), task::builtin_test_path().waypoints_m.size() - 1);
     EXPECT_LT(world.episode().mean_distance_m(), 0.5e-3) << "direction " << direction;
     EXPECT_LT(worst_m, 2e-3) << "direction " << direction;
     EXPECT_GT(world.episode().energy_j(), 0.0);
@@ -70,7 +70,7 @@ TEST(SimWorld, ClosedLoopFromMeasuredPoseStaysOnThePath) {
   SimConfig config;
   SimWorld world(config);
   world.begin_episode("test", +1, 1);
-  const Path path = builtin_test_path();
+  const task::Path path = task::builtin_test_path();
   double worst_m = 0;
   for (size_t i = 1; i < path.waypoints_m.size(); ++i) {
     const Eigen::Vector2d step = path.waypoints_m[i] - world.tcp().position_m();
@@ -105,7 +105,7 @@ TEST(SimWorld, GeneratedPathsChangePerEpisodeAndAreFollowed) {
     for (int direction : {+1, -1}) {
       world.begin_episode("generated", direction, seed);
       names.insert(world.path().name);
-      StepOutcome outcome;
+      task::StepOutcome outcome;
       while (!world.expert_done()) outcome = world.apply(world.expert_step(true), true, 0.0);
       EXPECT_EQ(outcome.reason, msg::END_PATH_COMPLETE) << "seed " << seed << " direction " << direction;
       EXPECT_LT(world.episode().mean_distance_m(), 0.5e-3);
@@ -128,16 +128,21 @@ TEST(SimWorld, UnknownRobotAndBadPathAreRefused) {
   SimConfig too_wide;  // the KR6 does not reach the full test path
   too_wide.robot = "kr6r900";
   too_wide.path = "test";
-  EXPECT_THROW(SimWorld{too_wide}, PathError);
+  try {
+    SimWorld world{too_wide};
+    ADD_FAILURE() << "the KR6 was given a path it cannot reach";
+  } catch (const InputError& e) {  // bad input, one message naming the path, robot and waypoint
+    EXPECT_NE(std::string(e.what()).find("built-in path 'test' for robot kr6r900: waypoint"), std::string::npos) << e.what();
+  }
 }
 
 // Corrective supervision: a pose pushed beside the path is labelled with the step back to
 // the next waypoint, and its picture shows the line shifted the other way.
 TEST(SimWorldCorrective, PerturbedPoseIsLabelledBackToThePath) {
   const std::string file = ::testing::TempDir() + "/vpf_corrective_line.csv";
-  Path line{"line", {}};
+  task::Path line{"line", {}};
   for (int i = 0; i <= 40; ++i) line.waypoints_m.push_back({-0.3 + 0.015 * i, 0.0});
-  save_path_csv(line, file);
+  task::save_path_csv(line, file);
   SimConfig config;
   config.path = file;
   config.heading = HeadingMode::fixed;

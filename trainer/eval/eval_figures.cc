@@ -29,7 +29,7 @@ report::Curve error_along(const RunTrace* trace) {
 
 }  // namespace
 
-EvalFigureFiles write_eval_figures(const sim::Path& path, const std::vector<RunTrace>& traces,
+EvalFigureFiles write_eval_figures(const task::Path& path, const std::vector<RunTrace>& traces,
                                    const std::string& out_dir, const std::string& prefix) {
   const RunTrace* plus = first_run(traces, "+x");
   const RunTrace* minus = first_run(traces, "-x");

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 #include "trainer/eval/eval_runner.h"
 
 namespace vpf::eval {
@@ -19,7 +19,7 @@ struct EvalFigureFiles {  // what was written; empty where no run of that direct
 // PREFIX_power_-x.png into `out_dir` (which must exist). Along the path, both directions
 // are placed by their position measured from the +x start, so the two curves line up.
 // Throws std::runtime_error when a file cannot be written.
-EvalFigureFiles write_eval_figures(const sim::Path& path, const std::vector<RunTrace>& traces,
+EvalFigureFiles write_eval_figures(const task::Path& path, const std::vector<RunTrace>& traces,
                                    const std::string& out_dir, const std::string& prefix);
 
 }  // namespace vpf::eval

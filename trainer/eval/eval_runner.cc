@@ -79,7 +79,7 @@ RunTrace EvalRunner::run_one(const Policy& policy, int direction, uint64_t seed)
     if (!step.allFinite())
       throw InputError("eval: the policy returned a non-finite step at step " +
                        std::to_string(world.episode().steps()));
-    const sim::StepOutcome outcome = world.apply(step, camera_frame, 0.0);
+    const task::StepOutcome outcome = world.apply(step, camera_frame, 0.0);
     previous_step_m = step;
     trace.x_m.push_back(world.tcp().x_m);
     trace.y_m.push_back(world.tcp().y_m);
@@ -88,7 +88,7 @@ RunTrace EvalRunner::run_one(const Policy& policy, int direction, uint64_t seed)
     trace.time_s.push_back(world.episode().duration_s());
     for (int axis = 0; axis < sim::kRobotDof; ++axis) trace.axis_power_w[axis].push_back(world.axes().power_w[axis]);
   }
-  const sim::EpisodeTracker& episode = world.episode();
+  const task::EpisodeTracker& episode = world.episode();
   report::EvalRun& run = trace.run;
   run.direction = direction_name(direction);
   run.mean_error_mm = episode.mean_distance_m() * 1e3;

@@ -18,9 +18,7 @@
 #include "sim_publisher/env/sim_world.h"
 #include "trainer/eval/eval_figures.h"
 #include "sim_publisher/env/realism.h"
-#include "sim_publisher/path/builtin_paths.h"
-#include "sim_publisher/path/generated_paths.h"
-#include "sim_publisher/path/path_io.h"
+#include "task/path_spec.h"
 #include "trainer/policy/checkpoint_frame.h"
 #include "trainer/policy/checkpoint_policy.h"
 #include "trainer/policy/env_eval_runner.h"
@@ -123,7 +121,7 @@ std::vector<eval::RunTrace> run_each(const EvalRequest& request,
 // The JSON, the summary and the figures, alike for both modes. `file_order` is the path in
 // file order (+x): the figures place both directions along it.
 int report_runs(const EvalRequest& request, report::EvalResult result, const std::vector<eval::RunTrace>& traces,
-                const sim::Path& file_order) {
+                const task::Path& file_order) {
   if (!request.json_file.empty()) report::write_eval_json(result, request.json_file);
   std::fputs(format_eval_summary(result).c_str(), stdout);
   if (result.inference.n > 0)
@@ -140,15 +138,8 @@ int report_runs(const EvalRequest& request, report::EvalResult result, const std
 }
 
 // A path as named in a reset, for the figures only (the env validates it for its robot).
-sim::Path path_for_figures(const std::string& spec) {
-  try {
-    if (const std::optional<uint64_t> seed = sim::generated_path_seed(spec, 0)) return sim::generated_path(*seed);
-    for (const std::string& name : sim::builtin_path_names())
-      if (name == spec) return sim::builtin_path(spec);
-    return sim::load_path_csv(spec);
-  } catch (const std::exception& e) {
-    throw InputError(std::string("--path: ") + e.what());
-  }
+task::Path path_for_figures(const std::string& spec) {
+  return task::load_task_path(task::resolved_path_spec(spec, 0), task::PathOptions{});
 }
 
 // The in-process world against what the checkpoint learnt under: refused when they differ.
@@ -194,12 +185,12 @@ int run_in_process(const EvalRequest& request) {
   result.policy_realism = policy_cell;
   result.env = "in-process";
   if (!request.expert) result.inference = report::latency_of(inference_ms);
-  const sim::Path& last = runner.world().path();
-  return report_runs(request, result, traces, runner.world().direction() > 0 ? last : sim::reversed(last));
+  const task::Path& last = runner.world().path();
+  return report_runs(request, result, traces, runner.world().direction() > 0 ? last : task::reversed(last));
 }
 
 int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
-  const sim::Path file_order = path_for_figures(request.eval.path);
+  const task::Path file_order = path_for_figures(request.eval.path);
   LoadedPolicy loaded = load_policy(request);
   Participant participant(dds);
   DriveEnvOptions options;

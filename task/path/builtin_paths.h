@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "sim_publisher/path/path.h"
-#include "sim_publisher/path/path_pieces.h"
+#include "task/path/path.h"
+#include "task/path/path_pieces.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // Training path, "train": 16 sub-paths of linear and sinusoidal functions joined into one
 // path of exactly 362 waypoints, consecutive waypoints 1-2 cm apart (1.36-1.45 cm).
@@ -47,4 +47,4 @@ Path builtin_path(const std::string& name);
 // The names builtin_path accepts, for help texts and error messages.
 std::vector<std::string> builtin_path_names();
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

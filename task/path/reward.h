@@ -2,7 +2,7 @@
 // The paper's step reward (paper §5, Eq. 9): a function of the TCP's distance to the path
 // alone (Eq. 10; see path_geometry.h for the distance).
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // The paper's acceptable following distance (paper §5): within it the TCP "follows" the path.
 inline constexpr double kAcceptableFollowingDistance_m = 0.02;
@@ -26,4 +26,4 @@ struct RewardTable {
 // a negative or NaN distance (a bug upstream, not a far-away TCP); +inf is "lost".
 double step_reward(double distance_m, const RewardTable& table = RewardTable{});
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

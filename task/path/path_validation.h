@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // A path (or its file) is not usable; what() names the source, the line or waypoint, and
 // the problem, e.g. "bench.csv:7: waypoint 5 (x_m=0.61, y_m=0.1) is outside ...".
@@ -44,4 +44,4 @@ struct PathLimits {
 void validate_path(const Path& path, const PathLimits& limits, const std::string& where,
                    const std::vector<std::size_t>& source_lines = {});
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

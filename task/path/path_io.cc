@@ -1,4 +1,4 @@
-#include "sim_publisher/path/path_io.h"
+#include "task/path/path_io.h"
 
 #include <cerrno>
 #include <charconv>
@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "sim_publisher/path/path_smoothing.h"
+#include "task/path/path_smoothing.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 namespace {
 
@@ -181,4 +181,4 @@ void save_path_csv(const Path& path, const std::string& file) {
   if (!out) throw PathError(file + ": cannot write path file: " + std::strerror(errno));
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // A sub-path: p(0) is where it starts, p(1) where it ends, both in workbench metres.
 using PieceCurve = std::function<Eigen::Vector2d(double t)>;
@@ -60,4 +60,4 @@ class PieceChain {
   std::vector<PieceCurve> pieces_;
 };
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,14 +1,14 @@
-#include "sim_publisher/path/generated_paths.h"
+#include "task/path/generated_paths.h"
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 #include <vector>
 
-#include "sim_publisher/path/curve_builder.h"
-#include "sim_publisher/path/path_geometry.h"
+#include "task/path/curve_builder.h"
+#include "task/path/path_geometry.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 constexpr double kHalfWidthM = 0.42, kHalfHeightM = 0.34;
@@ -107,4 +107,4 @@ Path generated_path(uint64_t seed) {
   }
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,9 +1,9 @@
 // Episode rules: reward and distance per step, end conditions, totals.
-#include "sim_publisher/env/episode_tracker.h"
+#include "task/episode_tracker.h"
 
 #include <gtest/gtest.h>
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 Path straight_path() {  // 0.5 m along x, 1 cm apart
@@ -73,4 +73,4 @@ TEST(EpisodeTracker, ProgressNeverJumpsToANearbyLaterBranch) {
 }
 
 }  // namespace
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,4 +1,4 @@
-#include "sim_publisher/path/path_geometry.h"
+#include "task/path/path_geometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 double path_length_m(const Path& path) {
   double length_m = 0.0;
@@ -147,4 +147,4 @@ PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& p
   return PathIndex(path).project_near(point_m, previous_arc_length_m, window_m);
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,10 +1,10 @@
-#include "sim_publisher/path/reward.h"
+#include "task/path/reward.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 double step_reward(double distance_m, const RewardTable& table) {
   if (std::isnan(distance_m) || distance_m < 0.0) {
@@ -19,4 +19,4 @@ double step_reward(double distance_m, const RewardTable& table) {
   return table.lost_reward;
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,11 +1,11 @@
-#include "sim_publisher/path/extra_paths.h"
+#include "task/path/extra_paths.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "sim_publisher/path/curve_builder.h"
+#include "task/path/curve_builder.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 namespace {
 
 std::vector<Eigen::Vector2d> uturn() {
@@ -64,4 +64,4 @@ Path extra_path(const std::string& name) {
   throw std::invalid_argument("unknown extra path '" + name + "'");
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

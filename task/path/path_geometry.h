@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // Total polyline length (sum of the segment lengths).
 double path_length_m(const Path& path);
@@ -87,4 +87,4 @@ PathProjection project_onto_path(const Path& path, const Eigen::Vector2d& point_
 PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& point_m,
                                       double previous_arc_length_m, double window_m);
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 struct Path {
   std::string name;                         // "train", "test", or the CSV file it came from
@@ -24,4 +24,4 @@ inline Path reversed(const Path& path) {
   return out;
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -11,10 +11,10 @@
 
 #include <string>
 
-#include "sim_publisher/path/path.h"
-#include "sim_publisher/path/path_validation.h"
+#include "task/path/path.h"
+#include "task/path/path_validation.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // Reads and validates a path file. The waypoints are kept exactly as written (parsed
 // correctly rounded, locale-independent); name = `file`. Any problem throws one PathError
@@ -35,4 +35,4 @@ Path load_path_csv(const std::string& file, const PathLimits& limits, double res
 // after a comment line naming it. Throws PathError if the file cannot be written.
 void save_path_csv(const Path& path, const std::string& file);
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -10,10 +10,10 @@
 #include <Eigen/Core>
 
 #include "idl/vpf_topics.h"
-#include "sim_publisher/path/path_geometry.h"
-#include "sim_publisher/path/reward.h"
+#include "task/path/path_geometry.h"
+#include "task/path/reward.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 struct EpisodeRules {
   double off_track_m = 0.1;
@@ -24,6 +24,15 @@ struct EpisodeRules {
   double progress_window_m = 0.1;
   RewardTable reward;
 };
+
+// The step limit of an episode on a path when none is given [ours]: three times the steps a
+// policy moving at the usual speed needs, 3 x length / kUsualStep_m (15 mm: the training
+// path's mean waypoint spacing, what SL policies learn to advance per step), and never fewer
+// than waypoints + 10, so the expert (one step per waypoint) always has room. Based on the
+// length, not the waypoint count, so a densely or sparsely sampled CSV of the same path gets
+// the same limit, and a slow policy ends at the limit on any path.
+constexpr double kUsualStep_m = 0.015;
+uint32_t default_max_steps(double path_length_m, size_t waypoint_count);
 
 struct StepOutcome {
   double distance_m = 0;   // Eq. 10: to the nearest point of the whole polyline
@@ -58,4 +67,4 @@ class EpisodeTracker {
   msg::EndReason reason_ = msg::END_NONE;
 };
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 class CurveBuilder {
  public:
@@ -38,4 +38,4 @@ class CurveBuilder {
   double heading_rad_;
 };
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,15 +1,15 @@
-#include "sim_publisher/path/builtin_paths.h"
+#include "task/path/builtin_paths.h"
 
-#include "sim_publisher/path/extra_paths.h"
+#include "task/path/extra_paths.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "sim_publisher/path/path_pieces.h"
+#include "task/path/path_pieces.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 namespace {
 
@@ -135,4 +135,4 @@ Path builtin_path(const std::string& name) {
   throw std::invalid_argument("unknown built-in path '" + name + "'; valid names: " + valid);
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

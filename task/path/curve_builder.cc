@@ -1,9 +1,9 @@
-#include "sim_publisher/path/curve_builder.h"
+#include "task/path/curve_builder.h"
 
 #include <cmath>
 #include <stdexcept>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 CurveBuilder::CurveBuilder(const Eigen::Vector2d& start_m, double heading_rad)
     : position_m_(start_m), heading_rad_(heading_rad) {}
@@ -69,4 +69,4 @@ std::vector<Eigen::Vector2d> CurveBuilder::sample(double spacing_m) const {
   return points;
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

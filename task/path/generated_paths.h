@@ -15,9 +15,9 @@
 #include <optional>
 #include <string>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 inline constexpr double kGeneratedSpacingM = 0.012;
 
@@ -27,4 +27,4 @@ std::optional<uint64_t> generated_path_seed(const std::string& spec, uint64_t ep
 
 Path generated_path(uint64_t seed);
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,9 +1,9 @@
-#include "sim_publisher/path/path_validation.h"
+#include "task/path/path_validation.h"
 
 #include <charconv>
 #include <cmath>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 namespace {
 
@@ -74,4 +74,4 @@ void validate_path(const Path& path, const PathLimits& limits, const std::string
   }
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,8 +1,14 @@
-#include "sim_publisher/env/episode_tracker.h"
+#include "task/episode_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 
-namespace vpf::sim {
+namespace vpf::task {
+
+uint32_t default_max_steps(double path_length_m, size_t waypoint_count) {
+  const double by_length = std::ceil(3.0 * path_length_m / kUsualStep_m);
+  return static_cast<uint32_t>(std::max(by_length, static_cast<double>(waypoint_count + 10)));
+}
 
 void EpisodeTracker::begin(const Path& path, const EpisodeRules& rules, const Eigen::Vector2d& start_m) {
   index_ = std::make_unique<PathIndex>(path);
@@ -44,4 +50,4 @@ void EpisodeTracker::stop() {
   if (reason_ == msg::END_NONE) reason_ = msg::END_STOPPED;
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 inline constexpr double kExtraPathSpacingM = 0.012;
 
@@ -24,4 +24,4 @@ std::vector<std::string> extra_path_names();
 // Throws std::invalid_argument for another name.
 Path extra_path(const std::string& name);
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

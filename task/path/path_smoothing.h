@@ -3,9 +3,9 @@
 // Both keep the first and last waypoint exactly, so a path still starts and ends where it
 // was drawn.
 
-#include "sim_publisher/path/path.h"
+#include "task/path/path.h"
 
-namespace vpf::sim {
+namespace vpf::task {
 
 // Waypoints at equal arc length along the polyline, about spacing_m apart: the length is
 // divided into round(length / spacing_m) (at least 1) equal steps, so the actual spacing is
@@ -28,4 +28,4 @@ Path resample_path(const Path& path, double spacing_m);
 // if CHOLMOD fails (out of memory).
 Path smooth_path(const Path& path, double smoothing_weight);
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

@@ -1,4 +1,4 @@
-#include "sim_publisher/path/path_smoothing.h"
+#include "task/path/path_smoothing.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include <cholmod.h>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 namespace {
 
@@ -193,4 +193,4 @@ Path smooth_path(const Path& path, double smoothing_weight) {
   return out;
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task

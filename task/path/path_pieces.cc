@@ -1,4 +1,4 @@
-#include "sim_publisher/path/path_pieces.h"
+#include "task/path/path_pieces.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-namespace vpf::sim {
+namespace vpf::task {
 
 namespace {
 
@@ -136,4 +136,4 @@ PieceChain& PieceChain::sine(double dx_m, double dy_m, double amplitude_m, int h
   return *this;
 }
 
-}  // namespace vpf::sim
+}  // namespace vpf::task
