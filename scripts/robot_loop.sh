@@ -5,10 +5,10 @@
 #   -> vpf gateway -> vpf/observation -> vpf eval
 # then the same checkpoint in vpf's own simulation, and both mean errors side by side.
 # usage: scripts/robot_loop.sh CHECKPOINT PATH.csv [OUT_DIR]
-#   The path is in workbench metres and must start at the workbench origin heading +x: the
-#   emulated robot starts there (base 500,0,800 mm, A = 0) and a real robot does not jump.
-#   VPF_DOMAIN (default 77), VPF_RSI_PORT (49700), VPF_HEADING (follow: as the checkpoint learnt),
-#   VPF_BIN (build/bin) choose the rest.
+#   The path is in workbench metres; the workbench origin is the emulated robot's start (base
+#   500,0,800 mm, A = 0), and before each run the gateway drives the TCP to that run's start.
+#   VPF_RUNS (default 2: +x, -x), VPF_DOMAIN (77), VPF_RSI_PORT (49700), VPF_HEADING (follow: as
+#   the checkpoint learnt), VPF_BIN (build/bin) choose the rest.
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 CHECKPOINT PATH.csv [OUT_DIR]" >&2; exit 2; }
 CKPT=$1
@@ -18,6 +18,7 @@ BIN=${VPF_BIN:-$(dirname "$0")/../build/bin}
 DOMAIN=${VPF_DOMAIN:-77}
 PORT=${VPF_RSI_PORT:-49700}
 HEADING=${VPF_HEADING:-follow}
+RUNS=${VPF_RUNS:-2}
 mkdir -p "$OUT"
 [ -f "$CKPT" ] || { echo "$0: no checkpoint '$CKPT'" >&2; exit 1; }
 
@@ -49,13 +50,15 @@ PIDS+=($!)
 PIDS+=($!)
 
 echo "== vpf eval against the gateway"
-"$BIN/vpf-eval" --policy "$CKPT" --drive-env 0 --domain "$DOMAIN" --path "$PATH_CSV" --runs 1 --direction +x \
+"$BIN/vpf-eval" --policy "$CKPT" --drive-env 0 --domain "$DOMAIN" --path "$PATH_CSV" --runs "$RUNS" --direction both \
   --json "$OUT/robot.json" --plots "$OUT/robot_plots"
 echo "== vpf eval in its own simulation"
-"$BIN/vpf-eval" --policy "$CKPT" --path "$PATH_CSV" --runs 1 --direction +x --json "$OUT/sim.json" \
+"$BIN/vpf-eval" --policy "$CKPT" --path "$PATH_CSV" --runs "$RUNS" --direction both --json "$OUT/sim.json" \
   --plots "$OUT/sim_plots"
 cleanup
 trap - EXIT
-robot=$(grep -o '"mean_error_mm": *[0-9.eE+-]*' "$OUT/robot.json" | head -1 | sed 's/.*: *//')
-sim=$(grep -o '"mean_error_mm": *[0-9.eE+-]*' "$OUT/sim.json" | head -1 | sed 's/.*: *//')
-echo "== mean error: robot loop $robot mm, simulation $sim mm (gateway summary: $OUT/gateway.json)"
+mean_error() {  # the mean of the runs' mean errors in an eval JSON
+  grep -o '"mean_error_mm": *[0-9.eE+-]*' "$1" | sed 's/.*: *//' | awk '{s += $1; n++} END {printf "%.3f", s / n}'
+}
+echo "== mean error over $RUNS runs: robot loop $(mean_error "$OUT/robot.json") mm, simulation" \
+  "$(mean_error "$OUT/sim.json") mm (gateway summary: $OUT/gateway.json)"

@@ -42,6 +42,8 @@ env:                          # the robot as a twin of `vpf sim --mode env`
   max_turn_per_step_deg: 7.3339  # vpf sim's 4 rad/s x 32 ms
   settle_turn_deg: 0.1
   robot: kr6r900              # advertised on vpf/env_info
+  move_to_start: true         # with a path: a reset first drives the TCP to its start, as vpf sim
+  approach_timeout_s: 60
 
 # motor_power:
 #   axis_torque_nm_per_a: [k1, k2, k3, k4, k5, k6]   # k_t x gear ratio; enables axis power

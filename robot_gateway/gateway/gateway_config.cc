@@ -96,6 +96,7 @@ class Section {
   template <typename T>
   static const char* type_name() {
     if constexpr (std::is_same_v<T, std::string>) return "text";
+    else if constexpr (std::is_same_v<T, bool>) return "true or false";
     else if constexpr (std::is_integral_v<T>) return "integer";
     else return "number";
   }
@@ -172,6 +173,8 @@ void read_env(Section s, GatewayConfig& c) {
   s.read_array("workbench_origin_mm", c.env.workbench_origin_mm);
   s.read_finite("off_track_m", c.env.off_track_m, 1e-4, 10);
   s.read("robot", c.env.robot);
+  s.read("move_to_start", c.env.move_to_start);
+  s.read_finite("approach_timeout_s", c.env.approach_timeout_s, 0.1, 3600);
   if (YAML::Node n = s.take("heading"); Section::given(n)) {
     std::string heading;
     try {

@@ -65,6 +65,10 @@ struct EnvConfig {
   double max_turn_per_step_deg = 7.3339;
   double settle_turn_deg = 0.1;    // a step counts as done once A is this close to its goal too
   std::string robot = "kr6r900";   // advertised on vpf/env_info (a note, not a refusal: sim-to-real)
+  // With a path, a reset first drives the TCP to the path's start (facing along it, or the
+  // fixed view), as vpf sim starts its episodes there; false: episodes start where it stands.
+  bool move_to_start = true;
+  double approach_timeout_s = 60;  // not there by then: brake, end the episode, say why
 };
 
 struct PowerConfig {

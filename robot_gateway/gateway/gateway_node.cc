@@ -17,6 +17,13 @@ namespace {
 constexpr auto kActionWait = std::chrono::milliseconds(2);
 constexpr double kDegToRad = M_PI / 180.0;
 constexpr std::uint32_t kStepsWithoutPath = 1000;  // the step limit with no path to finish
+// The approach to a path's start: sub-moves the motion watchdog (limits.watchdog_s, 0.5 s)
+// lets finish at the default limits (20 mm at 0.25 m/s; 20 deg at 90 deg/s), and how close
+// to the start pose counts as there.
+constexpr double kApproachStep_m = 0.02;
+constexpr double kApproachTurn_deg = 20;
+constexpr double kApproachTolerance_m = 0.001;
+constexpr double kApproachTurnTolerance_rad = 0.5 * M_PI / 180;
 
 msg::StepKey key_of(std::uint32_t env, std::uint32_t episode, std::uint32_t step) {
   msg::StepKey k;
@@ -129,6 +136,7 @@ void GatewayNode::poll() {
   switch (phase_) {
     case Phase::kAwaitAction: handle_actions(kActionWait); break;
     case Phase::kMoving: check_motion(); break;
+    case Phase::kApproach: continue_approach(); break;
     case Phase::kAwaitFrame:
       if (!publish_observation()) {
         check_camera_alive();
@@ -174,23 +182,83 @@ void GatewayNode::begin_episode(const msg::EnvCommand& reset) {
     refused_.clear();
     publish_env_info();
   }
-  // The real robot cannot jump to the path's start: the episode starts where the TCP is.
   path_spec_ = spec;
   reset_ = reset;
   episode_ = next_episode_++;
   step_ = 0;
   max_steps_ = gateway_max_steps(config_, reset.max_steps(), spec.empty() ? nullptr : &path);
   total_reward_ = distance_sum_m_ = 0;
+  has_path_ = !spec.empty();
+  path_ = std::move(path);
+  ++counters_.episodes;
+  episode_start_ns_ = steady_clock_ns();
+  episode_writer_.write(episode_message(msg::EPISODE_BEGIN));
+  // The real robot cannot jump: with env.move_to_start it drives to the path's start first
+  // (as vpf sim places its TCP there), otherwise the episode starts where the TCP is.
+  if (has_path_ && config_.env.move_to_start) {
+    approach_ = start_pose(path_, config_.env.heading);
+    approach_start_ns_ = steady_clock_ns();
+    phase_ = Phase::kApproach;
+    continue_approach();
+    return;
+  }
+  start_scoring();
+}
+
+// Where vpf sim starts an episode on this path: the first waypoint (in travel order), facing
+// along the first segment when the camera turns (follow, action), else the sim's fixed view
+// (image up = workbench +y).
+GatewayNode::StartPose GatewayNode::start_pose(const task::Path& path, const std::string& heading) {
+  const Eigen::Vector2d first = path.waypoints_m.front(), d = path.waypoints_m[1] - first;
+  return {first, heading == "fixed" ? M_PI / 2 : std::atan2(d.y(), d.x())};
+}
+
+// One sub-move at a time (each short enough for the motion watchdog), each waited for until
+// it has settled, until the TCP stands at the start pose.
+void GatewayNode::continue_approach() {
+  CycleSnapshot s;
+  if (rsi_.snapshot(s) == 0 || (command_id_ != 0 && !settled(s))) {
+    std::this_thread::sleep_for(std::chrono::microseconds(500));
+    if ((steady_clock_ns() - approach_start_ns_) * 1e-9 > config_.env.approach_timeout_s) fail_approach();
+    return;
+  }
+  const Eigen::Vector2d to_go_m = approach_.position_m - to_workbench_m(s.actual);
+  const double yaw_rad = (s.actual.a_deg + config_.camera.yaw_offset_deg) * kDegToRad;
+  const double turn_rad = std::remainder(approach_.yaw_rad - yaw_rad, 2 * M_PI);
+  if (to_go_m.norm() <= kApproachTolerance_m && std::fabs(turn_rad) <= kApproachTurnTolerance_rad) {
+    start_scoring();
+    return;
+  }
+  if ((steady_clock_ns() - approach_start_ns_) * 1e-9 > config_.env.approach_timeout_s) return fail_approach();
+  const Eigen::Vector2d move_m = to_go_m.norm() > kApproachStep_m ? to_go_m.normalized() * kApproachStep_m : to_go_m;
+  const double turn_deg = std::clamp(turn_rad / kDegToRad, -kApproachTurn_deg, kApproachTurn_deg);
+  rsi_.command({.dx_m = move_m.x(), .dy_m = move_m.y(), .da_deg = turn_deg, .id = ++command_id_});
+}
+
+void GatewayNode::fail_approach() {
+  std::fprintf(stderr,
+               "vpf gateway: error: the TCP did not reach the path's start within env.approach_timeout_s = %g s "
+               "(workspace box, A range?): braking, episode %u ends as stopped\n",
+               config_.env.approach_timeout_s, episode_);
+  end_episode(msg::END_STOPPED);
+}
+
+// The episode proper begins here: its energy, time and path progress count from this pose.
+void GatewayNode::start_scoring() {
   CycleSnapshot s;
   rsi_.snapshot(s);
   episode_energy_start_j_ = step_energy_start_j_ = s.energy_j;
   state_energy_start_j_ = s.energy_j;
-  has_path_ = !spec.empty();
-  if (has_path_) tracker_.begin(path, gateway_episode_rules(config_, max_steps_), to_workbench_m(s.actual));
+  if (has_path_) tracker_.begin(path_, gateway_episode_rules(config_, max_steps_), to_workbench_m(s.actual));
   episode_start_ns_ = settled_ns_ = steady_clock_ns();
-  ++counters_.episodes;
-  episode_writer_.write(episode_message(msg::EPISODE_BEGIN));
   phase_ = Phase::kAwaitFrame;
+}
+
+bool GatewayNode::settled(const CycleSnapshot& s) const {
+  return s.applied_command_id == command_id_ &&
+         ((s.distance_to_goal_m <= config_.env.settle_distance_m && s.speed_m_s <= config_.env.settle_speed_m_s &&
+           s.turn_to_goal_deg <= config_.env.settle_turn_deg) ||
+          !s.has_target);
 }
 
 msg::Episode GatewayNode::episode_message(msg::EpisodeEvent event) const {
@@ -254,16 +322,12 @@ void GatewayNode::check_motion() {
   CycleSnapshot s;
   const bool have = rsi_.snapshot(s) != 0;
   const bool timed_out = (steady_clock_ns() - move_start_ns_) * 1e-9 > config_.env.step_timeout_s;
-  const bool applied = have && s.applied_command_id == command_id_;
-  const bool settled = applied && ((s.distance_to_goal_m <= config_.env.settle_distance_m &&
-                                    s.speed_m_s <= config_.env.settle_speed_m_s &&
-                                    s.turn_to_goal_deg <= config_.env.settle_turn_deg) ||
-                                   !s.has_target);
-  if (!settled && !timed_out) {
+  const bool done = have && settled(s);
+  if (!done && !timed_out) {
     std::this_thread::sleep_for(std::chrono::microseconds(500));
     return;
   }
-  if (!settled) ++counters_.step_timeouts;
+  if (!done) ++counters_.step_timeouts;
   const std::uint64_t watchdog_stops = rsi_.counters().watchdog_stops.load(std::memory_order_relaxed);
   if (watchdog_stops != watchdog_stops_seen_) {
     std::fprintf(stderr,

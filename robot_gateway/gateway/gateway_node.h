@@ -61,13 +61,22 @@ class GatewayNode {
   bool running() const { return phase_ != Phase::kIdle; }
 
  private:
-  enum class Phase { kIdle, kAwaitAction, kMoving, kAwaitFrame };
+  enum class Phase { kIdle, kApproach, kAwaitAction, kMoving, kAwaitFrame };
+  struct StartPose {
+    Eigen::Vector2d position_m;  // workbench
+    double yaw_rad;              // of image up, workbench frame
+  };
 
   bool for_me(std::uint32_t env_id) const;
   void handle_commands(std::chrono::nanoseconds timeout);
   void begin_episode(const msg::EnvCommand& reset);
   void handle_actions(std::chrono::nanoseconds timeout);
   void check_motion();
+  bool settled(const CycleSnapshot& s) const;  // the last command applied and come to rest
+  static StartPose start_pose(const task::Path& path, const std::string& heading);
+  void continue_approach();
+  void fail_approach();
+  void start_scoring();
   // The turn of a step about z, radians (env.heading; see the .cc).
   double turn_for(const Eigen::Vector2d& step_workbench_m, double dyaw_rad, double camera_yaw_rad) const;
   void finish_step(const CycleSnapshot& pose);
@@ -102,7 +111,10 @@ class GatewayNode {
   std::uint32_t episode_ = 0, next_episode_ = 0, step_ = 0, max_steps_ = 0;
   msg::EnvCommand reset_;
   bool has_path_ = false;          // env.path or the reset's: then tracker_ scores each step
+  task::Path path_;                // in travel order
   task::EpisodeTracker tracker_;
+  StartPose approach_;
+  std::int64_t approach_start_ns_ = 0;
   std::string path_spec_;
   std::uint64_t command_id_ = 0;
   std::uint64_t watchdog_stops_seen_ = 0;  // to warn when a step is cut short

@@ -103,8 +103,10 @@ TEST(DdsSecurity, UnsecuredParticipantCannotDriveIt) {
 // Returns how far the emulated TCP moved in x (mm) while `who` tried to drive it.
 double gateway_motion_mm(uint32_t domain, int port, const std::string& ca, const std::string& profile,
                          std::chrono::seconds patience) {
-  const std::string config = write_gateway_config("secure_" + std::to_string(domain), port,
-                                                  "camera:\n  source: " + write_camera_image() + "\n");
+  // The reset names a path; the arm starts where it stands, so any motion is the granted step.
+  const std::string config =
+      write_gateway_config("secure_" + std::to_string(domain), port,
+                           "camera:\n  source: " + write_camera_image() + "\nenv:\n  move_to_start: false\n");
   auto gateway = start_gateway(config, domain, gateway_temp_file("secure.json"),
                                {"--dds-profiles", security_dir() + "/robot/vpf_secure_profiles.xml",
                                 "--dds-profile", "vpf_secure_gateway"});

@@ -5,7 +5,7 @@
 // --drive-env runs the same checkpoint against a `vpf sim --mode env` over DDS and gets the
 // in-process numbers; an env that is not there is one clear error.
 // DDS domains: 170 (the tiny checkpoint's sim + trainer), 171 (drive-env), 172 (no env),
-// 173 (the gateway between vpf eval and the RSI emulator; RSI port 49660).
+// 173 (the gateway between vpf eval and the RSI emulator; RSI port 49664).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -221,7 +221,7 @@ TEST_F(EvalCli, ACheckpointDrivesTheRobotGateway) {
     out << "x_m,y_m\n";
     for (int i = 0; i <= 40; ++i) out << 0.01 * i << ",0\n";
   }
-  const int port = 49660;
+  const int port = 49664;
   const std::string config = write_gateway_config(
       "eval", port,
       "camera:\n  source: " + write_camera_image() + "\n  fps: 100\nenv:\n  path: " + path.string() +

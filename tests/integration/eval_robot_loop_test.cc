@@ -5,7 +5,7 @@
 // does in vpf's own simulation. A camera that stops brakes the arm and ends the run with one
 // clear error; a checkpoint trained under other conventions is refused by eval and by the
 // gateway itself.
-// DDS domains: 180 (training the checkpoint), 181-183 (one gateway each); RSI ports 49661-49663.
+// DDS domains: 180 (training the checkpoint), 181-183 (one gateway each); RSI ports 49665-49667.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -67,11 +67,11 @@ std::string write_bend_path(const fs::path& dir) {
 
 // One checkpoint for the file's test cases (each runs as its own process; they never overlap,
 // see tests/integration/CMakeLists.txt), cached in the build tree (the folder names what made
-// it): SL (bf16, 10 epochs) from 2 expert episodes of the bend with 3 corrective samples per
-// step, over DDS, so it records the sim's conventions. About 25 s here; 0.5 mm in the sim.
+// it): SL (bf16, 10 epochs) from 2 expert episodes of the bend (+x, -x) with 3 corrective
+// samples per step, over DDS, so it records the sim's conventions. About 25 s here.
 const std::string& checkpoint() {
   static const std::string file = [] {
-    const fs::path dir = fs::path(VPF_BUILD_DIR) / "test_cache" / "robot_loop_ep2_corr3_bf16";
+    const fs::path dir = fs::path(VPF_BUILD_DIR) / "test_cache" / "robot_loop_ep2both_corr3_bf16";
     const fs::path ckpt = dir / "sl" / "actor_sl_epoch0010.ckpt";
     if (fs::exists(ckpt)) return ckpt.string();
     fs::create_directories(dir);
@@ -79,8 +79,8 @@ const std::string& checkpoint() {
     ChildProcess trainer("vpf-train", {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at",
                                        "0", "--threads", "2", "--precision", "bf16", "--out", (dir / "sl").string(),
                                        "--quiet"});
-    ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--corrective", "3", "--domain",
-                                 "180", "--quiet"});
+    ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
+                                 "--corrective", "3", "--domain", "180", "--quiet"});
     EXPECT_EQ(sim.wait(std::chrono::seconds(120)), 0) << sim.stderr_text();
     EXPECT_EQ(trainer.wait(std::chrono::seconds(300)), 0) << trainer.stderr_text();
     return ckpt.string();
@@ -100,27 +100,35 @@ class RobotLoop : public ::testing::Test {
   void SetUp() override { ASSERT_TRUE(fs::exists(checkpoint())) << "the suite's checkpoint was not trained"; }
 };
 
+double mean_of(const std::vector<double>& values) {
+  double sum = 0;
+  for (double v : values) sum += v;
+  return values.empty() ? 0 : sum / values.size();
+}
+
+// Two runs, +x then -x, as `vpf eval --direction both` does: before each the gateway drives
+// the TCP to the run's start (env.move_to_start), as vpf sim starts its episodes there.
 TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   const fs::path dir = temp_dir("follow");
   const std::string path = write_bend_path(dir);
   std::string err, out;
   const fs::path sim_json = dir / "sim.json";
-  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "1", "--direction", "+x",
-                                    "--json", sim_json.string(), "--quiet"},
+  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "2", "--json", sim_json.string(),
+                                    "--quiet"},
                        &err, &out, std::chrono::seconds(60)),
             0)
       << err;
   const std::vector<double> sim_mm = numbers_after(read_text(sim_json), "mean_error_mm");
-  ASSERT_EQ(sim_mm.size(), 1u);
+  ASSERT_EQ(sim_mm.size(), 2u);
 
-  const int port = 49661;
+  const int port = 49665;
   auto gateway = start_gateway(dds_camera_config("loop", port, path, "  heading: follow\n"), 181,
                                (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);
   ChildProcess camera("vpf-sim", {"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "181", "--quiet"});
   const fs::path robot_json = dir / "robot.json";
   const int code = run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "181", "--path",
-                                           path, "--runs", "1", "--direction", "+x", "--json", robot_json.string()},
+                                           path, "--runs", "2", "--direction", "both", "--json", robot_json.string()},
                               &err, &out, std::chrono::seconds(150));
   camera.signal(SIGTERM);
   EXPECT_EQ(camera.wait(std::chrono::seconds(10)), 0) << camera.stderr_text();
@@ -131,20 +139,23 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   ASSERT_EQ(code, 0) << err << gateway->stderr_text();
   const std::string text = read_text(robot_json);
   const std::vector<double> robot_mm = numbers_after(text, "mean_error_mm");
-  ASSERT_EQ(robot_mm.size(), 1u) << text;
-  EXPECT_LE(robot_mm[0], 1.5 * sim_mm[0] + 1.0) << "robot " << robot_mm[0] << " mm vs sim " << sim_mm[0] << " mm";
-  EXPECT_GT(numbers_after(text, "steps").front(), 10) << text;
-  EXPECT_GT(emulator.tcp().x_mm, 500 + 250.0) << "the robot went along the path";
+  ASSERT_EQ(robot_mm.size(), 2u) << text;
+  EXPECT_LE(mean_of(robot_mm), 1.5 * mean_of(sim_mm) + 1.0)
+      << "robot " << robot_mm[0] << ", " << robot_mm[1] << " mm vs sim " << sim_mm[0] << ", " << sim_mm[1] << " mm";
+  for (double steps : numbers_after(text, "steps")) EXPECT_GT(steps, 10) << text;
+  // The -x run ended at the path's start again (workbench (0, 0) is the base's (500, 0) mm).
+  EXPECT_NEAR(emulator.tcp().x_mm, 500.0, 20.0);
   const std::string summary = read_text(dir / "gateway.json");
   EXPECT_GT(summary_value(summary, "camera_frames"), 10) << summary;
   EXPECT_EQ(summary_value(summary, "camera_stops"), 0) << summary;
+  EXPECT_EQ(summary_value(summary, "episodes"), 2) << summary;
   fs::remove_all(dir);
 }
 
 TEST_F(RobotLoop, ACameraThatStopsBrakesTheArmAndIsOneClearError) {
   const fs::path dir = temp_dir("camera_stop");
   const std::string path = write_bend_path(dir);
-  const int port = 49662;
+  const int port = 49666;
   auto gateway = start_gateway(dds_camera_config("stop", port, path, "  heading: follow\n"), 182,
                                (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);
@@ -197,7 +208,7 @@ TEST_F(RobotLoop, ACameraThatStopsBrakesTheArmAndIsOneClearError) {
 TEST_F(RobotLoop, ACheckpointOfOtherConventionsIsRefusedByEvalAndByTheGateway) {
   const fs::path dir = temp_dir("conventions");
   const std::string path = write_bend_path(dir);
-  const int port = 49663;
+  const int port = 49667;
   // The gateway keeps the tool's heading (env.heading: fixed); the checkpoint learnt `follow`.
   auto gateway = start_gateway(dds_camera_config("conventions", port, path, ""), 183, (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);

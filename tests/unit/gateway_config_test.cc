@@ -43,6 +43,9 @@ TEST(GatewayConfig, ACameraOverDdsWithItsFootprintAndTimeout) {
   EXPECT_DOUBLE_EQ(c.camera.footprint_mm, 120);
   EXPECT_DOUBLE_EQ(c.camera.frame_timeout_s, 0.25);
   EXPECT_EQ(c.env.robot, "kr16");
+  EXPECT_TRUE(parse_gateway_config("", "g.yaml").env.move_to_start) << "a reset drives to the path's start";
+  EXPECT_FALSE(parse_gateway_config("env: {move_to_start: false}\n", "g.yaml").env.move_to_start);
+  EXPECT_NE(error_of("env: {move_to_start: maybe}\n").find("true or false"), std::string::npos);
   EXPECT_NE(error_of("camera: {frame_timeout_s: 0}\n").find("frame_timeout_s"), std::string::npos);
   EXPECT_NE(error_of("camera: {footprint_mm: -5}\n").find("footprint_mm"), std::string::npos);
 }

@@ -45,11 +45,13 @@ struct EnvEvalRunner::Impl {
   std::map<std::pair<uint32_t, uint32_t>, std::array<double, msg::AXIS_COUNT>> power_w;
   std::map<uint32_t, msg::Episode> ends;  // END markers by episode
   std::optional<uint32_t> newest_begin;   // the env's newest BEGIN marker (its history included)
+  uint64_t robot_states_seen = 0;         // of this env: it is alive (e.g. driving to a path's start)
 
   void take_side_topics(uint32_t env_id) {
     robot_states.take_each(
         [&](const Sample<msg::RobotState>& s) {
           if (s.data.key().env_id() != env_id) return;
+          ++robot_states_seen;
           std::array<double, msg::AXIS_COUNT> p{};
           for (size_t a = 0; a < p.size(); ++a) p[a] = s.data.axis_power_w()[a];
           power_w[{s.data.key().episode(), s.data.key().step()}] = p;
@@ -126,6 +128,7 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
   driver.reset(0, spec);
   std::optional<Episode> run;
   auto sent_at = Clock::now(), waiting_since = sent_at;
+  uint64_t states_seen = impl_->robot_states_seen;
   const std::string env_text = "env " + std::to_string(options_.env_id) + " on DDS domain " +
                                std::to_string(driver.domain_id());
 
@@ -190,9 +193,17 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
       run->next_obs_step += 1;
       sent_at = waiting_since = Clock::now();
     }
+    // A reset the env has begun (BEGIN came) is not resent: the gateway first drives to the
+    // path's start, and a second reset would restart that. While it drives, it is alive.
+    const bool reset_begun = impl_->newest_begin && (!episodes_before_ || *impl_->newest_begin > *episodes_before_) &&
+                             (!last_episode_ || *impl_->newest_begin > *last_episode_);
+    if (!run && reset_begun && impl_->robot_states_seen != states_seen) {
+      states_seen = impl_->robot_states_seen;
+      waiting_since = Clock::now();
+    }
     // Commands are volatile and an action can meet a reader that matched late: resend.
     if (seconds_since(sent_at) >= options_.resend_s) {
-      if (!run) driver.reset(0, spec);
+      if (!run && !reset_begun) driver.reset(0, spec);
       else if (run->in_flight) driver.send(run->action);
       sent_at = Clock::now();
     }
