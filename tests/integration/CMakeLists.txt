@@ -30,8 +30,15 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   endif()
   # ctest runs every test case as its own process; cases of one file share its DDS domains
   # (and a suite set-up, e.g. eval_cli's training run), so they must never overlap.
+  # Files that run the RSI emulator (a SCHED_FIFO cycle) beside a gateway share one lock
+  # instead of their own: two such real-time pairs on a 2-core machine make each other's
+  # replies late. (It still keeps a file's cases apart.)
+  set(lock vpf_it_${test_name})
+  if(test_name MATCHES "^(gateway_motion|dds_security|install|eval_cli|eval_robot_loop)_test$")
+    set(lock vpf_rsi_cell)
+  endif()
   gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS integration RUN_SERIAL ${serial} RESOURCE_LOCK vpf_it_${test_name})
+                       PROPERTIES LABELS integration RUN_SERIAL ${serial} RESOURCE_LOCK ${lock})
 endforeach()
 
 # Zero loss is not negotiable for training data: 20 000 observations between two

@@ -101,8 +101,10 @@ TEST(GatewayMotion, CameraFrameActionsAreTurnedByTheToolAngle) {
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(5)));
   emulator.stop();
   emulator.join();
-  EXPECT_NEAR(emulator.tcp().x_mm, 500.0, 0.6);
-  EXPECT_NEAR(emulator.tcp().y_mm, 40.0, 0.6);
+  // Turned by A = 90: along +y, not +x. The tolerance allows the corrections a loaded machine
+  // drops (late RSI replies are never applied; seen up to 1.1 mm over the 40 mm under ctest -j2).
+  EXPECT_NEAR(emulator.tcp().x_mm, 500.0, 1.5);
+  EXPECT_NEAR(emulator.tcp().y_mm, 40.0, 1.5);
 }
 
 TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
