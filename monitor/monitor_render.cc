@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "monitor/monitor.h"
+#include "pipeline/message_names.h"
 
 namespace vpf::monitor {
 namespace {
@@ -30,16 +31,6 @@ std::string json_optional(const std::optional<T>& value) {
   return std::to_string(*value);
 }
 
-std::string end_reason_name(msg::EndReason reason) {
-  switch (reason) {
-    case msg::END_NONE: return "none";
-    case msg::END_PATH_COMPLETE: return "path_complete";
-    case msg::END_OFF_TRACK: return "off_track";
-    case msg::END_STEP_LIMIT: return "step_limit";
-    case msg::END_STOPPED: return "stopped";
-  }
-  return "unknown";
-}
 
 }  // namespace
 

@@ -14,10 +14,11 @@ add_library(vpf_gateway STATIC
   gateway/rsi_server.cc
   gateway/camera_source.cc
   gateway/dds_camera_source.cc
+  gateway/gateway_backend.cc
   gateway/gateway_node.cc
   gateway/gateway_summary.cc)
 target_link_libraries(vpf_gateway
-  PUBLIC vpf_rsi vpf_pipeline vpf_task yaml-cpp ${OpenCV_LIBS} Threads::Threads
+  PUBLIC vpf_rsi vpf_pipeline vpf_task vpf_env_server yaml-cpp ${OpenCV_LIBS} Threads::Threads
   PRIVATE vpf_warnings)
 
 add_executable(vpf-gateway gateway_main.cc)

@@ -1,5 +1,5 @@
 #pragma once
-// The DDS side of driving `vpf sim --mode env` processes (sim_publisher/env/env_loop.cc):
+// The DDS side of driving envs (env_server/: `vpf sim --mode env`, `vpf gateway`):
 // writes vpf/env_command (RESET / CLOSE) and vpf/action, reads vpf/observation and
 // vpf/step_result, and vpf/path_state when asked to (an asymmetric critic's input: a reader
 // that is never taken from would block the sims' reliable writers). Translation only; the lock-step bookkeeping is RolloutCollector's.

@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "pipeline/errors.h"
+#include "pipeline/message_names.h"
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/env/sim_world.h"
 
@@ -40,15 +41,6 @@ sim::SimConfig world_config(const EvalOptions& options) {
 
 std::string direction_name(int direction) { return direction < 0 ? "-x" : "+x"; }
 
-const char* end_reason_name(msg::EndReason reason) {
-  switch (reason) {
-    case msg::END_PATH_COMPLETE: return "path_complete";
-    case msg::END_OFF_TRACK: return "off_track";
-    case msg::END_STEP_LIMIT: return "step_limit";
-    case msg::END_STOPPED: return "stopped";
-    default: return "none";
-  }
-}
 
 EvalRunner::EvalRunner(const EvalOptions& options) : options_(options) {
   check_options(options_);

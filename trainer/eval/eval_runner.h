@@ -91,8 +91,4 @@ report::EvalResult to_eval_result(const EvalOptions& options, const std::vector<
 // "+x" for direction >= 0, "-x" below.
 std::string direction_name(int direction);
 
-// An env's end reason as the eval file writes it: "path_complete", "off_track", "step_limit",
-// "stopped", "none".
-const char* end_reason_name(msg::EndReason reason);
-
 }  // namespace vpf::eval

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "pipeline/errors.h"
+#include "pipeline/message_names.h"
 #include "pipeline/reader.h"
 #include "pipeline/stop.h"
 #include "trainer/data/env_conventions.h"
@@ -237,7 +238,7 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
   r.steps = run->steps_done;
   r.mean_error_mm = r.steps ? run->distance_sum_m / r.steps * 1e3 : 0;
   r.completed = run->reason == msg::END_PATH_COMPLETE;
-  r.end_reason = eval::end_reason_name(run->reason);
+  r.end_reason = end_reason_name(run->reason);
   r.seed = seed;
   const auto end = impl_->ends.find(run->id);
   r.duration_s = end != impl_->ends.end() ? end->second.duration_s() : run->last_stamp_s;
