@@ -28,3 +28,10 @@ if(TARGET vpf_trainer)   # PPO env steps/s with inference, 1 and 2 `vpf sim --mo
   target_link_libraries(vpf_bench_trainer_ppo_steps PRIVATE vpf_trainer vpf_warnings)
   add_dependencies(vpf_bench_trainer_ppo_steps vpf-sim)
 endif()
+
+if(TARGET vpf_policy)   # vpf eval over DDS vs the in-process loop it replaced, runs per minute
+  add_executable(vpf_bench_eval_runs eval_runs.cc)
+  target_link_libraries(vpf_bench_eval_runs PRIVATE vpf_policy vpf_eval vpf_warnings)
+  target_compile_definitions(vpf_bench_eval_runs PRIVATE VPF_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  add_dependencies(vpf_bench_eval_runs vpf-eval vpf-sim)
+endif()

@@ -13,15 +13,6 @@
 #include "pipeline/stop.h"
 #include "sim_publisher/env/realism.h"
 
-namespace {
-
-std::string own_bin_dir() {
-  std::error_code error;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::current_path().string() : self.parent_path().string();
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   return vpf::run_command("vpf demo", [&] {
@@ -87,7 +78,7 @@ int main(int argc, char** argv) {
     // One UsageError before any child starts.
     const bool ideal_cell = vpf::sim::parse_realism(options.realism).is_ideal();
     vpf::demo::set_recipe(options.profile, vpf::demo::resolved_recipe(args.get("recipe"), ideal_cell));
-    options.bin_dir = own_bin_dir();
+    options.bin_dir = vpf::own_bin_dir();
     options.command_line = "vpf demo";
     for (int i = 1; i < argc; ++i) options.command_line += std::string(" ") + argv[i];
     vpf::install_stop_signals();  // Ctrl-C: the stage loop stops every child, then exits 1

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "demo/child_processes.h"
+#include "pipeline/child_processes.h"
 #include "demo/demo_profile.h"
 #include "demo/demo_report.h"
 #include "pipeline/errors.h"

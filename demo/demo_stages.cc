@@ -236,7 +236,8 @@ void DemoRun::evaluate() {
     std::vector<std::string> args = {"--policy", job.checkpoint, "--path", path_arg(p.eval_path), "--runs",
                                      std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
                                      "--plots", dir("plots"), "--plots-prefix", "fig8_9_" + job.name,
-                                     "--threads", "1", "--realism", options_.realism};
+                                     "--threads", "1", "--realism", options_.realism,
+                                     "--domain", std::to_string(options_.domain)};  // its own sim's
     args.insert(args.end(), p.camera_args.begin(), p.camera_args.end());
     job.h = start("eval_" + job.name, "vpf-eval", args, dir("metrics/eval_" + job.name + "_summary.txt"));
   }
@@ -279,7 +280,8 @@ void DemoRun::evaluate_extra_cells() {
       Job job{cell.name, dir("metrics/eval_" + name + "__" + cell.name + ".json"), &files};
       std::vector<std::string> args = {"--policy", checkpoint, "--path", path_arg(cell.path), "--runs",
                                        std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
-                                       "--threads", "1", "--realism", options_.realism};
+                                       "--threads", "1", "--realism", options_.realism,
+                                       "--domain", std::to_string(options_.domain)};
       args.insert(args.end(), cell.sim_args.begin(), cell.sim_args.end());
       args.insert(args.end(), p.camera_args.begin(), p.camera_args.end());
       job.h = start("eval_" + name + "__" + cell.name, "vpf-eval", args);

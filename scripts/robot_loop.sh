@@ -53,7 +53,7 @@ echo "== vpf eval against the gateway"
 "$BIN/vpf-eval" --policy "$CKPT" --drive-env 0 --domain "$DOMAIN" --path "$PATH_CSV" --runs "$RUNS" --direction both \
   --json "$OUT/robot.json" --plots "$OUT/robot_plots"
 echo "== vpf eval in its own simulation"
-"$BIN/vpf-eval" --policy "$CKPT" --path "$PATH_CSV" --runs "$RUNS" --direction both --json "$OUT/sim.json" \
+"$BIN/vpf-eval" --policy "$CKPT" --path "$PATH_CSV" --runs "$RUNS" --direction both --json "$OUT/sim.json" --domain "$DOMAIN" \
   --plots "$OUT/sim_plots"
 cleanup
 trap - EXIT

@@ -13,8 +13,9 @@ foreach(test_source ${VPF_UNIT_TESTS})
   endif()
   add_executable(vpf_${test_name} ${test_source})
   target_link_libraries(vpf_${test_name} PRIVATE vpf_${test_lib} vpf_root_includes vpf_warnings GTest::gtest_main)
-  if(test_name STREQUAL "gateway_scores_like_the_sim_test")
-    target_link_libraries(vpf_${test_name} PRIVATE vpf_sim)   # the two sides it compares
+  if(test_name STREQUAL "gateway_scores_like_the_sim_test" OR test_lib STREQUAL "trainer")
+    # the two sides it compares; the trainer's tests render their images with the sim
+    target_link_libraries(vpf_${test_name} PRIVATE vpf_sim)
   endif()
   target_compile_definitions(vpf_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(vpf_${test_name} DISCOVERY_TIMEOUT 60)

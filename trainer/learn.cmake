@@ -18,21 +18,24 @@ file(GLOB VPF_TRAINER_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/learning/*.cc
   ${CMAKE_CURRENT_SOURCE_DIR}/data/*.cc)
 add_library(vpf_trainer STATIC ${VPF_TRAINER_SOURCES})
-# vpf_sim: the message types and conversions (and SimWorld, which unit tests render with).
+# vpf_sim_options: the sim's options (--realism is checked before envs start), never the
+# world: the trainer learns from DDS streams and links no simulation code.
 # vpf_report: plot_rewards (Fig. 6b) for `vpf train ppo` (torch-free PNG plots).
-target_link_libraries(vpf_trainer PUBLIC ${TORCH_LIBRARIES} vpf_sim vpf_pipeline vpf_report vpf_root_includes
+target_link_libraries(vpf_trainer PUBLIC ${TORCH_LIBRARIES} vpf_sim_options vpf_pipeline vpf_report vpf_root_includes
                       PRIVATE vpf_warnings)
 
 add_executable(vpf-train ${CMAKE_CURRENT_SOURCE_DIR}/train_main.cc)
 target_link_libraries(vpf-train PRIVATE vpf_trainer vpf_warnings)
 
 # `vpf eval`: a checkpoint as a policy (trainer/policy/checkpoint_policy.cc is the one
-# libtorch TU here) run closed loop by vpf_eval; eval_main.cc itself is torch-free.
+# libtorch TU here) run closed loop against an env over DDS (its own `vpf sim --mode env`
+# child, or --drive-env K); eval_main.cc itself is torch-free.
 file(GLOB VPF_POLICY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/policy/*.cc)
 add_library(vpf_policy STATIC ${VPF_POLICY_SOURCES})
-target_link_libraries(vpf_policy PUBLIC vpf_trainer vpf_eval PRIVATE vpf_warnings)
+target_link_libraries(vpf_policy PUBLIC vpf_trainer vpf_eval_results PRIVATE vpf_warnings)
 add_executable(vpf-eval ${CMAKE_CURRENT_SOURCE_DIR}/eval_main.cc)
 target_link_libraries(vpf-eval PRIVATE vpf_policy vpf_warnings)
+add_dependencies(vpf-eval vpf-sim)   # its own env: vpf-sim from the same bin/
 
 # `vpf demo`: the whole method as child processes (demo/); it needs the trainer, so it
 # is built only where libtorch is.

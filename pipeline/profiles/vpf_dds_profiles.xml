@@ -120,6 +120,12 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- Heartbeats every 100 ms (Fast DDS's default is 3 s): a writer that waits for its
+           readers' acknowledgements (a CLOSE sent, an env flushing its last END before it
+           exits) waits ~0.1 s instead of ~3 s. These topics carry a few samples a second. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
 
     <data_reader profile_name="vpf_event_reader">
@@ -131,6 +137,9 @@
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <data_writer profile_name="vpf_command_writer">
@@ -143,6 +152,12 @@
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <!-- Heartbeats every 100 ms (Fast DDS's default is 3 s): a writer that waits for its
+           readers' acknowledgements (a CLOSE sent, an env flushing its last END before it
+           exits) waits ~0.1 s instead of ~3 s. These topics carry a few samples a second. -->
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+      </times>
     </data_writer>
 
     <data_reader profile_name="vpf_command_reader">
@@ -152,6 +167,9 @@
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
+      <times>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
+      </times>
     </data_reader>
 
     <data_reader profile_name="vpf_monitor_reader">

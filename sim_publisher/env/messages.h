@@ -3,13 +3,12 @@
 // apart from transport), shared by the expert and the env loops.
 
 #include "idl/vpf_topics.h"
+#include "pipeline/step_ids.h"
 #include "sim_publisher/env/sim_world.h"
 
 namespace vpf::sim {
 
-// Step ids of corrective (off-path) expert samples: kCorrectiveStepBase + step * K + k.
-// On-path samples keep their step number, so episode bookkeeping is unchanged.
-constexpr uint32_t kCorrectiveStepBase = 1u << 24;
+using ::vpf::kCorrectiveStepBase;  // corrective samples' step ids (pipeline/step_ids.h)
 
 msg::StepKey step_key(uint32_t env_id, uint32_t episode, uint32_t step);
 msg::TcpPose tcp_message(const SimWorld& world);

@@ -3,9 +3,10 @@
 // over real DDS runs closed loop and writes a valid eval JSON; `--compare` prints Table IV;
 // bad checkpoints, paths and images, and a frame mismatch, exit 1 naming the file.
 // --drive-env runs the same checkpoint against a `vpf sim --mode env` over DDS and gets the
-// in-process numbers; an env that is not there is one clear error.
+// numbers of eval's own sim; an env that is not there is one clear error.
 // DDS domains: 170 (the tiny checkpoint's sim + trainer), 171 (drive-env), 172 (no env),
-// 173 (the gateway between vpf eval and the RSI emulator; RSI port 49664).
+// 173 (the gateway between vpf eval and the RSI emulator; RSI port 49664), 174 (vpf eval's
+// own `vpf sim --mode env` children).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -24,6 +25,8 @@ namespace vpf::testing {
 namespace {
 
 namespace fs = std::filesystem;
+
+const char* const kOwnSimDomain = "174";
 
 fs::path temp_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("vpf_eval_it_" + std::to_string(getpid()) + "_" + name);
@@ -106,7 +109,7 @@ TEST_F(EvalCli, ExpertFollowsAStraightPathInBothDirections) {
   const fs::path json = dir / "expert.json";
   std::string err, out;
   ASSERT_EQ(run_to_end("vpf", {"eval", "--expert", "--path", path, "--runs", "2", "--json", json.string(), "--plots",
-                               (dir / "plots").string()},
+                               (dir / "plots").string(), "--domain", kOwnSimDomain},
                        &err, &out),
             0)
       << err;
@@ -134,7 +137,7 @@ TEST_F(EvalCli, TinyCheckpointRunsClosedLoopAndComparesWithTheExpert) {
   const fs::path policy_json = dir / "sl1.json", expert_json = dir / "expert.json";
   std::string err, out;
   ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json",
-                                    policy_json.string()},
+                                    policy_json.string(), "--domain", kOwnSimDomain},
                        &err, &out),
             0)
       << err;
@@ -144,7 +147,9 @@ TEST_F(EvalCli, TinyCheckpointRunsClosedLoopAndComparesWithTheExpert) {
   EXPECT_NE(text.find("\"policy\": \"" + *checkpoint_ + "\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"summary\""), std::string::npos) << text;
 
-  ASSERT_EQ(run_to_end("vpf-eval", {"--expert", "--path", path, "--runs", "2", "--json", expert_json.string()}, &err),
+  ASSERT_EQ(run_to_end("vpf-eval", {"--expert", "--path", path, "--runs", "2", "--json", expert_json.string(),
+                                    "--domain", kOwnSimDomain},
+                       &err),
             0)
       << err;
   ASSERT_EQ(run_to_end("vpf", {"eval", "--compare", policy_json.string(), expert_json.string(), "--names",
@@ -168,7 +173,7 @@ std::vector<std::string> strings_after(const std::string& text, const std::strin
   return values;
 }
 
-TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheInProcessNumbers) {
+TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheNumbersOfEvalsOwnSim) {
   const fs::path dir = temp_dir("drive_env");
   const std::string path = write_short_path(dir);
   ChildProcess env("vpf-sim", {"--mode", "env", "--env-id", "3", "--path", path, "--domain", "171", "--quiet"});
@@ -181,12 +186,13 @@ TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheInProcessNumbers) {
             0)
       << err;
   EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << "--close-env ends the env\n" << env.stderr_text();
-  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json", local.string()},
+  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json", local.string(),
+                                    "--domain", "171"},
                        &err),
             0)
       << err;
   const std::string remote_text = read_text(over_dds), local_text = read_text(local);
-  // Same world, same seeds, same policy: the env's Eq. 10 distances are the in-process ones.
+  // Same world, same seeds, same policy: the env's Eq. 10 distances are those of eval's own sim.
   const std::vector<double> remote_mm = numbers_after(remote_text, "mean_error_mm"),
                             local_mm = numbers_after(local_text, "mean_error_mm");
   ASSERT_EQ(remote_mm.size(), 2u) << remote_text;
@@ -198,7 +204,7 @@ TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheInProcessNumbers) {
   ASSERT_GE(remote_s.size(), 2u);
   for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(remote_s[i], local_s[i], 1e-6) << "run " << i;
   EXPECT_EQ(strings_after(remote_text, "env"), std::vector<std::string>{"env 3 on DDS domain 171"});
-  EXPECT_EQ(strings_after(local_text, "env"), std::vector<std::string>{"in-process"});
+  EXPECT_EQ(strings_after(local_text, "env"), std::vector<std::string>{"vpf eval's own vpf sim --mode env"});
   // Per-step inference latency: one time per step of both runs.
   ASSERT_EQ(numbers_after(remote_text, "p50_ms").size(), 1u) << remote_text;
   EXPECT_GT(numbers_after(remote_text, "p99_ms")[0], 0.0);
@@ -263,7 +269,8 @@ TEST_F(EvalCli, DrivingAnEnvThatIsNotThereIsOneClearError) {
 }
 
 // One line on stderr naming the file, exit status 1.
-void expect_one_error_naming(const std::vector<std::string>& args, const std::string& name) {
+void expect_one_error_naming(std::vector<std::string> args, const std::string& name) {
+  if (args[0] != "--compare") args.insert(args.end(), {"--domain", kOwnSimDomain});
   std::string err;
   EXPECT_EQ(run_to_end("vpf-eval", args, &err, nullptr, std::chrono::seconds(30)), 1) << err;
   EXPECT_NE(err.find(name), std::string::npos) << err;
@@ -294,7 +301,7 @@ TEST_F(EvalCli, ActionFrameMismatchIsRefused) {
   const fs::path dir = temp_dir("frame");
   std::string err;
   EXPECT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", write_straight_path(dir), "--heading", "fixed",
-                                    "--action-frame", "workbench"},
+                                    "--action-frame", "workbench", "--domain", kOwnSimDomain},
                        &err),
             1);
   EXPECT_NE(err.find(*checkpoint_), std::string::npos) << err;

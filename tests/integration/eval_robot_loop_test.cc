@@ -5,7 +5,7 @@
 // does in vpf's own simulation. A camera that stops brakes the arm and ends the run with one
 // clear error; a checkpoint trained under other conventions is refused by eval and by the
 // gateway itself.
-// DDS domains: 180 (training the checkpoint), 181-183 (one gateway each); RSI ports 49665-49667.
+// DDS domains: 180 (training the checkpoint, then eval's own sims), 181-183 (one gateway each); RSI ports 49665-49667.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -114,7 +114,7 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   std::string err, out;
   const fs::path sim_json = dir / "sim.json";
   ASSERT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "2", "--json", sim_json.string(),
-                                    "--quiet"},
+                                    "--quiet", "--domain", "180"},
                        &err, &out, std::chrono::seconds(60)),
             0)
       << err;
@@ -247,9 +247,9 @@ TEST_F(RobotLoop, ACheckpointOfOtherConventionsIsRefusedByEvalAndByTheGateway) {
   const std::string summary = read_text(dir / "gateway.json");
   EXPECT_EQ(summary_value(summary, "episodes"), 0) << summary;
 
-  // In-process, eval's own sim under other conventions is refused the same way.
+  // Eval's own sim under other conventions is refused the same way.
   EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "1", "--camera-footprint",
-                                    "0.12", "--quiet"},
+                                    "0.12", "--quiet", "--domain", "180"},
                        &err, nullptr, std::chrono::seconds(60)),
             1);
   EXPECT_NE(err.find("camera footprint 96 mm (policy) vs 120 mm (env)"), std::string::npos) << err;

@@ -6,7 +6,7 @@
 #include <utility>
 
 #include "pipeline/errors.h"
-#include "sim_publisher/env/messages.h"
+#include "pipeline/step_ids.h"
 
 namespace vpf::trainer {
 
@@ -37,10 +37,10 @@ std::vector<DirectionCue> previous_step_cues(const ExpertSamples& samples) {
   for (size_t i = 0; i < samples.size(); ++i) {
     const StepId& id = samples.keys[i];
     const Episode episode{id.env_id, id.episode};
-    if (id.step < sim::kCorrectiveStepBase)
+    if (id.step < kCorrectiveStepBase)
       on_path[episode][id.step] = samples.action_m[i];
     else
-      last_corrective[episode] = std::max(last_corrective[episode], id.step - sim::kCorrectiveStepBase);
+      last_corrective[episode] = std::max(last_corrective[episode], id.step - kCorrectiveStepBase);
   }
   const auto cue_before = [&](const Episode& episode, uint32_t step) -> DirectionCue {
     if (step == 0) return {0.0f, 0.0f};
@@ -60,7 +60,7 @@ std::vector<DirectionCue> previous_step_cues(const ExpertSamples& samples) {
   for (size_t i = 0; i < samples.size(); ++i) {
     const StepId& id = samples.keys[i];
     const Episode episode{id.env_id, id.episode};
-    if (id.step < sim::kCorrectiveStepBase) {
+    if (id.step < kCorrectiveStepBase) {
       cues.push_back(cue_before(episode, id.step));
       continue;
     }
@@ -69,7 +69,7 @@ std::vector<DirectionCue> previous_step_cues(const ExpertSamples& samples) {
       cues.push_back({0.0f, 0.0f});
       continue;
     }
-    cues.push_back(cue_before(episode, (id.step - sim::kCorrectiveStepBase) / per_step));
+    cues.push_back(cue_before(episode, (id.step - kCorrectiveStepBase) / per_step));
   }
   return cues;
 }

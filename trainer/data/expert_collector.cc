@@ -1,6 +1,5 @@
 #include "trainer/data/expert_collector.h"
 
-#include "sim_publisher/env/messages.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,6 +10,7 @@
 
 #include "pipeline/conventions.h"
 #include "pipeline/errors.h"
+#include "pipeline/step_ids.h"
 #include "pipeline/reader.h"
 #include "pipeline/stop.h"
 
@@ -140,7 +140,7 @@ void ExpertCollector::pair_ready(ExpertSamples& out) {
     out.keys.push_back(it->first);
     // Corrective samples (sim --corrective) come before their step's on-path sample, so
     // counting on-path pairs alone still means "every sample of the episode is in".
-    if (it->first.step < sim::kCorrectiveStepBase) paired_steps_[{it->first.env_id, it->first.episode}] += 1;
+    if (it->first.step < kCorrectiveStepBase) paired_steps_[{it->first.env_id, it->first.episode}] += 1;
     pending_pixels_.erase(obs);
     it = pending_actions_.erase(it);
   }

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "task/path/path.h"
-#include "trainer/eval/eval_runner.h"
+#include "trainer/eval/run_trace.h"
 
 namespace vpf::eval {
 

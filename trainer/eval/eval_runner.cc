@@ -12,11 +12,7 @@ namespace vpf::eval {
 namespace {
 
 void check_options(const EvalOptions& options) {
-  if (options.runs < 1) throw InputError("eval: --runs must be at least 1, got " + std::to_string(options.runs));
-  if (options.direction < -1 || options.direction > 1)
-    throw InputError("eval: direction must be +1 (+x), -1 (-x) or 0 (both)");
-  if (options.sim.heading == sim::HeadingMode::action)
-    throw InputError("eval: --heading action needs a policy that turns the camera; use follow or fixed");
+  check_eval_options(options);
   if (options.sim.workbench_image) {
     // The sim loads the image lazily at the first episode; check it now, so a typo fails
     // before any run with the file's name in the message.
@@ -38,8 +34,6 @@ sim::SimConfig world_config(const EvalOptions& options) {
 }
 
 }  // namespace
-
-std::string direction_name(int direction) { return direction < 0 ? "-x" : "+x"; }
 
 
 EvalRunner::EvalRunner(const EvalOptions& options) : options_(options) {
@@ -100,15 +94,6 @@ std::vector<RunTrace> EvalRunner::run_all(const Policy& policy) {
     traces.push_back(run_one(policy, direction, options_.seed + static_cast<uint64_t>(i)));
   }
   return traces;
-}
-
-report::EvalResult to_eval_result(const EvalOptions& options, const std::vector<RunTrace>& traces) {
-  report::EvalResult result;
-  result.policy = options.policy_name;
-  result.path = options.path;
-  result.workbench = options.sim.workbench_image ? options.sim.workbench_image->file : "";
-  for (const RunTrace& trace : traces) result.runs.push_back(trace.run);
-  return result;
 }
 
 }  // namespace vpf::eval

@@ -117,7 +117,13 @@ void EnvEvalRunner::fail_if_stopped_or_refused(std::optional<uint32_t> episode, 
 
 void EnvEvalRunner::close_env() { impl_->driver.close_all(); }
 
-eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction, uint64_t seed) {
+StepPolicy image_policy(eval::Policy policy) {
+  return [policy = std::move(policy)](const msg::Observation& obs, const Eigen::Vector2d& previous_step_m) {
+    return policy(obs.pixels().data(), previous_step_m);
+  };
+}
+
+eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, uint64_t seed) {
   trainer::ResetSpec spec;
   spec.path = options_.path;
   spec.direction = direction;
@@ -176,7 +182,7 @@ eval::RunTrace EnvEvalRunner::run_one(const eval::Policy& policy, int direction,
                                seconds_since(sent_at), env_text);
     if (run && run->has_obs && !run->in_flight) {
       const auto start = Clock::now();
-      const Eigen::Vector2d step_m = policy(run->obs.pixels().data(), run->previous_step_m);
+      const Eigen::Vector2d step_m = policy(run->obs, run->previous_step_m);
       inference_ms_.push_back(seconds_since(start) * 1e3);
       if (!step_m.allFinite())
         throw InputError("eval: the policy returned a non-finite step at step " + std::to_string(run->next_obs_step));

@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -22,9 +23,15 @@
 
 #include "idl/vpf_topics.h"
 #include "pipeline/participant.h"
-#include "trainer/eval/eval_runner.h"
+#include "trainer/eval/run_trace.h"
 
 namespace vpf::policy {
+
+// What drives a run: an observation (image, the TCP pose it was taken at, its step) and the
+// step returned last in this run (zero at first) -> the next step, in DriveEnvOptions::frame.
+using StepPolicy = std::function<Eigen::Vector2d(const msg::Observation& obs, const Eigen::Vector2d& previous_step_m)>;
+// A camera-image policy (a checkpoint's) as a StepPolicy.
+StepPolicy image_policy(eval::Policy policy);
 
 struct DriveEnvOptions {
   uint32_t env_id = 0;
@@ -48,7 +55,7 @@ class EnvEvalRunner {
   EnvEvalRunner& operator=(const EnvEvalRunner&) = delete;
 
   // One episode to its end. A non-finite step from the policy is an InputError naming the step.
-  eval::RunTrace run_one(const eval::Policy& policy, int direction, uint64_t seed);
+  eval::RunTrace run_one(const StepPolicy& policy, int direction, uint64_t seed);
   // Wall time of every policy call so far (ms), for the latency percentiles.
   const std::vector<double>& inference_ms() const { return inference_ms_; }
   void close_env();  // COMMAND_CLOSE: the env exits (vpf eval leaves it running by default)

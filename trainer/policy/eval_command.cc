@@ -15,13 +15,14 @@
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
-#include "sim_publisher/env/sim_world.h"
 #include "trainer/eval/eval_figures.h"
 #include "sim_publisher/env/realism.h"
 #include "task/path_spec.h"
 #include "trainer/policy/checkpoint_frame.h"
 #include "trainer/policy/checkpoint_policy.h"
 #include "trainer/policy/env_eval_runner.h"
+#include "trainer/policy/own_sim_env.h"
+#include "trainer/policy/path_expert.h"
 #include "trainer/policy/eval_cli.h"
 #include "trainer/report/eval_json.h"
 
@@ -86,17 +87,7 @@ LoadedPolicy load_policy(const EvalRequest& request) {
   return {std::move(loaded.act), loaded.action_frame, loaded.realism, loaded.conventions};
 }
 
-// Wall time of every policy call (the JSON's inference latency).
-eval::Policy timed(eval::Policy policy, std::vector<double>& times_ms) {
-  return [policy = std::move(policy), &times_ms](const uint8_t* rgb, const Eigen::Vector2d& previous) {
-    const auto start = std::chrono::steady_clock::now();
-    const Eigen::Vector2d step = policy(rgb, previous);
-    times_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
-    return step;
-  };
-}
-
-// run_all's order (eval_runner.h), one run at a time so progress shows per run.
+// Runs alternate +x, -x (run_trace.h), one at a time so progress shows per run.
 std::vector<eval::RunTrace> run_each(const EvalRequest& request,
                                      const std::function<eval::RunTrace(int, uint64_t)>& run_one) {
   const eval::EvalOptions& o = request.eval;
@@ -137,12 +128,18 @@ int report_runs(const EvalRequest& request, report::EvalResult result, const std
   return kExitOk;
 }
 
-// A path as named in a reset, for the figures only (the env validates it for its robot).
-task::Path path_for_figures(const std::string& spec) {
-  return task::load_task_path(task::resolved_path_spec(spec, 0), task::PathOptions{});
+// The path the env runs, in file order (+x), as it loads it: for the figures, and with the
+// env's resampling and smoothing (vpf eval's own sim: the options given) for the expert.
+task::PathOptions env_path_options(const EvalRequest& request) {
+  task::PathOptions options;
+  if (request.drive_env) return options;  // another env's own options are not known here
+  options.resample_spacing_m = request.eval.sim.resample_spacing_m;
+  options.smoothing_weight = request.eval.sim.smoothing_weight;
+  return options;
 }
 
-// The in-process world against what the checkpoint learnt under: refused when they differ.
+// The checkpoint against the world vpf eval's own sim will build, before it starts: the sim
+// would refuse the resets too, but this error says which options to give.
 void check_world_conventions(const std::string& policy_text, const EvalRequest& request) {
   if (policy_text.empty()) return;  // a checkpoint from data without vpf/env_info
   const Conventions policy = conventions_from_text(policy_text, "checkpoint '" + request.policy_file + "'");
@@ -151,69 +148,77 @@ void check_world_conventions(const std::string& policy_text, const EvalRequest& 
   if (!mismatch.empty())
     throw InputError("checkpoint '" + request.policy_file + "' was trained under other conventions than this eval's "
                      "sim: " + mismatch + "; give vpf eval the sim options it was trained with (" + to_text(policy) + ")");
-  const std::string note = robot_note(policy, world);
-  if (!note.empty() && !request.quiet) std::fprintf(stderr, "vpf eval: note: %s\n", note.c_str());
 }
 
-int run_in_process(const EvalRequest& request) {
-  // The world first: a bad path, URDF or workbench image fails before a checkpoint loads.
-  eval::EvalRunner runner(request.eval);
-  eval::Policy policy;
-  const std::string cell = request.eval.sim.realism.name;
-  std::string policy_cell = cell;  // the expert is at home in every cell
+// The policy of each run: the checkpoint's, or the path's expert (a fresh one per run).
+struct RunPolicies {
+  std::function<StepPolicy(int direction, uint64_t seed)> for_run;
+  msg::ActionFrame frame = msg::FRAME_WORKBENCH;
+  std::string realism, conventions;  // the checkpoint's cell and conventions ("" for the expert)
+};
+
+RunPolicies run_policies(const EvalRequest& request) {
+  RunPolicies p;
   if (request.expert) {
-    const bool camera_frame = request.eval.sim.camera_frame_actions;
-    policy = [&runner, camera_frame](const uint8_t*, const Eigen::Vector2d&) { return runner.world().expert_step(camera_frame); };
-  } else {
-    LoadedPolicy loaded = load_policy(request);
+    const task::PathOptions options = env_path_options(request);
+    p.for_run = [spec = request.eval.path, options](int direction, uint64_t seed) -> StepPolicy {
+      return path_expert_for(spec, options, direction, seed);
+    };
+    return p;
+  }
+  LoadedPolicy loaded = load_policy(request);
+  p.frame = loaded.action_frame == "camera" ? msg::FRAME_CAMERA : msg::FRAME_WORKBENCH;
+  p.realism = loaded.realism;
+  p.conventions = loaded.conventions;
+  if (!request.drive_env) {
     check_action_frame(loaded.action_frame, request.eval.sim.camera_frame_actions, request.policy_file);
     check_world_conventions(loaded.conventions, request);
-    policy = std::move(loaded.act);
     // Evaluating in another cell than the one trained in is a real experiment (sim-to-real
     // in miniature), so it is said, not refused.
-    policy_cell = loaded.realism;
-    if (policy_cell.substr(0, policy_cell.find(':')) != cell)
+    const std::string cell = request.eval.sim.realism.name;
+    if (p.realism.substr(0, p.realism.find(':')) != cell)
       std::fprintf(stderr, "vpf eval: note: %s learnt in the '%s' cell and is evaluated in '%s' (--realism)\n",
-                   request.policy_file.c_str(), policy_cell.c_str(), cell.c_str());
+                   request.policy_file.c_str(), p.realism.c_str(), cell.c_str());
   }
-  std::vector<double> inference_ms;
-  const eval::Policy timed_policy = timed(policy, inference_ms);
-  const std::vector<eval::RunTrace> traces =
-      run_each(request, [&](int direction, uint64_t seed) { return runner.run_one(timed_policy, direction, seed); });
-  report::EvalResult result = eval::to_eval_result(request.eval, traces);
-  result.realism = sim::describe(request.eval.sim.realism);
-  result.policy_realism = policy_cell;
-  result.env = "in-process";
-  if (!request.expert) result.inference = report::latency_of(inference_ms);
-  const task::Path& last = runner.world().path();
-  return report_runs(request, result, traces, runner.world().direction() > 0 ? last : task::reversed(last));
+  p.for_run = [act = image_policy(std::move(loaded.act))](int, uint64_t) { return act; };
+  return p;
 }
 
+// Every run against one env over DDS: env K given with --drive-env, or vpf eval's own
+// `vpf sim --mode env` child.
 int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
-  const task::Path file_order = path_for_figures(request.eval.path);
-  LoadedPolicy loaded = load_policy(request);
+  eval::check_eval_options(request.eval);
+  const task::Path file_order = task::load_task_path(task::resolved_path_spec(request.eval.path, 0),
+                                                     env_path_options(request));
+  RunPolicies policies = run_policies(request);
+  std::optional<OwnSimEnv> own_sim;
+  if (!request.drive_env) own_sim.emplace(request.own_sim_args, request.env_wait_s);
   Participant participant(dds);
   DriveEnvOptions options;
-  options.env_id = *request.drive_env;
+  options.env_id = request.drive_env ? *request.drive_env : own_sim->env_id();
   options.path = request.eval.path;
   options.max_steps = request.eval.max_steps;
-  options.frame = loaded.action_frame == "camera" ? msg::FRAME_CAMERA : msg::FRAME_WORKBENCH;
+  options.frame = policies.frame;
   options.wait_timeout_s = request.env_wait_s;
-  options.checkpoint = request.policy_file;
-  options.policy_conventions = loaded.conventions;
-  const std::string env_text = "env " + std::to_string(options.env_id) + " on DDS domain " +
-                               std::to_string(participant.options().domain_id);
-  if (!request.quiet) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
+  options.checkpoint = request.expert ? "the expert" : request.policy_file;
+  options.policy_conventions = policies.conventions;
+  const std::string env_text = own_sim ? "vpf eval's own vpf sim --mode env" :
+      "env " + std::to_string(options.env_id) + " on DDS domain " + std::to_string(participant.options().domain_id);
+  if (!request.quiet && !own_sim) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
   EnvEvalRunner runner(participant, options);
-  if (!runner.conventions_note().empty() && !request.quiet)
+  if (!runner.conventions_note().empty() && !request.quiet && !request.expert)  // the expert has none
     std::fprintf(stderr, "vpf eval: note: %s\n", runner.conventions_note().c_str());
-  const std::vector<eval::RunTrace> traces =
-      run_each(request, [&](int direction, uint64_t seed) { return runner.run_one(loaded.act, direction, seed); });
-  if (request.close_env) runner.close_env();
+  const std::vector<eval::RunTrace> traces = run_each(request, [&](int direction, uint64_t seed) {
+    if (own_sim) own_sim->check_running();
+    return runner.run_one(policies.for_run(direction, seed), direction, seed);
+  });
+  if (request.close_env || own_sim) runner.close_env();
+  if (own_sim) own_sim->finish();
   report::EvalResult result = eval::to_eval_result(request.eval, traces);
-  result.policy_realism = loaded.realism;
+  if (own_sim) result.realism = sim::describe(request.eval.sim.realism);
+  result.policy_realism = request.expert ? result.realism : policies.realism;
   result.env = env_text;
-  result.inference = report::latency_of(runner.inference_ms());
+  if (!request.expert) result.inference = report::latency_of(runner.inference_ms());
   return report_runs(request, result, traces, file_order);
 }
 
@@ -221,15 +226,15 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
 
 int run_eval_command(int argc, const char* const* argv) {
   CliArgs args("vpf eval",
-               "Closed-loop evaluation of a policy (paper §7), no exploration noise: in its own simulation,\n"
-               "or against a running env over DDS (--drive-env K: vpf sim --mode env, or vpf gateway).\n"
+               "Closed-loop evaluation of a policy (paper §7), no exploration noise, over DDS: against its own\n"
+               "`vpf sim --mode env` child, or a running env (--drive-env K: vpf sim --mode env, or vpf gateway).\n"
                "  vpf eval --policy out/sl/actor_sl_epoch0500.ckpt --runs 10 --json sl500.json --plots plots/\n"
                "  vpf eval --policy CKPT --drive-env 0 --domain 7 --path test --runs 10 --json robot.json\n"
                "  vpf eval --expert --path FILE.csv --runs 2 --json expert.json      (oracle: ~0 mm)\n"
                "  vpf eval --compare A.json B.json [--names SL-500,Hybrid]           (Table IV, p-values)\n"
                "  vpf eval --table [--baseline SL] 'SL|test=a.json' 'Hybrid|test=b.json' ...  (a grid of many)\n"
                "Defaults: --path test --direction both (runs alternate +x, -x); the vpf sim options\n"
-               "below shape the in-process world and must match how the policy was trained (--action-frame).");
+               "below shape eval's own sim and must match how the policy was trained (--action-frame).");
   add_eval_options(args);
   if (!args.parse(argc, argv)) return kExitOk;
   const EvalRequest request = eval_request_from(args);
@@ -240,8 +245,7 @@ int run_eval_command(int argc, const char* const* argv) {
     fs::create_directories(request.plots_dir, error);
     if (error) throw InputError("--plots: cannot create folder '" + request.plots_dir + "': " + error.message());
   }
-  if (request.drive_env) return run_against_env(request, dds_options_from(args, "vpf eval"));
-  return run_in_process(request);
+  return run_against_env(request, dds_options_from(args, "vpf eval"));
 }
 
 }  // namespace vpf::policy

@@ -1,4 +1,4 @@
-#include "demo/child_processes.h"
+#include "pipeline/child_processes.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,7 +15,13 @@
 
 #include "pipeline/errors.h"
 
-namespace vpf::demo {
+namespace vpf {
+
+std::string own_bin_dir() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::current_path().string() : self.parent_path().string();
+}
 namespace {
 
 std::string quoted(const std::string& arg) {
@@ -119,4 +125,4 @@ std::string last_line_of(const std::string& file, const std::string& needle) {
   return last;
 }
 
-}  // namespace vpf::demo
+}  // namespace vpf

@@ -1,17 +1,21 @@
 #pragma once
-// The demo's child processes: other vpf executables started with fork/exec from one
-// folder, each writing stdout and stderr to its own log file, each in its own process
-// group (so a terminal's Ctrl-C reaches only the demo, which then stops them in order)
-// and with a parent-death signal (so a killed demo leaves no orphans behind).
+// Child processes of a vpf command (`vpf demo`'s stages, `vpf eval`'s own simulation):
+// other vpf executables started with fork/exec from one folder, each writing stdout and
+// stderr to its own log file, each in its own process group (so a terminal's Ctrl-C
+// reaches only the parent, which then stops them in order) and with a parent-death signal
+// (so a killed parent leaves no orphans behind).
 // Contract: every child still running when the group is destroyed gets SIGINT, then
-// SIGKILL after a grace period. Not thread-safe; one group per demo.
+// SIGKILL after a grace period. Not thread-safe; one group per command.
 
 #include <sys/types.h>
 
 #include <string>
 #include <vector>
 
-namespace vpf::demo {
+namespace vpf {
+
+// The folder of the running executable (where its sibling vpf-* programs are).
+std::string own_bin_dir();
 
 class ChildProcesses {
  public:
@@ -54,4 +58,4 @@ class ChildProcesses {
 // "" when none. For progress and error messages.
 std::string last_line_of(const std::string& file, const std::string& needle = "");
 
-}  // namespace vpf::demo
+}  // namespace vpf
