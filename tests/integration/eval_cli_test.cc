@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -317,6 +318,26 @@ TEST_F(EvalCli, UsageErrorsExitTwo) {
   EXPECT_NE(err.find("--runs"), std::string::npos) << err;
   EXPECT_EQ(run_to_end("vpf-eval", {"--expert", "--runs", "0"}, &err), 2);
   EXPECT_NE(err.find("--runs"), std::string::npos) << err;
+}
+
+// Evaluation and training run on DDS: their programs link no simulation (no SimWorld, no
+// Bullet); the sim itself does, which shows the listing is real.
+TEST(TrainerBuild, LinksNoSimulationCode) {
+  const auto symbols_of = [](const std::string& program) {
+    const fs::path listing = fs::temp_directory_path() / ("vpf_nm_" + std::to_string(getpid()) + "_" + program);
+    const std::string command = "nm -C " + std::string(VPF_BIN_DIR) + "/" + program + " > " + listing.string();
+    EXPECT_EQ(std::system(command.c_str()), 0) << command;
+    const std::string text = read_text(listing);
+    fs::remove(listing);
+    return text;
+  };
+  EXPECT_NE(symbols_of("vpf-sim").find("vpf::sim::SimWorld::apply"), std::string::npos);
+  for (const char* program : {"vpf-eval", "vpf-train"}) {
+    const std::string symbols = symbols_of(program);
+    EXPECT_GT(symbols.size(), 1000u) << program;
+    EXPECT_EQ(symbols.find("vpf::sim::SimWorld"), std::string::npos) << program << " links the simulation";
+    EXPECT_EQ(symbols.find("btMultiBody"), std::string::npos) << program << " links Bullet";
+  }
 }
 
 }  // namespace

@@ -77,7 +77,7 @@ EnvEvalRunner::EnvEvalRunner(Participant& participant, const DriveEnvOptions& op
                      std::to_string(static_cast<int>(options_.wait_timeout_s)) + " s (is `vpf sim --mode env --env-id " +
                      std::to_string(options_.env_id) + "` or `vpf gateway` running on that domain?)");
   // The episode markers the env sent before us (transient-local history): not our runs'.
-  const auto history_until = Clock::now() + std::chrono::milliseconds(300);
+  const auto history_until = Clock::now() + std::chrono::milliseconds(options_.fresh_env ? 0 : 300);
   while (Clock::now() < history_until) {
     impl_->take_side_topics(options_.env_id);
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

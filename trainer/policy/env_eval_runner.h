@@ -42,6 +42,7 @@ struct DriveEnvOptions {
   double resend_s = 1.0;
   std::string checkpoint;          // for messages
   std::string policy_conventions;  // the checkpoint's: checked against the env's vpf/env_info
+  bool fresh_env = false;          // started for this runner: no earlier episodes to skip
 };
 
 class EnvEvalRunner {

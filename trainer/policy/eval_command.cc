@@ -190,9 +190,10 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   eval::check_eval_options(request.eval);
   const task::Path file_order = task::load_task_path(task::resolved_path_spec(request.eval.path, 0),
                                                      env_path_options(request));
-  RunPolicies policies = run_policies(request);
   std::optional<OwnSimEnv> own_sim;
-  if (!request.drive_env) own_sim.emplace(request.own_sim_args, request.env_wait_s);
+  if (!request.drive_env) own_sim.emplace(request.own_sim_args);  // starts while the checkpoint loads
+  RunPolicies policies = run_policies(request);
+  if (own_sim) own_sim->wait_ready(request.env_wait_s);
   Participant participant(dds);
   DriveEnvOptions options;
   options.env_id = request.drive_env ? *request.drive_env : own_sim->env_id();
@@ -202,6 +203,7 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   options.wait_timeout_s = request.env_wait_s;
   options.checkpoint = request.expert ? "the expert" : request.policy_file;
   options.policy_conventions = policies.conventions;
+  options.fresh_env = own_sim.has_value();
   const std::string env_text = own_sim ? "vpf eval's own vpf sim --mode env" :
       "env " + std::to_string(options.env_id) + " on DDS domain " + std::to_string(participant.options().domain_id);
   if (!request.quiet && !own_sim) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());

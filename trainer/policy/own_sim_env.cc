@@ -19,7 +19,7 @@ constexpr std::uint32_t kOwnEnvIdBase = 0x7E000000u;
 
 }  // namespace
 
-OwnSimEnv::OwnSimEnv(const std::vector<std::string>& sim_args, double timeout_s)
+OwnSimEnv::OwnSimEnv(const std::vector<std::string>& sim_args)
     : env_id_(kOwnEnvIdBase + (static_cast<std::uint32_t>(getpid()) & 0xFFFFFFu)) {
   log_dir_ = (fs::temp_directory_path() / ("vpf-eval-" + std::to_string(getpid()))).string();
   std::error_code error;
@@ -29,6 +29,9 @@ OwnSimEnv::OwnSimEnv(const std::vector<std::string>& sim_args, double timeout_s)
   std::vector<std::string> args = {"--mode", "env", "--env-id", std::to_string(env_id_)};
   args.insert(args.end(), sim_args.begin(), sim_args.end());
   sim_ = children_->start("sim", "vpf-sim", args);
+}
+
+void OwnSimEnv::wait_ready(double timeout_s) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   while (last_line_of(children_->log_file(sim_), "ready, waiting").empty()) {
     check_running();

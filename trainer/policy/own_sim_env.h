@@ -17,11 +17,13 @@ namespace vpf::policy {
 
 class OwnSimEnv {
  public:
-  // Starts the child and waits until it says it is ready (up to timeout_s). Throws
-  // InputError with the child's own error line when it exits first (a bad sim option, an
-  // unreadable URDF), or naming its log when it stays silent.
-  OwnSimEnv(const std::vector<std::string>& sim_args, double timeout_s);
+  // Starts the child (it builds its world while eval loads the checkpoint).
+  explicit OwnSimEnv(const std::vector<std::string>& sim_args);
   ~OwnSimEnv();
+  // Waits until the child says it is ready (up to timeout_s). Throws InputError with the
+  // child's own error line when it exits first (a bad sim option, an unreadable URDF), or
+  // naming its log when it stays silent.
+  void wait_ready(double timeout_s);
 
   std::uint32_t env_id() const { return env_id_; }
   // Throws InputError with the child's last error line when it has exited.
