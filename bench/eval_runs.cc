@@ -6,6 +6,7 @@
 // command, child start and DDS discovery included). Prints, no pass/fail.
 //   vpf_bench_eval_runs [--policy CKPT] [--runs N] [--path SPEC] [--domain D]
 // Without --policy the path's expert drives (no inference: the transport's worst case).
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -28,9 +29,13 @@ namespace {
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-int exit_code_of(const std::vector<std::string>& args) {
+int exit_code_of(const std::vector<std::string>& args, bool quiet = false) {
   const pid_t pid = fork();
   if (pid == 0) {
+    if (quiet) {
+      const int null_fd = open("/dev/null", O_WRONLY);
+      dup2(null_fd, STDOUT_FILENO);
+    }
     std::vector<char*> argv;
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
@@ -94,10 +99,20 @@ int main(int argc, char** argv) {
     if (code != 0) throw InputError("vpf eval exited with code " + std::to_string(code));
     std::remove(json.c_str());
 
+    // What any vpf eval command pays before its first run, in-process or not: exec and
+    // loading libtorch's libraries (`vpf eval --help` loads them and stops).
+    const auto help_start = Clock::now();
+    exit_code_of({bin + "/vpf-eval", "--help"}, true);
+    const double exec_s = since(help_start);
+
     const double local_per_min = runs / local_s * 60, dds_per_min = runs / dds_s * 60;
+    const double command_per_min = runs / (local_s + exec_s) * 60;
     std::printf("  in-process   %6.1f runs/min  (%.1f s)\n", local_per_min, local_s);
+    std::printf("  + exec       %6.1f runs/min  (%.1f s: as a command, + %.2f s to start vpf-eval)\n", command_per_min,
+                local_s + exec_s, exec_s);
     std::printf("  over DDS     %6.1f runs/min  (%.1f s, vpf eval + its vpf sim --mode env)\n", dds_per_min, dds_s);
-    std::printf("  ratio        %.2f of in-process\n", dds_per_min / local_per_min);
+    std::printf("  ratio        %.2f of in-process, %.2f of in-process as a command\n", dds_per_min / local_per_min,
+                dds_per_min / command_per_min);
     return 0;
   });
 }

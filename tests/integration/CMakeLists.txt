@@ -12,6 +12,9 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   endif()
   add_executable(vpf_it_${test_name} ${test_source})
   target_link_libraries(vpf_it_${test_name} PRIVATE vpf_sim vpf_recorder vpf_rsi vpf_test_process vpf_warnings GTest::gtest_main)
+  if(test_name STREQUAL "train_env_driver_test")   # the trainer's DDS driver itself
+    target_link_libraries(vpf_it_${test_name} PRIVATE vpf_trainer)
+  endif()
   target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              VPF_BUILD_DIR="${CMAKE_BINARY_DIR}" VPF_CMAKE_COMMAND="${CMAKE_COMMAND}")
   # The processes under test must be built first.

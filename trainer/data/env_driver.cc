@@ -9,7 +9,8 @@
 namespace vpf::trainer {
 
 struct EnvDriver::Impl {
-  Impl(Participant& p, bool read_path_state) : commands(p), actions(p), observations(p), results(p), env_infos(p) {
+  Impl(Participant& p, bool read_path_state)
+      : commands(p), actions(p), observations(p), results(p), env_infos(p), episodes(p) {
     if (read_path_state) path_states.emplace(p);
   }
   Writer<msg::EnvCommand> commands;
@@ -19,6 +20,23 @@ struct EnvDriver::Impl {
   std::optional<Reader<msg::PathState>> path_states;
   Reader<msg::EnvInfo> env_infos;
   std::map<uint32_t, msg::EnvInfo> newest_info;  // by env id
+  Reader<msg::Episode> episodes;
+  std::map<uint32_t, msg::Episode> newest_begin;  // by env id
+  struct PendingReset {
+    std::optional<uint32_t> begin_before;  // the newest BEGIN when it was sent
+    ResetSpec spec;
+  };
+  std::map<uint32_t, PendingReset> last_reset;  // by env id
+
+  void take_episodes() {
+    episodes.take_each(
+        [&](const Sample<msg::Episode>& s) {
+          if (s.data.event() != msg::EPISODE_BEGIN) return;
+          const auto it = newest_begin.find(s.data.env_id());
+          if (it == newest_begin.end() || s.data.episode() > it->second.episode()) newest_begin[s.data.env_id()] = s.data;
+        },
+        std::chrono::nanoseconds(0));
+  }
 };
 
 EnvDriver::EnvDriver(Participant& participant, std::vector<uint32_t> env_ids, bool read_path_state)
@@ -45,7 +63,23 @@ void EnvDriver::reset(size_t env_index, const ResetSpec& spec) {
   command.mode(spec.mode);
   command.max_steps(spec.max_steps);
   command.policy_conventions(spec.policy_conventions);
+  impl_->take_episodes();
+  const auto newest = impl_->newest_begin.find(command.env_id());
+  impl_->last_reset[command.env_id()] = {
+      newest == impl_->newest_begin.end() ? std::nullopt : std::optional<uint32_t>(newest->second.episode()), spec};
   impl_->commands.write(command);
+}
+
+bool EnvDriver::reset_begun(size_t env_index) {
+  const uint32_t env_id = env_ids_.at(env_index);
+  impl_->take_episodes();
+  const auto reset = impl_->last_reset.find(env_id);
+  const auto begin = impl_->newest_begin.find(env_id);
+  if (reset == impl_->last_reset.end() || begin == impl_->newest_begin.end()) return false;
+  const msg::Episode& b = begin->second;
+  const ResetSpec& spec = reset->second.spec;
+  const bool newer = !reset->second.begin_before || b.episode() > *reset->second.begin_before;
+  return newer && b.seed() == spec.seed && b.direction() == (spec.direction < 0 ? -1 : +1) && b.mode() == spec.mode;
 }
 
 std::optional<msg::EnvInfo> EnvDriver::env_info(size_t env_index, std::chrono::milliseconds timeout) {

@@ -38,6 +38,11 @@ class EnvDriver {
   // Best effort: waits until the command and action writers see a reader per env id.
   bool wait_matched(std::chrono::milliseconds timeout);
   void reset(size_t env_index, const ResetSpec& spec);
+  // Whether env `env_index` has begun the episode of the last reset() to it: a BEGIN on
+  // vpf/episode newer than the newest one seen at that reset, with the reset's seed,
+  // direction and mode. A begun reset must not be resent: the gateway first drives to the
+  // path's start, and a second reset would restart that drive.
+  bool reset_begun(size_t env_index);
   void send(const msg::Action& action);
   void close_all();  // COMMAND_CLOSE to each env id
 

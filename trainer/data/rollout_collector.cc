@@ -180,8 +180,8 @@ void RolloutCollector::check_silence() {
     const bool waiting = s.reset_pending || s.in_flight || (s.running && !s.has_obs);
     if (!waiting) continue;
     if ((s.reset_pending || s.in_flight) && seconds(now - s.sent_at) >= options_.resend_s) {
-      if (s.reset_pending) driver_.reset(i, s.reset_spec);
-      else driver_.send(s.action);
+      if (s.reset_pending && !driver_.reset_begun(i)) driver_.reset(i, s.reset_spec);  // not one begun
+      else if (!s.reset_pending) driver_.send(s.action);
       s.sent_at = now;
     }
     if (seconds(now - s.waiting_since) >= options_.wait_timeout_s)
