@@ -190,11 +190,12 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   eval::check_eval_options(request.eval);
   const task::Path file_order = task::load_task_path(task::resolved_path_spec(request.eval.path, 0),
                                                      env_path_options(request));
+  // The child and DDS discovery get going while the checkpoint loads.
   std::optional<OwnSimEnv> own_sim;
-  if (!request.drive_env) own_sim.emplace(request.own_sim_args);  // starts while the checkpoint loads
+  if (!request.drive_env) own_sim.emplace(request.own_sim_args);
+  Participant participant(dds);
   RunPolicies policies = run_policies(request);
   if (own_sim) own_sim->wait_ready(request.env_wait_s);
-  Participant participant(dds);
   DriveEnvOptions options;
   options.env_id = request.drive_env ? *request.drive_env : own_sim->env_id();
   options.path = request.eval.path;
