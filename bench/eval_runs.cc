@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -63,7 +64,18 @@ double in_process_s(const std::string& policy_file, const std::string& path, int
   eval::Policy act = loaded ? loaded->act : eval::Policy([&runner, &options](const uint8_t*, const Eigen::Vector2d&) {
     return runner.world().expert_step(options.sim.camera_frame_actions);
   });
-  const std::vector<eval::RunTrace> traces = runner.run_all(act);
+  std::vector<double> inference_ms;  // the policy's time per step, as vpf eval's JSON reports it
+  const eval::Policy timed = [&](const uint8_t* rgb, const Eigen::Vector2d& previous) {
+    const auto t = Clock::now();
+    const Eigen::Vector2d step = act(rgb, previous);
+    inference_ms.push_back(since(t) * 1e3);
+    return step;
+  };
+  const std::vector<eval::RunTrace> traces = runner.run_all(timed);
+  std::sort(inference_ms.begin(), inference_ms.end());
+  if (!inference_ms.empty() && !policy_file.empty())
+    std::printf("  in-process   inference p50 %.2f ms per step (%zu steps)\n", inference_ms[inference_ms.size() / 2],
+                inference_ms.size());
   double error_mm = 0;
   for (const auto& t : traces) error_mm += t.run.mean_error_mm / traces.size();
   std::printf("  in-process   %d runs, mean error %.3f mm\n", runs, error_mm);
