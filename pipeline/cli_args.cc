@@ -109,6 +109,8 @@ uint64_t CliArgs::get_uint(const std::string& name) const {
 
 bool CliArgs::get_switch(const std::string& name) const { return has(name); }
 
+bool CliArgs::is_switch(const std::string& name) const { return option(name).value_name.empty(); }
+
 std::string CliArgs::help_text() const {
   std::ostringstream out;
   out << "usage: " << command_ << (positional_usage_.empty() ? "" : " " + positional_usage_) << " [options]\n"

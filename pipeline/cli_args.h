@@ -33,6 +33,7 @@ class CliArgs {
   int64_t get_int(const std::string& name) const;
   uint64_t get_uint(const std::string& name) const;
   bool get_switch(const std::string& name) const;
+  bool is_switch(const std::string& name) const;  // declared with add_switch (takes no value)
 
   std::string help_text() const;
   const std::string& command() const { return command_; }

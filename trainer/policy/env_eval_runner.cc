@@ -200,11 +200,10 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
       run->next_obs_step += 1;
       sent_at = waiting_since = Clock::now();
     }
-    // A reset the env has begun (BEGIN came) is not resent: the gateway first drives to the
-    // path's start, and a second reset would restart that. While it drives, it is alive.
-    const bool reset_begun = impl_->newest_begin && (!episodes_before_ || *impl_->newest_begin > *episodes_before_) &&
-                             (!last_episode_ || *impl_->newest_begin > *last_episode_);
-    if (!run && reset_begun && impl_->robot_states_seen != states_seen) {
+    // A reset the env has begun is not resent (EnvDriver::reset_begun). While the gateway
+    // drives to the path's start, its robot states say it is alive.
+    const bool reset_begun = !run && driver.reset_begun(0);
+    if (reset_begun && impl_->robot_states_seen != states_seen) {
       states_seen = impl_->robot_states_seen;
       waiting_since = Clock::now();
     }

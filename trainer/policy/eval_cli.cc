@@ -1,8 +1,6 @@
 #include "trainer/policy/eval_cli.h"
 
-#include <algorithm>
 #include <filesystem>
-#include <iterator>
 
 #include "pipeline/dds_options.h"
 #include "pipeline/errors.h"
@@ -17,7 +15,6 @@ constexpr const char* kWorldOptions[] = {
     "action-frame", "off-track", "start-jitter", "camera-footprint", "brightness", "noise", "line-width", "randomise",
     "workbench-image", "workbench-scale", "workbench-origin", "realism", "corrective", "corrective-offset",
     "corrective-yaw"};
-constexpr const char* kSwitches[] = {"randomise"};
 
 // The command line of vpf eval's own `vpf sim --mode env`: the world options as given, the
 // DDS options as given (the environment's VPF_* variables it inherits), and the path, so a
@@ -26,11 +23,8 @@ std::vector<std::string> own_sim_args(const CliArgs& a, const std::string& path)
   std::vector<std::string> args;
   for (const char* name : kWorldOptions) {
     if (!a.has(name)) continue;
-    const bool is_switch = std::find_if(std::begin(kSwitches), std::end(kSwitches), [&](const char* s) {
-                             return std::string(s) == name;
-                           }) != std::end(kSwitches);
     args.push_back(std::string("--") + name);
-    if (!is_switch) args.push_back(a.get(name));
+    if (!a.is_switch(name)) args.push_back(a.get(name));
   }
   for (const char* name : {"domain", "dds-profile", "dds-profiles"})
     if (a.has(name)) args.insert(args.end(), {std::string("--") + name, a.get(name)});

@@ -157,11 +157,15 @@ struct RunPolicies {
   std::string realism, conventions;  // the checkpoint's cell and conventions ("" for the expert)
 };
 
-RunPolicies run_policies(const EvalRequest& request) {
+// `file_order`: the path as loaded for seed 0, reused for every run unless the spec
+// names a path per seed ("generated").
+RunPolicies run_policies(const EvalRequest& request, const task::Path& file_order) {
   RunPolicies p;
   if (request.expert) {
     const task::PathOptions options = env_path_options(request);
-    p.for_run = [spec = request.eval.path, options](int direction, uint64_t seed) -> StepPolicy {
+    p.for_run = [spec = request.eval.path, options, &file_order](int direction, uint64_t seed) -> StepPolicy {
+      if (task::resolved_path_spec(spec, seed) == task::resolved_path_spec(spec, 0))
+        return PathExpert(task::in_direction(file_order, direction));
       return path_expert_for(spec, options, direction, seed);
     };
     return p;
@@ -194,7 +198,7 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   std::optional<OwnSimEnv> own_sim;
   if (!request.drive_env) own_sim.emplace(request.own_sim_args);
   Participant participant(dds);
-  RunPolicies policies = run_policies(request);
+  RunPolicies policies = run_policies(request, file_order);
   if (own_sim) own_sim->wait_ready(request.env_wait_s);
   DriveEnvOptions options;
   options.env_id = request.drive_env ? *request.drive_env : own_sim->env_id();
