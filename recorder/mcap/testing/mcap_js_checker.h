@@ -68,8 +68,14 @@ inline std::string prepare_checker() {
   int lock = ::open((dir.string() + ".lock").c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
   EXPECT_GE(lock, 0);
   ::flock(lock, LOCK_EX);
+  // Another test process may be running node over these files right now (outside the
+  // lock): a file is replaced only when it changed, and then whole (copy, then rename), so
+  // node never reads a half-written package.json.
   for (const char* name : {"package.json", "package-lock.json", "check_mcap.mjs"}) {
-    fs::copy_file(source / name, dir / name, fs::copy_options::overwrite_existing);
+    if (fs::exists(dir / name) && slurp(dir / name) == slurp(source / name)) continue;
+    const fs::path partial = dir / (std::string(name) + ".partial");
+    fs::copy_file(source / name, partial, fs::copy_options::overwrite_existing);
+    fs::rename(partial, dir / name);
   }
   const std::string wanted = slurp(source / "package-lock.json");
   const fs::path marker = dir / "installed.marker";
