@@ -75,9 +75,9 @@ bool ControlChannel::stop_requested() {
 }
 
 void ControlChannel::publish_status(const std::string& state, uint64_t messages, uint64_t bytes, double position_s,
-                                    double duration_s, bool force) {
+                                    double duration_s, bool final) {
   const int64_t now_ns = steady_clock_ns();
-  if (!force && now_ns - last_status_ns_ < 500'000'000) return;
+  if (!final && now_ns - last_status_ns_ < 500'000'000) return;
   last_status_ns_ = now_ns;
   msg::RecorderStatus status;
   status.source(source_);
@@ -88,6 +88,7 @@ void ControlChannel::publish_status(const std::string& state, uint64_t messages,
   status.position_s(position_s);
   status.duration_s(duration_s);
   status_.write(status);
+  if (final) status_.wait_acknowledged(std::chrono::seconds(2));
 }
 
 }  // namespace vpf::recorder

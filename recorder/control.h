@@ -22,9 +22,11 @@ class ControlChannel {
 
   bool paused();
   bool stop_requested();
-  // Rate-limited to 2 Hz unless `force`.
+  // Rate-limited to 2 Hz, except the `final` status, which also waits (up to 2 s) until
+  // every reader has it: the process ends next, and a sample still being repaired (a reader
+  // that fell behind under load) would otherwise die with its writer.
   void publish_status(const std::string& state, uint64_t messages, uint64_t bytes, double position_s,
-                      double duration_s, bool force = false);
+                      double duration_s, bool final = false);
 
  private:
   void poll();

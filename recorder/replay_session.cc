@@ -91,6 +91,34 @@ ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
       int64_t wall_origin_ns = steady_clock_ns();
       int64_t last_poll_ns = 0;
       std::optional<uint64_t> first_log_ns;
+      // Controls are polled at most every 20 ms (a poll is a DDS take), also while waiting for
+      // a message's time: a slow rate stretches a gap in the recording to many seconds, and a
+      // stop or a pause must not wait for it.
+      auto obey_controls = [&](double position_s) {
+        if (stop_requested() || control.stop_requested()) throw StopReplay{};
+        while (control.paused()) {
+          const int64_t paused_at_ns = steady_clock_ns();
+          control.publish_status("paused", summary.messages, 0, position_s, selection_s);
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+          wall_origin_ns += steady_clock_ns() - paused_at_ns;  // the recording's clock stood still
+          if (stop_requested() || control.stop_requested()) throw StopReplay{};
+        }
+      };
+      auto wait_until_due = [&](double position_s) {
+        constexpr int64_t kPollPeriodNs = 20'000'000;
+        for (;;) {
+          const int64_t now_ns = steady_clock_ns();
+          if (now_ns - last_poll_ns >= kPollPeriodNs) {
+            last_poll_ns = now_ns;
+            obey_controls(position_s);
+          }
+          if (options.max_speed) return;
+          const int64_t due_ns = wall_origin_ns + static_cast<int64_t>(position_s * 1e9 / options.rate);
+          const int64_t wait_ns = due_ns - steady_clock_ns();
+          if (wait_ns <= 0) return;
+          std::this_thread::sleep_for(std::chrono::nanoseconds(std::min(wait_ns, kPollPeriodNs)));
+        }
+      };
       reader.for_each_message(
           [&](const mcap::Message& m) {
             PlayedChannel& channel = played.at(m.channel_id);
@@ -98,21 +126,7 @@ ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
             if (options.episode && channel.topic->episode_of(sample.cdr) != options.episode) return;
             if (!first_log_ns) first_log_ns = m.log_time_ns;
             const double position_s = (m.log_time_ns - *first_log_ns) * 1e-9;
-            // Controls are polled at most every 20 ms: a poll is a DDS take.
-            for (int64_t now = steady_clock_ns(); now - last_poll_ns > 20'000'000; now = steady_clock_ns()) {
-              last_poll_ns = now;
-              if (stop_requested() || control.stop_requested()) throw StopReplay{};
-              if (!control.paused()) break;
-              const int64_t paused_at = now;
-              control.publish_status("paused", summary.messages, 0, position_s, selection_s);
-              std::this_thread::sleep_for(std::chrono::milliseconds(20));
-              wall_origin_ns += steady_clock_ns() - paused_at;  // the recording's clock stood still
-            }
-            if (!options.max_speed) {
-              const int64_t due_ns = wall_origin_ns + static_cast<int64_t>(position_s * 1e9 / options.rate);
-              const int64_t wait_ns = due_ns - steady_clock_ns();
-              if (wait_ns > 0) std::this_thread::sleep_for(std::chrono::nanoseconds(wait_ns));
-            }
+            wait_until_due(position_s);
             if (!channel.writer->write(&sample)) throw StopReplay{};
             ++channel.messages;
             ++summary.messages;
@@ -123,8 +137,12 @@ ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
     } while (options.loop && !stop_requested());
   } catch (const StopReplay&) {
   }
+  // One deadline for all channels: a reader that never acknowledges delays the end by 10 s,
+  // not 10 s per topic.
+  const int64_t acknowledged_by_ns = steady_clock_ns() + 10'000'000'000;
   for (auto& [id, channel] : played) {
-    channel.writer->wait_acknowledged(std::chrono::seconds(10));
+    const int64_t left_ns = std::max<int64_t>(0, acknowledged_by_ns - steady_clock_ns());
+    channel.writer->wait_acknowledged(std::chrono::milliseconds(left_ns / 1'000'000));
     summary.messages_per_topic[channel.topic->topic] += channel.messages;
   }
   summary.wall_s = (steady_clock_ns() - start_ns) * 1e-9;

@@ -85,7 +85,7 @@ TEST(RecorderControl, ReplayPausesResumesAndStopsOnCommand) {
   ASSERT_TRUE(wait_for_state(status, "running", std::chrono::seconds(10)));
   command(msg::CONTROL_STOP);
   const auto finished = wait_for_state(status, "finished", std::chrono::seconds(10));
-  ASSERT_TRUE(finished);
+  ASSERT_TRUE(finished) << replay.stderr_text();
   EXPECT_LT(finished->messages(), read_recording(file).size());  // stopped before the end
   EXPECT_EQ(replay.wait(std::chrono::seconds(20)), 0) << replay.stderr_text();
   std::filesystem::remove(file);
