@@ -24,6 +24,7 @@ struct KnownCommand {
 // Commands this project defines; those not built in this tree are listed as such.
 constexpr KnownCommand kCommands[] = {
     {"sim", "Bullet simulation: publish expert episodes or serve as an RL environment"},
+    {"farm", "a sim farm: N `vpf sim --mode env` with consecutive env ids, for PPO over several envs"},
     {"monitor", "live view of every vpf topic (rates, losses, rewards); --json for scripts"},
     {"record", "record topics to an MCAP file"},
     {"replay", "play an MCAP recording back onto DDS"},

@@ -9,7 +9,7 @@ set(VPF_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/vpf)
 
 set(vpf_gateway_programs vpf vpf-gateway vpf-rsi-emulator vpf-export vpf-monitor)
 set(vpf_full_programs)
-foreach(program vpf-sim vpf-record vpf-replay vpf-bag vpf-train vpf-eval vpf-demo)
+foreach(program vpf-sim vpf-farm vpf-record vpf-replay vpf-bag vpf-train vpf-eval vpf-demo)
   if(TARGET ${program})   # the trainer's are absent in a VPF_WITH_TORCH=OFF build
     list(APPEND vpf_full_programs ${program})
   endif()

@@ -127,3 +127,14 @@ std::string CliArgs::help_text() const {
 }
 
 }  // namespace vpf
+
+namespace vpf {
+
+std::vector<std::string> CliArgs::given_names() const {
+  std::vector<std::string> given;
+  for (const auto& name : order_)
+    if (options_.at(name).given) given.push_back(name);
+  return given;
+}
+
+}  // namespace vpf

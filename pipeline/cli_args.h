@@ -34,6 +34,8 @@ class CliArgs {
   uint64_t get_uint(const std::string& name) const;
   bool get_switch(const std::string& name) const;
   bool is_switch(const std::string& name) const;  // declared with add_switch (takes no value)
+  // The options given on the command line, in declaration order (to pass them on).
+  std::vector<std::string> given_names() const;
 
   std::string help_text() const;
   const std::string& command() const { return command_; }

@@ -22,6 +22,10 @@ void add_dds_options(CliArgs& args) {
   args.add_option("dds-profile", "NAME",
                   "participant profile: vpf_local (host only) or vpf_network (env VPF_DDS_PROFILE)", "");
   args.add_option("dds-profiles", "FILE", "DDS profile XML file (env VPF_DDS_PROFILES)", "");
+  args.add_option("discovery-servers", "IP[:PORT],...",
+                  "find participants through these Fast DDS discovery servers, not multicast; needs a UDP "
+                  "profile (env VPF_DISCOVERY_SERVERS)",
+                  "");
 }
 
 uint32_t parse_domain_id(const std::string& text, const std::string& where) {
@@ -46,6 +50,10 @@ DdsOptions dds_options_from(const CliArgs& args, const std::string& participant_
       args.has("dds-profile") ? args.get("dds-profile") : env_or("VPF_DDS_PROFILE", "vpf_local");
   options.profiles_file =
       args.has("dds-profiles") ? args.get("dds-profiles") : env_or("VPF_DDS_PROFILES", default_profiles_file());
+  if (args.has("discovery-servers"))
+    options.discovery_servers = parse_discovery_servers(args.get("discovery-servers"), "--discovery-servers");
+  else
+    options.discovery_servers = parse_discovery_servers(env_or("VPF_DISCOVERY_SERVERS", ""), "VPF_DISCOVERY_SERVERS");
   if (!std::filesystem::is_regular_file(options.profiles_file))
     throw InputError("DDS profile file '" + options.profiles_file + "' does not exist");
   return options;

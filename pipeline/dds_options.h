@@ -5,9 +5,14 @@
 //   --dds-profile NAME    VPF_DDS_PROFILE       vpf_local   (shared memory, host only)
 //   --dds-profiles FILE   VPF_DDS_PROFILES      extra profiles, loaded after this build's
 //                                               vpf_dds_profiles.xml (e.g. DDS Security participants)
+//   --discovery-servers   VPF_DISCOVERY_SERVERS none: multicast discovery. IPV4[:PORT],...: a
+//                                               client of those Fast DDS discovery servers
 
 #include <cstdint>
 #include <string>
+#include <vector>
+
+#include "pipeline/discovery_servers.h"
 
 namespace vpf {
 
@@ -18,6 +23,7 @@ struct DdsOptions {
   std::string participant_profile = "vpf_local";
   std::string profiles_file;   // resolved path
   std::string participant_name = "vpf";
+  std::vector<DiscoveryServer> discovery_servers;  // empty: the profile's own discovery
 };
 
 constexpr uint32_t kMaxDomainId = 232;

@@ -44,6 +44,7 @@ Participant::Participant(const DdsOptions& options) : options_(options) {
     throw InputError("DDS participant profile '" + options_.participant_profile + "' is not defined in '" +
                      options_.profiles_file + "' (try vpf_local or vpf_network)");
   qos.name(options_.participant_name);
+  if (!options_.discovery_servers.empty()) use_discovery_servers(options_.discovery_servers, qos);
   participant_ = factory->create_participant(options_.domain_id, qos);
   if (!participant_)
     throw InputError("could not create a DDS participant on domain " + std::to_string(options_.domain_id) +

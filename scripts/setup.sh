@@ -12,7 +12,7 @@ PACKAGES=(
   libzstd-dev liblz4-dev                                    # MCAP chunk compression
   libgtest-dev libgmock-dev                                 # tests
   nodejs npm                                                # @mcap/core reader in tests
-  openssl iproute2                                          # DDS Security CA, netns tests
+  openssl iproute2 nftables                                 # DDS Security CA; emulated hosts, packet loss
   libyaml-cpp-dev                                           # gateway.yaml
 )
 # `scripts/setup.sh bench`: also what the benchmarks compare against (not needed to build).

@@ -22,3 +22,6 @@ target_link_libraries(vpf_sim PUBLIC vpf_sim_options vpf_robot vpf_task vpf_came
 
 add_executable(vpf-sim main.cc)
 target_link_libraries(vpf-sim PRIVATE vpf_sim vpf_warnings)
+
+add_executable(vpf-farm farm_main.cc)
+target_link_libraries(vpf-farm PRIVATE vpf_sim_options vpf_warnings)

@@ -1,6 +1,6 @@
 # Integration tests: real vpf processes talking over real DDS. Each test file
 # uses its own DDS domain ids (noted at its top) so that ctest -j never mixes them.
-add_library(vpf_test_process STATIC child_process.cc)
+add_library(vpf_test_process STATIC child_process.cc emulated_hosts.cc)
 target_link_libraries(vpf_test_process PUBLIC vpf_root_includes)
 target_compile_definitions(vpf_test_process PUBLIC VPF_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
@@ -18,7 +18,7 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
                              VPF_BUILD_DIR="${CMAKE_BINARY_DIR}" VPF_CMAKE_COMMAND="${CMAKE_COMMAND}")
   # The processes under test must be built first.
-  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-monitor vpf-record vpf-replay vpf-bag)
+  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-farm vpf-monitor vpf-record vpf-replay vpf-bag)
   if(VPF_BUILD_BENCH)   # defined later (bench/ comes after tests/); some tests run it
     add_dependencies(vpf_it_${test_name} vpf_bench_observation_delivery)
   endif()

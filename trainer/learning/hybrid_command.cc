@@ -23,7 +23,7 @@ bool is_switch(const std::string& name) {
 }
 // Options both trainers take: the DDS and process ones, and every PPO option its table marks
 // shared_with_sl (--seed, --realism, --precision; --epochs is split into --sl/--ppo-epochs).
-const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "threads", "wait-timeout", "quiet",
+const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "discovery-servers", "threads", "wait-timeout", "quiet",
                                      "no-status"};
 bool for_both(const std::string& name) {
   const auto& shared = ppo_shared_option_names();

@@ -26,7 +26,7 @@ std::vector<std::string> own_sim_args(const CliArgs& a, const std::string& path)
     args.push_back(std::string("--") + name);
     if (!a.is_switch(name)) args.push_back(a.get(name));
   }
-  for (const char* name : {"domain", "dds-profile", "dds-profiles"})
+  for (const char* name : {"domain", "dds-profile", "dds-profiles", "discovery-servers"})
     if (a.has(name)) args.insert(args.end(), {std::string("--") + name, a.get(name)});
   args.insert(args.end(), {"--path", path});
   return args;

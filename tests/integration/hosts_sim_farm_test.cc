@@ -1,0 +1,120 @@
+// PPO over a sim farm on several hosts (emulated: tests/integration/emulated_hosts.h):
+// `vpf farm` starts two envs on host 0 and one on host 1, `vpf train ppo --env-ids 0,1,2`
+// on host 2 fills its buffers from all three over UDP and closes them at the end, and each
+// farm then ends by itself. Also `vpf farm` on this host: a bad sim option fails once, at
+// the farm, and a bad path is reported per env without a restart loop.
+// Root for the hosts (skipped elsewhere). DDS domains: 192 (hosts), 193 (SL start), 194.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "tests/integration/emulated_hosts.h"
+
+namespace vpf::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::seconds;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("vpf_farm_it_" + std::to_string(getpid()) + "_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+// 25 waypoints 1.5 cm apart, a gentle S-curve: short episodes.
+std::string write_short_path(const fs::path& dir) {
+  const std::string file = (dir / "short.csv").string();
+  std::ofstream out(file);
+  out << "x_m,y_m\n";
+  for (int i = 0; i < 25; ++i) {
+    const double x = -0.18 + 0.015 * i;
+    out << x << "," << 0.03 * std::sin(8.0 * x) << "\n";
+  }
+  return file;
+}
+
+std::set<std::string> env_ids_in_episodes_csv(const fs::path& file) {
+  std::ifstream in(file);
+  std::set<std::string> ids;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::stringstream fields(line);
+    std::string episode, env_id;
+    std::getline(fields, episode, ',');
+    std::getline(fields, env_id, ',');
+    ids.insert(env_id);
+  }
+  return ids;
+}
+
+TEST(SimFarm, PpoTrainsFromFarmsOnTwoHosts) {
+  if (const std::string why = EmulatedHosts::unavailable_reason(); !why.empty()) GTEST_SKIP() << why;
+  if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
+  const fs::path dir = temp_dir("ppo");
+  const std::string path = write_short_path(dir);
+  // PPO's start: a tiny SL checkpoint, made on this machine.
+  {
+    ChildProcess sl("vpf-train", {"sl", "--domain", "193", "--episodes", "1", "--epochs", "1", "--threads", "2",
+                                  "--out", (dir / "sl").string(), "--quiet"});
+    ASSERT_EQ(run_to_end("vpf-sim", {"--mode", "expert", "--path", path, "--domain", "193", "--quiet"}), 0);
+    ASSERT_EQ(sl.wait(seconds(90)), 0) << sl.stderr_text();
+  }
+  const std::string checkpoint = (dir / "sl" / "actor_sl_epoch0001.ckpt").string();
+
+  EmulatedHosts hosts(3);
+  const std::vector<std::string> world = {"--path", path, "--max-steps", "20", "--off-track", "0.3", "--domain", "192"};
+  auto farm_args = [&](const std::string& envs, const std::string& first) {
+    std::vector<std::string> args = {"--envs", envs, "--first-env-id", first, "--log-dir", (dir / ("farm" + first)).string()};
+    args.insert(args.end(), world.begin(), world.end());
+    return args;
+  };
+  auto farm0 = hosts.start(0, "vpf-farm", farm_args("2", "0"));
+  auto farm1 = hosts.start(1, "vpf-farm", farm_args("1", "2"));
+  const fs::path out = dir / "ppo";
+  auto trainer = hosts.start(2, "vpf-train", {"ppo", "--init", checkpoint, "--env-ids", "0,1,2", "--epochs", "6",
+                                              "--buffer-size", "48", "--minibatch-size", "16", "--update-epochs", "1",
+                                              "--path", path, "--max-steps", "20", "--threads", "2", "--domain", "192",
+                                              "--out", out.string(), "--close-envs", "--wait-timeout", "60"});
+  ASSERT_EQ(trainer->wait(seconds(180)), 0) << trainer->stderr_text();
+  EXPECT_EQ(env_ids_in_episodes_csv(out / "ppo_episodes.csv"), (std::set<std::string>{"0", "1", "2"}));
+  // --close-envs closed every env, so each farm ended by itself, without failures.
+  ASSERT_EQ(farm0->wait(seconds(20)), 0) << farm0->stderr_text();
+  ASSERT_EQ(farm1->wait(seconds(20)), 0) << farm1->stderr_text();
+  EXPECT_NE(farm0->stdout_text().find("2 env(s), 0 restart(s), 0 failure(s)"), std::string::npos) << farm0->stdout_text();
+  EXPECT_NE(farm0->stderr_text().find("ready: --env-ids 0,1"), std::string::npos) << farm0->stderr_text();
+  fs::remove_all(dir);
+}
+
+TEST(SimFarm, BadOptionsFailOnceAndABadPathIsReportedPerEnv) {
+  std::string err;
+  EXPECT_EQ(run_to_end("vpf-farm", {"--envs", "2", "--mode", "expert"}, &err), 2);
+  EXPECT_NE(err.find("option '--mode' is not for a farm"), std::string::npos) << err;
+  EXPECT_EQ(run_to_end("vpf-farm", {"--envs", "0"}, &err), 2);
+  EXPECT_NE(err.find("'--envs' must be in [1, 256]"), std::string::npos) << err;
+  EXPECT_EQ(run_to_end("vpf-farm", {"--envs", "2", "--robot", "ur5"}, &err), 2) << err;
+
+  const fs::path dir = temp_dir("bad_path");
+  std::string out;
+  EXPECT_EQ(run_to_end("vpf-farm", {"--envs", "2", "--first-env-id", "7", "--restart", "--path",
+                                    (dir / "missing.csv").string(), "--domain", "194", "--log-dir", dir.string()},
+                       &err, &out, seconds(60)),
+            1)
+      << err;
+  for (const char* env : {"env 7 exited with code", "env 8 exited with code"})
+    EXPECT_NE(err.find(env), std::string::npos) << err;
+  EXPECT_NE(err.find("missing.csv"), std::string::npos) << err;
+  EXPECT_EQ(err.find("restarting"), std::string::npos) << "a failure at start is not restarted: " << err;
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace vpf::testing
