@@ -86,6 +86,39 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
 
+    <!-- A lock-step driver's actions (vpf train ppo, vpf eval): the stream writer but KEEP_LAST.
+         A reliable KEEP_ALL writer waits for every matched reader, and a killed env's reader
+         stays matched until its participant's lease runs out (20 s): after 256 actions the
+         whole trainer stood still. Lock-step needs no history (each env has one action in
+         flight, resent when unanswered), so the oldest action may go; 256 deep, so that a
+         live env never misses its own. Readers and the recorder see the same topic. -->
+    <data_writer profile_name="vpf_lockstep_writer">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
+        <resourceLimitsQos>
+          <max_samples>256</max_samples>
+          <allocated_samples>256</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>256</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+
     <data_reader profile_name="vpf_stream_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>

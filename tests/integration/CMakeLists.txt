@@ -36,8 +36,10 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   # Files that run the RSI emulator (a SCHED_FIFO cycle) beside a gateway share one lock
   # instead of their own: two such real-time pairs on a 2-core machine make each other's
   # replies late. (It still keeps a file's cases apart.)
+  # The emulated-hosts files join that lock too: each runs many processes at once (a farm,
+  # a trainer, sims on three hosts), and beside them the real-time pair missed cycles.
   set(lock vpf_it_${test_name})
-  if(test_name MATCHES "^(gateway_motion|dds_security|install|eval_cli|eval_robot_loop)_test$")
+  if(test_name MATCHES "^(gateway_motion|dds_security|install|eval_cli|eval_robot_loop|hosts_.*)_test$")
     set(lock vpf_rsi_cell)
   endif()
   gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60

@@ -3,16 +3,21 @@
 // on host 2 fills its buffers from all three over UDP and closes them at the end, and each
 // farm then ends by itself. Also `vpf farm` on this host: a bad sim option fails once, at
 // the farm, and a bad path is reported per env without a restart loop.
-// Root for the hosts (skipped elsewhere). DDS domains: 192 (hosts), 193 (SL start), 194.
+// An env killed mid-rollout: the trainer drops its unfinished episode, goes on with the
+// others, and takes it back once `vpf farm --restart` has started it again.
+// Root for the hosts (skipped elsewhere). DDS domains: 192 (hosts), 193 (SL starts), 194,
+// 195 (the killed env).
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include "tests/integration/emulated_hosts.h"
 
@@ -56,19 +61,31 @@ std::set<std::string> env_ids_in_episodes_csv(const fs::path& file) {
   return ids;
 }
 
+// PPO's start: a tiny SL checkpoint, made on this machine ("" on failure, reported).
+std::string make_sl_start(const fs::path& dir, const std::string& path) {
+  ChildProcess sl("vpf-train", {"sl", "--domain", "193", "--episodes", "1", "--epochs", "1", "--threads", "2", "--out",
+                                (dir / "sl").string(), "--quiet"});
+  EXPECT_EQ(run_to_end("vpf-sim", {"--mode", "expert", "--path", path, "--domain", "193", "--quiet"}), 0);
+  const int code = sl.wait(seconds(90));
+  EXPECT_EQ(code, 0) << sl.stderr_text();
+  const std::string checkpoint = (dir / "sl" / "actor_sl_epoch0001.ckpt").string();
+  return code == 0 && fs::exists(checkpoint) ? checkpoint : "";
+}
+
+size_t lines_in(const fs::path& file) {
+  std::ifstream in(file);
+  size_t n = 0;
+  for (std::string line; std::getline(in, line);) ++n;
+  return n;
+}
+
 TEST(SimFarm, PpoTrainsFromFarmsOnTwoHosts) {
   if (const std::string why = EmulatedHosts::unavailable_reason(); !why.empty()) GTEST_SKIP() << why;
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
   const fs::path dir = temp_dir("ppo");
   const std::string path = write_short_path(dir);
-  // PPO's start: a tiny SL checkpoint, made on this machine.
-  {
-    ChildProcess sl("vpf-train", {"sl", "--domain", "193", "--episodes", "1", "--epochs", "1", "--threads", "2",
-                                  "--out", (dir / "sl").string(), "--quiet"});
-    ASSERT_EQ(run_to_end("vpf-sim", {"--mode", "expert", "--path", path, "--domain", "193", "--quiet"}), 0);
-    ASSERT_EQ(sl.wait(seconds(90)), 0) << sl.stderr_text();
-  }
-  const std::string checkpoint = (dir / "sl" / "actor_sl_epoch0001.ckpt").string();
+  const std::string checkpoint = make_sl_start(dir, path);
+  ASSERT_FALSE(checkpoint.empty());
 
   EmulatedHosts hosts(3);
   const std::vector<std::string> world = {"--path", path, "--max-steps", "20", "--off-track", "0.3", "--domain", "192"};
@@ -91,6 +108,40 @@ TEST(SimFarm, PpoTrainsFromFarmsOnTwoHosts) {
   ASSERT_EQ(farm1->wait(seconds(20)), 0) << farm1->stderr_text();
   EXPECT_NE(farm0->stdout_text().find("2 env(s), 0 restart(s), 0 failure(s)"), std::string::npos) << farm0->stdout_text();
   EXPECT_NE(farm0->stderr_text().find("ready: --env-ids 0,1"), std::string::npos) << farm0->stderr_text();
+  fs::remove_all(dir);
+}
+
+TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
+  if (const std::string why = EmulatedHosts::unavailable_reason(); !why.empty()) GTEST_SKIP() << why;
+  if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
+  const fs::path dir = temp_dir("killed");
+  const std::string path = write_short_path(dir);
+  const std::string checkpoint = make_sl_start(dir, path);
+  ASSERT_FALSE(checkpoint.empty());
+  EmulatedHosts hosts(2);
+  auto farm = hosts.start(0, "vpf-farm", {"--envs", "2", "--first-env-id", "0", "--restart", "--log-dir",
+                                          (dir / "farm").string(), "--path", path, "--max-steps", "20", "--off-track",
+                                          "0.3", "--domain", "195"});
+  const fs::path out = dir / "ppo";
+  auto trainer = hosts.start(1, "vpf-train", {"ppo", "--init", checkpoint, "--env-ids", "0,1", "--epochs", "40", "--critic-epochs", "2",
+                                              "--buffer-size", "64", "--minibatch-size", "32", "--update-epochs", "1",
+                                              "--path", path, "--max-steps", "20", "--threads", "2", "--domain", "195",
+                                              "--out", out.string(), "--close-envs", "--wait-timeout", "4"});
+  // Once training runs, env 1's process dies.
+  const auto deadline = std::chrono::steady_clock::now() + seconds(60);
+  while (lines_in(out / "ppo_episodes.csv") < 5 && trainer->running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  ASSERT_TRUE(trainer->running()) << trainer->stderr_text();
+  ASSERT_EQ(std::system("pkill -KILL -f -- '[-]-env-id 1 .*--domain 195'"), 0);
+  ASSERT_EQ(trainer->wait(seconds(240)), 0) << trainer->stderr_text();
+  const std::string err = trainer->stderr_text();
+  EXPECT_NE(err.find("env 1 lost (silent 4 s while others answered)"), std::string::npos) << err;
+  const size_t back = err.find("env 1 is back");
+  ASSERT_NE(back, std::string::npos) << err;
+  EXPECT_NE(err.find("(env 1)", back), std::string::npos) << "an episode of env 1 after it came back: " << err;
+  EXPECT_NE(trainer->stdout_text().find("1 env loss(es)"), std::string::npos) << trainer->stdout_text();
+  EXPECT_EQ(farm->wait(seconds(20)), 0) << farm->stderr_text();
+  EXPECT_NE(farm->stderr_text().find("restarting env 1"), std::string::npos) << farm->stderr_text();
   fs::remove_all(dir);
 }
 

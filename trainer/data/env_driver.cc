@@ -8,9 +8,12 @@
 
 namespace vpf::trainer {
 
+// Actions never wait for a reader (pipeline/profiles/vpf_dds_profiles.xml says why).
+constexpr const char* kLockstepWriterProfile = "vpf_lockstep_writer";
+
 struct EnvDriver::Impl {
   Impl(Participant& p, bool read_path_state)
-      : commands(p), actions(p), observations(p), results(p), env_infos(p), episodes(p) {
+      : commands(p), actions(p, kLockstepWriterProfile), observations(p), results(p), env_infos(p), episodes(p) {
     if (read_path_state) path_states.emplace(p);
   }
   Writer<msg::EnvCommand> commands;
@@ -94,6 +97,13 @@ std::optional<msg::EnvInfo> EnvDriver::env_info(size_t env_index, std::chrono::m
   const auto it = impl_->newest_info.find(env_id);
   if (it == impl_->newest_info.end()) return std::nullopt;
   return it->second;
+}
+
+void EnvDriver::forget(size_t env_index) {
+  impl_->take_episodes();
+  const uint32_t env_id = env_ids_.at(env_index);
+  impl_->newest_begin.erase(env_id);
+  impl_->last_reset.erase(env_id);
 }
 
 void EnvDriver::send(const msg::Action& action) { impl_->actions.write(action); }

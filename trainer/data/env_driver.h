@@ -43,6 +43,9 @@ class EnvDriver {
   // direction and mode. A begun reset must not be resent: the gateway first drives to the
   // path's start, and a second reset would restart that drive.
   bool reset_begun(size_t env_index);
+  // Forgets what vpf/episode said of env `env_index` (a lost env: when it comes back, it
+  // may be a restarted process whose episode numbers begin at 0 again).
+  void forget(size_t env_index);
   void send(const msg::Action& action);
   void close_all();  // COMMAND_CLOSE to each env id
 

@@ -1,5 +1,6 @@
 #include "trainer/data/rollout_collector.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -52,6 +53,18 @@ void RolloutCollector::on_observation(size_t i, const msg::Observation& o, Rollo
   Slot& s = slots_[i];
   const uint32_t episode = o.key().episode(), step = o.key().step();
   const bool newer = !s.known || episode > s.episode;
+  if (s.lost) {  // only the answer to a probe takes a lost env back
+    // Not a late sample of the episode it was lost in (a partition that healed), unless
+    // vpf/episode shows that the probe's episode began (a restarted env numbers from 0).
+    const bool maybe_old = s.had_episode_when_lost && episode == s.episode_when_lost && !driver_.reset_begun(i);
+    if (!(s.reset_pending && step == 0) || maybe_old) {
+      ++stale_;
+      return;
+    }
+    s.lost = false;
+    ++episodes_started_;  // the probe's episode now counts
+    notice("env " + std::to_string(driver_.env_ids()[i]) + " is back (episode " + std::to_string(episode) + ")");
+  }
   if (newer && step == 0 && (s.reset_pending || s.running)) {
     // A new episode of this env (our reset, or a resent one that restarted it).
     if (s.in_flight) ++stale_;  // its action belongs to the episode the env abandoned
@@ -169,23 +182,29 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   }
 }
 
-void RolloutCollector::check_silence() {
+void RolloutCollector::check_silence(RolloutBuffer& buffer) {
   const auto now = Clock::now();
-  std::string silent, stateless;
+  std::string stateless;
+  std::vector<size_t> silent;
+  bool others_answer = false;  // an env we wait on, or that has its observation, that is not silent
   for (size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
+    if (s.lost) continue;  // probed, not waited on
     const bool no_state = s.running && s.has_obs && !observation_ready(s);
     if (no_state && seconds(now - s.waiting_since) >= options_.wait_timeout_s)
       stateless += (stateless.empty() ? "" : ", ") + std::to_string(driver_.env_ids()[i]);
     const bool waiting = s.reset_pending || s.in_flight || (s.running && !s.has_obs);
-    if (!waiting) continue;
+    if (!waiting) {
+      others_answer = others_answer || (s.running && s.has_obs);
+      continue;
+    }
     if ((s.reset_pending || s.in_flight) && seconds(now - s.sent_at) >= options_.resend_s) {
       if (s.reset_pending && !driver_.reset_begun(i)) driver_.reset(i, s.reset_spec);  // not one begun
       else if (!s.reset_pending) driver_.send(s.action);
       s.sent_at = now;
     }
-    if (seconds(now - s.waiting_since) >= options_.wait_timeout_s)
-      silent += (silent.empty() ? "" : ", ") + std::to_string(driver_.env_ids()[i]);
+    if (seconds(now - s.waiting_since) >= options_.wait_timeout_s) silent.push_back(i);
+    else others_answer = true;
   }
   if (!stateless.empty())
     throw InputError("env id(s) " + stateless + " on DDS domain " + std::to_string(driver_.domain_id()) +
@@ -193,11 +212,59 @@ void RolloutCollector::check_silence() {
                      std::to_string(static_cast<int>(options_.wait_timeout_s)) +
                      " s: --critic-input image+state needs envs that publish it (vpf sim --mode env does; "
                      "vpf gateway only when it knows the path: env.path or the reset's), or use --critic-input image");
-  if (!silent.empty())
-    throw InputError("no answer from env id(s) " + silent + " on DDS domain " + std::to_string(driver_.domain_id()) +
-                     " within " + std::to_string(static_cast<int>(options_.wait_timeout_s)) +
-                     " s (is `vpf sim --mode env --env-id K --domain " + std::to_string(driver_.domain_id()) +
-                     "` running for each?)");
+  if (silent.empty()) return;
+  if (others_answer) {
+    for (size_t i : silent) lose(i, buffer);
+    return;
+  }
+  std::string ids;
+  for (size_t i : silent) ids += (ids.empty() ? "" : ", ") + std::to_string(driver_.env_ids()[i]);
+  throw InputError("no answer from env id(s) " + ids + " on DDS domain " + std::to_string(driver_.domain_id()) +
+                   " within " + std::to_string(static_cast<int>(options_.wait_timeout_s)) +
+                   " s (is `vpf sim --mode env --env-id K --domain " + std::to_string(driver_.domain_id()) +
+                   "` running for each?)");
+}
+
+void RolloutCollector::lose(size_t i, RolloutBuffer& buffer) {
+  Slot& s = slots_[i];
+  const int64_t dropped = buffer.drop_open_episode(static_cast<uint32_t>(i));
+  if (s.running || s.reset_pending) --episodes_started_;  // that episode will not end: another env runs it
+  s.had_episode_when_lost = s.known;
+  s.episode_when_lost = s.episode;
+  s.lost = true;
+  s.known = s.running = s.reset_pending = s.in_flight = s.has_obs = s.has_state = false;
+  s.sent_at = Clock::now() - std::chrono::hours(1);  // probe at once
+  driver_.forget(i);  // a restarted env numbers its episodes from 0 again
+  ++envs_lost_;
+  dropped_steps_ += static_cast<uint64_t>(dropped);
+  notice("env " + std::to_string(driver_.env_ids()[i]) + " lost (silent " +
+         std::to_string(static_cast<int>(options_.wait_timeout_s)) + " s while others answered): its unfinished " +
+         "episode's " + std::to_string(dropped) + " stored step(s) dropped; going on with the others, and taking it " +
+         "back when it answers a reset");
+}
+
+// A lost env gets a reset every probe_s (while the budget lasts): the first observation
+// of one of them takes it back.
+void RolloutCollector::probe_lost_envs() {
+  if (episodes_started_ >= options_.episode_budget) return;
+  const auto now = Clock::now();
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = slots_[i];
+    if (!s.lost || seconds(now - s.sent_at) < options_.probe_s) continue;
+    if (s.reset_pending && driver_.reset_begun(i)) continue;  // it is starting (a gateway drives to the start)
+    ResetSpec spec = options_.reset;
+    spec.direction = options_.direction != 0 ? options_.direction : (episodes_started_ % 2 == 0 ? +1 : -1);
+    spec.seed = options_.reset.seed + static_cast<uint64_t>(episodes_started_);
+    s.reset_spec = spec;
+    driver_.reset(i, spec);
+    s.reset_pending = true;
+    s.sent_at = now;
+  }
+}
+
+void RolloutCollector::notice(const std::string& text) const {
+  if (options_.on_notice) options_.on_notice(text);
+  else std::fprintf(stderr, "vpf train: %s\n", text.c_str());
 }
 
 void RolloutCollector::fill(RolloutBuffer& buffer, const PolicyFn& policy, const ValueFn& value,
@@ -211,15 +278,17 @@ void RolloutCollector::fill(RolloutBuffer& buffer, const PolicyFn& policy, const
   for (Slot& s : slots_) s.sent_at = s.waiting_since = Clock::now();
   while (!(should_stop && should_stop())) {
     for (size_t i = 0; i < slots_.size(); ++i)  // an env whose episode ended is reset at once
-      if (!slots_[i].running && !slots_[i].reset_pending && episodes_started_ < options_.episode_budget)
+      if (!slots_[i].lost && !slots_[i].running && !slots_[i].reset_pending &&
+          episodes_started_ < options_.episode_budget)
         start_episode(i);
+    probe_lost_envs();
     if (buffer.size() == buffer.capacity()) break;
     bool busy = false;
-    for (const Slot& s : slots_) busy = busy || s.running || s.reset_pending;
+    for (const Slot& s : slots_) busy = busy || (!s.lost && (s.running || s.reset_pending));
     if (!busy) break;  // budget spent, every env idle
     driver_.poll(on_obs, on_res, std::chrono::milliseconds(5), on_state);
     act(buffer, policy);
-    check_silence();
+    check_silence(buffer);
   }
   bootstrap(buffer, value);
 }
@@ -239,7 +308,7 @@ void RolloutCollector::bootstrap(RolloutBuffer& buffer, const ValueFn& value) {
     for (size_t i = 0; i < slots_.size(); ++i) waiting = waiting || (needs(i) && !observation_ready(slots_[i]));
     if (!waiting) break;
     driver_.poll(on_obs, on_res, std::chrono::milliseconds(5), on_state);
-    check_silence();
+    check_silence(buffer);
   }
   std::vector<size_t> envs;
   for (size_t i = 0; i < slots_.size(); ++i)

@@ -10,8 +10,11 @@
 // Robustness [ours]: a RESET with no observation after resend_s is sent again (commands
 // are volatile: one written before the env's reader matched is lost); an action with no
 // result after resend_s is sent again (the env ignores a duplicate of an applied step as
-// stale). An env silent for wait_timeout_s while we wait on it is an InputError naming
-// the env ids and the DDS domain.
+// stale). An env silent for wait_timeout_s while we wait on it, while others still answer,
+// is lost: the steps of its unfinished episode leave the buffer (an episode is never
+// stored without its end), the run goes on with the others, and resets keep probing it
+// every probe_s, so that a restarted env with that id is taken back. When every env we
+// wait on is silent, that is an InputError naming the env ids and the DDS domain.
 // Torch-free: the policy is a callback.
 
 #include <array>
@@ -54,7 +57,9 @@ struct CollectorOptions {
   int64_t episode_budget = 0;  // total PPO episodes of the run
   int64_t episodes_done = 0;   // already done (resume)
   msg::ActionFrame frame = msg::FRAME_CAMERA;
-  double wait_timeout_s = 30, resend_s = 1.0;
+  double wait_timeout_s = 30, resend_s = 1.0, probe_s = 2.0;
+  // Where the collector says that an env was lost or came back ("" : stderr).
+  std::function<void(const std::string&)> on_notice;
   RewardKind reward = RewardKind::eq9;  // what the buffer stores (reward_shaping.h)
   // A completed path: terminal (V(next) = 0), or treated like the step limit (bootstrap
   // from the critic), so the critic is not asked how far the end is [ours].
@@ -77,12 +82,17 @@ class RolloutCollector {
   int64_t episodes_done() const { return episodes_done_; }
   bool budget_spent() const { return episodes_done_ >= options_.episode_budget; }
   uint64_t env_steps() const { return env_steps_; }
+  uint64_t envs_lost() const { return envs_lost_; }
+  uint64_t dropped_steps() const { return dropped_steps_; }
   uint64_t stale_samples() const { return stale_; }
 
  private:
   using Clock = std::chrono::steady_clock;
   struct Slot {
-    bool known = false;          // an observation of this env was ever accepted
+    bool known = false;          // an observation of this env was ever accepted (by this incarnation)
+    bool lost = false;           // silent while others answered; probed with resets
+    bool had_episode_when_lost = false;
+    uint32_t episode_when_lost = 0;
     bool running = false;        // an episode is on (reset answered)
     bool reset_pending = false;  // reset sent, no observation yet
     uint32_t episode = 0;
@@ -110,7 +120,10 @@ class RolloutCollector {
   void on_path_state(size_t i, const msg::PathState& p);
   bool observation_ready(const Slot& s) const;  // has an observation and (if wanted) its path state
   void act(RolloutBuffer& buffer, const PolicyFn& policy);
-  void check_silence();
+  void check_silence(RolloutBuffer& buffer);
+  void lose(size_t i, RolloutBuffer& buffer);
+  void probe_lost_envs();
+  void notice(const std::string& text) const;
   void bootstrap(RolloutBuffer& buffer, const ValueFn& value);
   int64_t in_flight() const;
 
@@ -118,7 +131,7 @@ class RolloutCollector {
   CollectorOptions options_;
   std::vector<Slot> slots_;
   int64_t episodes_started_ = 0, episodes_done_ = 0;
-  uint64_t env_steps_ = 0, stale_ = 0;
+  uint64_t env_steps_ = 0, stale_ = 0, envs_lost_ = 0, dropped_steps_ = 0;
   std::vector<uint8_t> batch_pixels_;
   std::vector<CriticState> batch_states_;
   std::vector<DirectionCue> batch_cues_;

@@ -160,6 +160,7 @@ int run_ppo_command(int argc, const char* const* argv) {
   co.frame = agent.sl_config.action_frame == "camera" ? msg::FRAME_CAMERA : msg::FRAME_WORKBENCH;
   co.wait_timeout_s = o.wait_timeout_s;
   co.path_state = critic_sees_state;
+  co.on_notice = [](const std::string& text) { std::fprintf(stderr, "vpf train ppo: %s\n", text.c_str()); };
   RolloutCollector collector(driver, co);
 
   // ---- Storage, logs, randomness (from seed and the episode reached: resumable)
@@ -261,6 +262,10 @@ int run_ppo_command(int argc, const char* const* argv) {
               logs.episodes_file().c_str(), logs.returns().empty() ? "(none)" : png.c_str(),
               has_diagnostics ? diagnostics_png.c_str() : "(none)",
               last_checkpoint.empty() ? "(none)" : last_checkpoint.c_str());
+  if (collector.envs_lost() > 0)
+    std::printf("vpf train ppo: %llu env loss(es) during the run, %llu unfinished step(s) dropped\n",
+                static_cast<unsigned long long>(collector.envs_lost()),
+                static_cast<unsigned long long>(collector.dropped_steps()));
   return stop_requested() ? kExitError : kExitOk;
 }
 

@@ -52,6 +52,10 @@ class RolloutBuffer {
   void set_bootstrap(int64_t index, float next_value) { bootstrap_[index] = next_value; }
   // Index of the env's last stored step, or -1.
   int64_t last_of_env(uint32_t env_index) const { return last_of_env_[env_index]; }
+  // Removes the steps of the env's episode that has not ended (an env lost mid-episode:
+  // its steps would otherwise bootstrap from an observation that never comes). The other
+  // steps keep their order and links. Returns how many were removed.
+  int64_t drop_open_episode(uint32_t env_index);
   void clear();
 
   // Storage, [capacity] (pixels: [capacity][64*64*3]); valid up to size().
@@ -74,7 +78,7 @@ class RolloutBuffer {
   std::vector<uint8_t> pixels_;
   std::vector<float> actions_, means_, states_, cues_, log_probs_, values_, rewards_, distances_m_, bootstrap_;
   std::vector<StepEnd> ends_;
-  std::vector<int64_t> next_;
+  std::vector<int64_t> next_, previous_;  // links within an env episode, -1 at its ends
   std::vector<int64_t> last_of_env_;
   std::vector<uint32_t> episode_of_;
 };
