@@ -176,7 +176,14 @@ void EmulatedHosts::drop_received_percent(size_t host, int percent) const {
   shell(in_host + "add table inet vpf_loss");
   shell(in_host + "'add chain inet vpf_loss input { type filter hook input priority 0; }'");
   shell(in_host + "add rule inet vpf_loss input iifname eth0 numgen random mod 100 '<' " + std::to_string(percent) +
-        " drop");
+        " counter drop");
+}
+
+uint64_t EmulatedHosts::dropped_received(size_t host) const {
+  const std::string listing =
+      shell(std::string(kIp) + " netns exec " + hosts_.at(host) + " " + kNft + " list table inet vpf_loss");
+  const size_t at = listing.find("packets ");
+  return at == std::string::npos ? 0 : std::stoull(listing.substr(at + 8));
 }
 
 }  // namespace vpf::testing

@@ -9,6 +9,7 @@
 // Needs root; tests call GTEST_SKIP() with unavailable_reason() elsewhere.
 
 #include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -48,6 +49,8 @@ class EmulatedHosts {
   void block_multicast(size_t host) const;
   // Random loss of every packet the host receives (nftables in its namespace); 0 removes it.
   void drop_received_percent(size_t host, int percent) const;
+  // Packets dropped so far by drop_received_percent on that host.
+  uint64_t dropped_received(size_t host) const;
 
  private:
   std::vector<std::string> command_prefix(size_t host) const;

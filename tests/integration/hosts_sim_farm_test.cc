@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "tests/integration/emulated_hosts.h"
+#include "tests/integration/short_ppo_setup.h"
 
 namespace vpf::testing {
 namespace {
@@ -32,18 +33,6 @@ fs::path temp_dir(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-// 25 waypoints 1.5 cm apart, a gentle S-curve: short episodes.
-std::string write_short_path(const fs::path& dir) {
-  const std::string file = (dir / "short.csv").string();
-  std::ofstream out(file);
-  out << "x_m,y_m\n";
-  for (int i = 0; i < 25; ++i) {
-    const double x = -0.18 + 0.015 * i;
-    out << x << "," << 0.03 * std::sin(8.0 * x) << "\n";
-  }
-  return file;
 }
 
 std::set<std::string> env_ids_in_episodes_csv(const fs::path& file) {
@@ -61,17 +50,6 @@ std::set<std::string> env_ids_in_episodes_csv(const fs::path& file) {
   return ids;
 }
 
-// PPO's start: a tiny SL checkpoint, made on this machine ("" on failure, reported).
-std::string make_sl_start(const fs::path& dir, const std::string& path) {
-  ChildProcess sl("vpf-train", {"sl", "--domain", "193", "--episodes", "1", "--epochs", "1", "--threads", "2", "--out",
-                                (dir / "sl").string(), "--quiet"});
-  EXPECT_EQ(run_to_end("vpf-sim", {"--mode", "expert", "--path", path, "--domain", "193", "--quiet"}), 0);
-  const int code = sl.wait(seconds(90));
-  EXPECT_EQ(code, 0) << sl.stderr_text();
-  const std::string checkpoint = (dir / "sl" / "actor_sl_epoch0001.ckpt").string();
-  return code == 0 && fs::exists(checkpoint) ? checkpoint : "";
-}
-
 size_t lines_in(const fs::path& file) {
   std::ifstream in(file);
   size_t n = 0;
@@ -84,7 +62,7 @@ TEST(SimFarm, PpoTrainsFromFarmsOnTwoHosts) {
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
   const fs::path dir = temp_dir("ppo");
   const std::string path = write_short_path(dir);
-  const std::string checkpoint = make_sl_start(dir, path);
+  const std::string checkpoint = make_sl_start(dir, path, "193");
   ASSERT_FALSE(checkpoint.empty());
 
   EmulatedHosts hosts(3);
@@ -116,7 +94,7 @@ TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
   const fs::path dir = temp_dir("killed");
   const std::string path = write_short_path(dir);
-  const std::string checkpoint = make_sl_start(dir, path);
+  const std::string checkpoint = make_sl_start(dir, path, "193");
   ASSERT_FALSE(checkpoint.empty());
   EmulatedHosts hosts(2);
   auto farm = hosts.start(0, "vpf-farm", {"--envs", "2", "--first-env-id", "0", "--restart", "--log-dir",
