@@ -6,12 +6,15 @@
 // An env killed mid-rollout: the trainer drops its unfinished episode, goes on with the
 // others, and takes it back once `vpf farm --restart` has started it again.
 // Root for the hosts (skipped elsewhere). DDS domains: 192 (hosts), 193 (SL starts), 194,
-// 195 (the killed env).
+// 195 (the killed env), 199 (the killed trainer).
+// A trainer killed mid-run: `--resume` from its last checkpoint, on another host, continues
+// the run's episode numbering and logs exactly from there, against the same farm.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -120,6 +123,70 @@ TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
   EXPECT_NE(trainer->stdout_text().find("1 env loss(es)"), std::string::npos) << trainer->stdout_text();
   EXPECT_EQ(farm->wait(seconds(20)), 0) << farm->stderr_text();
   EXPECT_NE(farm->stderr_text().find("restarting env 1"), std::string::npos) << farm->stderr_text();
+  fs::remove_all(dir);
+}
+
+
+// The rows of ppo_episodes.csv: their ppo_episode numbers, in order.
+std::vector<int> ppo_episode_numbers(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<int> numbers;
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) numbers.push_back(std::stoi(line.substr(0, line.find(','))));
+  return numbers;
+}
+
+TEST(SimFarm, AKilledTrainerResumesOnAnotherHostFromItsLastCheckpoint) {
+  if (const std::string why = EmulatedHosts::unavailable_reason(); !why.empty()) GTEST_SKIP() << why;
+  if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
+  const fs::path dir = temp_dir("resume");
+  const std::string path = write_short_path(dir);
+  const std::string checkpoint = make_sl_start(dir, path, "193");
+  ASSERT_FALSE(checkpoint.empty());
+  EmulatedHosts hosts(3);
+  auto farm = hosts.start(0, "vpf-farm", {"--envs", "2", "--log-dir", (dir / "farm").string(), "--path", path,
+                                          "--max-steps", "20", "--off-track", "0.3", "--domain", "199"});
+  const fs::path out = dir / "ppo";
+  const std::vector<std::string> budget = {"--env-ids", "0,1", "--epochs", "24", "--path", path, "--max-steps", "20",
+                                           "--threads", "2", "--domain", "199", "--out", out.string()};
+  std::vector<std::string> first = {"ppo", "--init", checkpoint, "--buffer-size", "32", "--minibatch-size", "16",
+                                    "--update-epochs", "1", "--critic-epochs", "1", "--checkpoint-every", "4"};
+  first.insert(first.end(), budget.begin(), budget.end());
+  auto killed = hosts.start(1, "vpf-train", first);
+  // Killed once it has saved a checkpoint (`--checkpoint-every 4`) and run on past it.
+  const auto newest_checkpoint = [&] {
+    fs::path newest;
+    std::error_code ignored;
+    for (const auto& entry : fs::directory_iterator(out, ignored))
+      if (entry.path().filename().string().rfind("actor_hybrid_epoch", 0) == 0 && entry.path() > newest)
+        newest = entry.path();
+    return newest;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + seconds(120);
+  while (newest_checkpoint().empty() && killed->running() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_FALSE(newest_checkpoint().empty()) << killed->stderr_text();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  killed->signal(SIGKILL);
+  ASSERT_EQ(killed->wait(seconds(10)), 128 + SIGKILL);
+  const fs::path saved = newest_checkpoint();
+  const size_t rows_when_killed = ppo_episode_numbers(out / "ppo_episodes.csv").size();
+  ASSERT_LT(std::stoi(saved.stem().string().substr(18)), 24) << "killed after the run's end: " << saved;
+
+  std::vector<std::string> resumed = {"ppo", "--resume", saved.string(), "--close-envs"};
+  resumed.insert(resumed.end(), budget.begin(), budget.end());
+  auto trainer = hosts.start(2, "vpf-train", resumed);
+  ASSERT_EQ(trainer->wait(seconds(180)), 0) << trainer->stderr_text();
+  EXPECT_NE(trainer->stderr_text().find("resuming"), std::string::npos) << trainer->stderr_text();
+  // One file for the whole run: the first trainer's episodes up to its checkpoint, then
+  // the second's (what the first did after it is gone), without gaps or repeats.
+  const std::vector<int> numbers = ppo_episode_numbers(out / "ppo_episodes.csv");
+  std::vector<int> expected(24);
+  for (int i = 0; i < 24; ++i) expected[i] = i;
+  EXPECT_EQ(numbers, expected) << rows_when_killed << " rows when it was killed, resumed from " << saved;
+  EXPECT_TRUE(fs::exists(out / "actor_hybrid_epoch0024.ckpt"));
+  EXPECT_EQ(farm->wait(seconds(30)), 0) << farm->stderr_text();
   fs::remove_all(dir);
 }
 
