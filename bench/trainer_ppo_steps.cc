@@ -1,9 +1,13 @@
 // PPO environment steps per second including inference: the trainer's rollout loop
-// (RolloutCollector + PpoAgent::act, exploration on) driving 1 and 2 `vpf sim --mode env`
-// children over DDS on the built-in training path, beside the bare policy inference rate
-// (actor + critic forward, batch 1 and 2) measured in the same run. Updates excluded;
-// they are timed by `vpf train ppo` itself (update_s in ppo_log.csv). Prints, no pass/fail.
-//   vpf_bench_trainer_ppo_steps [--steps N] [--threads N] [--domain D]
+// (RolloutCollector + PpoAgent::act, exploration on) driving N `vpf sim --mode env`
+// children over DDS on the built-in training path (N = 1, 2, 4, 8 by default), beside the
+// bare policy inference rate at batch N and the envs' own rate (the same loop with a policy
+// that costs nothing), all measured in the same run. From these it models a farm: N envs on
+// hosts with a core each run at min(N x one env's own rate, the best inference rate at a
+// batch up to N), the
+// trainer's inference being the bound that batching across envs raises. Updates excluded;
+// `vpf train ppo` times them (update_s in ppo_log.csv). Prints, no pass/fail.
+//   vpf_bench_trainer_ppo_steps [--steps N] [--envs 1,2,4,8] [--threads N] [--domain D]
 #include <ATen/Parallel.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -20,6 +25,7 @@
 
 #include "pipeline/cli_args.h"
 #include "pipeline/command_main.h"
+#include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "trainer/data/expert_samples.h"
 #include "trainer/data/rollout_collector.h"
@@ -55,7 +61,8 @@ double inference_rate(PpoAgent& agent, const std::vector<uint8_t>& pixels, int64
   return reps * batch / since(start);
 }
 
-double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int envs, int64_t steps) {
+// `free_policy`: actions of zeros at no cost, to measure what the envs and DDS alone give.
+double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int envs, int64_t steps, bool free_policy) {
   std::vector<pid_t> children;
   std::vector<uint32_t> ids;
   for (int k = 0; k < envs; ++k) {
@@ -74,12 +81,14 @@ double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int en
     RolloutCollector collector(driver, o);
     std::mt19937_64 rng(2);
     const PolicyFn policy = [&](const uint8_t* p, const DirectionCue* cues, const CriticState* states, int64_t n) {
+      if (free_policy) return std::vector<PolicyStep>(n);
       const ActBatch a = agent.act(p, cues, states, n, 0.02, rng);
       std::vector<PolicyStep> s(n);
       for (int64_t i = 0; i < n; ++i) s[i] = {a.action[i], a.mean[i], a.action_m[i], a.log_prob[i], a.value[i]};
       return s;
     };
     const ValueFn value = [&](const uint8_t* p, const CriticState* states, int64_t n) {
+      if (free_policy) return std::vector<float>(n);
       return agent.values(p, states, n);
     };
     RolloutBuffer warm(16, envs), buffer(steps, envs);
@@ -98,11 +107,20 @@ double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int en
 
 int main(int argc, char** argv) {
   return vpf::run_command("vpf_bench_trainer_ppo_steps", [&] {
-    vpf::CliArgs args("vpf_bench_trainer_ppo_steps", "PPO env steps/s incl. inference, 1 and 2 env sims over DDS.");
+    vpf::CliArgs args("vpf_bench_trainer_ppo_steps", "PPO env steps/s incl. inference against N env sims over DDS.");
     args.add_option("steps", "N", "measured env steps per case", "300");
+    args.add_option("envs", "N,...", "env counts to measure", "1,2,4,8");
     args.add_option("threads", "N", "libtorch threads", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
     args.add_option("domain", "N", "DDS domain of the env sims", "169");
     if (!args.parse(argc, argv)) return vpf::kExitOk;
+    std::vector<int> env_counts;
+    for (std::stringstream list(args.get("envs")); list.good();) {
+      std::string item;
+      std::getline(list, item, ',');
+      const int n = std::atoi(item.c_str());
+      if (n < 1 || n > 64) throw vpf::UsageError("--envs: each count must be in [1, 64], got '" + item + "'");
+      env_counts.push_back(n);
+    }
     const int64_t steps = static_cast<int64_t>(args.get_uint("steps"));
     const int threads = static_cast<int>(args.get_uint("threads"));
     const uint32_t domain = static_cast<uint32_t>(args.get_uint("domain"));
@@ -119,17 +137,28 @@ int main(int argc, char** argv) {
     }
     PpoAgent agent(ckpt, false, PpoConfig{});
     std::filesystem::remove(ckpt);
-    std::vector<uint8_t> pixels(2 * kImageBytes, 128);
-    std::printf("vpf_bench_trainer_ppo_steps: %d libtorch thread(s), %lld measured steps per case\n", threads,
-                static_cast<long long>(steps));
-    const double inf1 = inference_rate(agent, pixels, 1, 100), inf2 = inference_rate(agent, pixels, 2, 50);
-    std::printf("  bare inference (actor + critic + noise), batch 1: %7.1f images/s (%.2f ms each)\n", inf1, 1e3 / inf1);
-    std::printf("  bare inference (actor + critic + noise), batch 2: %7.1f images/s\n", inf2);
-    for (int envs : {1, 2}) {
-      const double r = env_rate(agent, bin, domain, envs, steps);
-      std::printf("  PPO rollout over DDS, %d env(s): %7.1f env steps/s (%.0f %% of bare batch-%d inference)\n", envs, r,
-                  100.0 * r / (envs == 1 ? inf1 : inf2), envs);
+    std::vector<uint8_t> pixels(64 * kImageBytes, 128);
+    std::printf("vpf_bench_trainer_ppo_steps: %d libtorch thread(s), %u hardware thread(s), %lld measured steps per case\n",
+                threads, std::thread::hardware_concurrency(), static_cast<long long>(steps));
+    std::printf("  %4s  %12s  %12s  %14s  %9s  %12s\n", "envs", "inference", "envs alone", "PPO rollout", "of model",
+                "model");
+    double one_env_alone = 0, best_inference = 0;
+    for (int envs : env_counts) {
+      const double inference = inference_rate(agent, pixels, envs, std::max(25, 200 / envs));
+      const double alone = env_rate(agent, bin, domain, envs, steps, true);
+      if (envs == 1 || one_env_alone == 0) one_env_alone = alone / envs;
+      const double rollout = env_rate(agent, bin, domain, envs, steps, false);
+      // A farm with a core per env: the envs scale, the trainer's batched inference does not
+      // (the collector acts on whichever envs are ready: the best batch up to N counts).
+      best_inference = std::max(best_inference, inference);
+      const double model = std::min(envs * one_env_alone, best_inference);
+      std::printf("  %4d  %8.1f st/s  %8.1f st/s  %10.1f st/s  %8.0f%%  %8.1f st/s\n", envs, inference, alone, rollout,
+                  100.0 * rollout / model, model);
     }
+    std::printf("  inference: actor + critic + noise at batch N (images/s); envs alone: the rollout loop with a\n"
+                "  policy that costs nothing; model: min(N x one env alone, best inference at batch <= N), what N hosts with a\n"
+                "  spare core per env would give. On this machine the envs and the trainer share %u threads.\n",
+                std::thread::hardware_concurrency());
     return vpf::kExitOk;
   });
 }
