@@ -35,14 +35,18 @@ int64_t RolloutCollector::in_flight() const {
   return n;
 }
 
-void RolloutCollector::start_episode(size_t i) {
-  Slot& s = slots_[i];
+ResetSpec RolloutCollector::next_reset() const {
   ResetSpec spec = options_.reset;
   // [ours] both directions of the path, alternating per episode, like the paper's tests.
   spec.direction = options_.direction != 0 ? options_.direction : (episodes_started_ % 2 == 0 ? +1 : -1);
   spec.seed = options_.reset.seed + static_cast<uint64_t>(episodes_started_);
-  s.reset_spec = spec;
-  driver_.reset(i, spec);
+  return spec;
+}
+
+void RolloutCollector::start_episode(size_t i) {
+  Slot& s = slots_[i];
+  s.reset_spec = next_reset();
+  driver_.reset(i, s.reset_spec);
   s.reset_pending = true;
   s.running = s.has_obs = s.in_flight = false;
   s.sent_at = s.waiting_since = Clock::now();
@@ -252,11 +256,8 @@ void RolloutCollector::probe_lost_envs() {
     Slot& s = slots_[i];
     if (!s.lost || seconds(now - s.sent_at) < options_.probe_s) continue;
     if (s.reset_pending && driver_.reset_begun(i)) continue;  // it is starting (a gateway drives to the start)
-    ResetSpec spec = options_.reset;
-    spec.direction = options_.direction != 0 ? options_.direction : (episodes_started_ % 2 == 0 ? +1 : -1);
-    spec.seed = options_.reset.seed + static_cast<uint64_t>(episodes_started_);
-    s.reset_spec = spec;
-    driver_.reset(i, spec);
+    s.reset_spec = next_reset();
+    driver_.reset(i, s.reset_spec);
     s.reset_pending = true;
     s.sent_at = now;
   }

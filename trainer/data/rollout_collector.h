@@ -113,6 +113,7 @@ class RolloutCollector {
     Clock::time_point waiting_since;  // first send of what we wait for
   };
 
+  ResetSpec next_reset() const;  // the episode episodes_started_ will be: direction, seed
   void start_episode(size_t i);
   void on_observation(size_t i, const msg::Observation& o, RolloutBuffer& buffer);
   void on_result(size_t i, const msg::StepResult& r, RolloutBuffer& buffer,
