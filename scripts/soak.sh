@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Soak: continuous PPO against 2 envs (vpf farm) with a recorder and a reliable monitor for
 # a long time (default 30 min). Each minute the RSS of every process goes to rss.csv; at the
-# end it checks that no process grew more than 10 % after its first minute, that the
+# end it checks that no process grew more than 10 % after the warm-up (a tenth of the run), that the
 # monitor lost no sample and the recording holds every observation it saw, and that no
 # episode got stuck (the trainer logged no lost env and kept ending episodes). A benchmark
 # script, not a CI test.
@@ -39,7 +39,7 @@ recorder=$!; pids+=("$recorder")
 monitor=$!; pids+=("$monitor")
 sleep 2
 "$bin/vpf-train" ppo --init "$out/sl/actor_sl_epoch0001.ckpt" --env-ids 0,1 --epochs 1000000 --buffer-size 256 \
-  --threads 1 --domain "$domain" --out "$out/ppo" --checkpoint-every 1000000 > "$out/train.out" 2> "$out/train.log" &
+  --threads 1 --domain "$domain" --out "$out/ppo" --checkpoint-every 1000000 --close-envs > "$out/train.out" 2> "$out/train.log" &
 trainer=$!; pids+=("$trainer")
 
 envs=$(pgrep -f -- "[-]-mode env --env-id [01] .*--domain $domain" | tr '\n' ' ')
@@ -56,17 +56,20 @@ for minute in $(seq 1 "$minutes"); do
   echo "soak: minute $minute/$minutes, $episodes PPO episodes"
 done
 
-kill -INT "$trainer"; wait "$trainer" || true
+# The trainer stops on Ctrl-C as on its budget: it closes the envs (--close-envs), and the farm ends.
+kill -INT "$trainer" 2>/dev/null || true; wait "$trainer" || true
 wait "$monitor" || true
-sleep 1; kill -INT "$recorder"; wait "$recorder" || true
+sleep 1; kill -INT "$recorder" 2>/dev/null || true; wait "$recorder" || true
 wait "$farm" || true
 trap - EXIT
 
-# Verdicts: RSS growth after the first minute, losses, recording against monitor, stuck episodes.
+# Verdicts: RSS growth after the warm-up (libtorch's allocator and the caches settle in the
+# first updates: a tenth of the run, at least 2 min), losses, recording against monitor, stuck episodes.
 fail=0
-growth=$(awk -F, 'NR > 1 && $4 != "gone" { key = $2 ":" $3; if (!(key in first)) first[key] = $4; last[key] = $4 }
+warm=$((minutes / 10 > 2 ? minutes / 10 : 2))
+growth=$(awk -F, -v warm="$warm" 'NR > 1 && $4 != "gone" && $1 >= warm { key = $2 ":" $3; if (!(key in first)) first[key] = $4; last[key] = $4 }
   END { for (k in first) printf "%s %.1f\n", k, 100 * (last[k] - first[k]) / first[k] }' "$out/rss.csv")
-echo "soak: RSS growth since minute 1 (%):"; echo "$growth" | sed 's/^/  /'
+echo "soak: RSS growth from minute $warm to the end (%):"; echo "$growth" | sed 's/^/  /'
 echo "$growth" | awk '$2 > 10 { bad = 1 } END { exit bad }' || { echo "soak: FAIL: a process grew > 10 %"; fail=1; }
 grep -q '"lost":[1-9]' "$out/monitor.json" && { echo "soak: FAIL: the monitor lost samples"; fail=1; }
 seen=$(grep -o '"vpf/observation":{"count":[0-9]*' "$out/monitor.json" | grep -o '[0-9]*$' || echo 0)
