@@ -4,6 +4,10 @@ add_library(vpf_test_process STATIC child_process.cc emulated_hosts.cc)
 target_link_libraries(vpf_test_process PUBLIC vpf_root_includes)
 target_compile_definitions(vpf_test_process PUBLIC VPF_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
+# The trainer's side of one scripted env exchange, as a process to run on an emulated host.
+add_executable(vpf_test_env_driver tools/env_step_driver.cc)
+target_link_libraries(vpf_test_env_driver PRIVATE vpf_pipeline vpf_warnings)
+
 file(GLOB VPF_INTEGRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(test_source ${VPF_INTEGRATION_TESTS})
   get_filename_component(test_name ${test_source} NAME_WE)
@@ -16,9 +20,10 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
     target_link_libraries(vpf_it_${test_name} PRIVATE vpf_trainer)
   endif()
   target_compile_definitions(vpf_it_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                             VPF_BUILD_DIR="${CMAKE_BINARY_DIR}" VPF_CMAKE_COMMAND="${CMAKE_COMMAND}")
+                             VPF_BUILD_DIR="${CMAKE_BINARY_DIR}" VPF_CMAKE_COMMAND="${CMAKE_COMMAND}"
+                             VPF_TEST_ENV_DRIVER="$<TARGET_FILE:vpf_test_env_driver>")
   # The processes under test must be built first.
-  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-farm vpf-monitor vpf-record vpf-replay vpf-bag)
+  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-farm vpf-monitor vpf-record vpf-replay vpf-bag vpf_test_env_driver)
   if(VPF_BUILD_BENCH)   # defined later (bench/ comes after tests/); some tests run it
     add_dependencies(vpf_it_${test_name} vpf_bench_observation_delivery)
   endif()
