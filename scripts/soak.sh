@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Soak: continuous PPO against 2 envs (vpf farm) with a recorder and a reliable monitor for
-# a long time (default 30 min). Each minute the RSS of every process goes to rss.csv; at the
-# end it checks that no process grew more than 10 % after the warm-up (a tenth of the run), that the
+# a long time (default 30 min). Every 10 s the RSS of every process goes to rss.csv; at the
+# end it checks that no process grew more than 10 % after the warm-up (a tenth of the run;
+# peaks and medians of the last third against the first), that the
 # monitor lost no sample and the recording holds every observation it saw, and that no
 # episode got stuck (the trainer logged no lost env and kept ending episodes). A benchmark
 # script, not a CI test.
@@ -43,17 +44,21 @@ sleep 2
 trainer=$!; pids+=("$trainer")
 
 envs=$(pgrep -f -- "[-]-mode env --env-id [01] .*--domain $domain" | tr '\n' ' ')
-echo "minute,process,pid,rss_kb" > "$out/rss.csv"
+echo "second,process,pid,rss_kb" > "$out/rss.csv"
 echo "soak: $minutes min; trainer $trainer, envs $envs, recorder $recorder, monitor $monitor; figures in $out"
-for minute in $(seq 1 "$minutes"); do
-  sleep 60
+# Every 10 s: the trainer's RSS swings by ~2x between collecting and updating, so the
+# verdict compares peaks and medians over many samples, never two single samples.
+for second in $(seq 10 10 $((minutes * 60))); do
+  sleep 10
   for entry in "trainer:$trainer" "recorder:$recorder" "monitor:$monitor" $(for e in $envs; do echo "env:$e"; done); do
     name=${entry%%:*} pid=${entry##*:}
     rss=$(ps -o rss= -p "$pid" 2>/dev/null | tr -d ' ' || true)
-    echo "$minute,$name,$pid,${rss:-gone}" >> "$out/rss.csv"
+    echo "$second,$name,$pid,${rss:-gone}" >> "$out/rss.csv"
   done
-  episodes=$(($(wc -l < "$out/ppo/ppo_episodes.csv" 2>/dev/null || echo 1) - 1))
-  echo "soak: minute $minute/$minutes, $episodes PPO episodes"
+  if [ $((second % 60)) -eq 0 ]; then
+    episodes=$(($(wc -l < "$out/ppo/ppo_episodes.csv" 2>/dev/null || echo 1) - 1))
+    echo "soak: minute $((second / 60))/$minutes, $episodes PPO episodes"
+  fi
 done
 
 # The trainer stops on Ctrl-C as on its budget: it closes the envs (--close-envs), and the farm ends.
@@ -64,13 +69,25 @@ wait "$farm" || true
 trap - EXIT
 
 # Verdicts: RSS growth after the warm-up (libtorch's allocator and the caches settle in the
-# first updates: a tenth of the run, at least 2 min), losses, recording against monitor, stuck episodes.
+# first updates: a tenth of the run, at least 2 min): the peak and the median RSS of the last
+# third of the rest against its first third. Then losses, recording against monitor, stuck episodes.
 fail=0
 warm=$((minutes / 10 > 2 ? minutes / 10 : 2))
-growth=$(awk -F, -v warm="$warm" 'NR > 1 && $4 != "gone" && $1 >= warm { key = $2 ":" $3; if (!(key in first)) first[key] = $4; last[key] = $4 }
-  END { for (k in first) printf "%s %.1f\n", k, 100 * (last[k] - first[k]) / first[k] }' "$out/rss.csv")
-echo "soak: RSS growth from minute $warm to the end (%):"; echo "$growth" | sed 's/^/  /'
-echo "$growth" | awk '$2 > 10 { bad = 1 } END { exit bad }' || { echo "soak: FAIL: a process grew > 10 %"; fail=1; }
+growth=$(awk -F, -v from=$((warm * 60)) -v to=$((minutes * 60)) '
+  function median(list,   n, i, j, t, v) { n = split(list, v, " ")
+    for (i = 2; i <= n; i++) for (j = i; j > 1 && v[j - 1] + 0 > v[j] + 0; j--) { t = v[j]; v[j] = v[j - 1]; v[j - 1] = t }
+    return n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2 }
+  NR > 1 && $4 != "gone" && $1 > from {
+    key = $2 ":" $3; third = int(3 * ($1 - from - 1) / (to - from))
+    if (third == 0) { early[key] = early[key] " " $4; if ($4 > early_peak[key]) early_peak[key] = $4 }
+    if (third == 2) { late[key] = late[key] " " $4; if ($4 > late_peak[key]) late_peak[key] = $4 } }
+  END { for (k in early) if (k in late) {
+    pe = early_peak[k]; pl = late_peak[k]; me = median(early[k]); ml = median(late[k])
+    printf "%s peak %.0f -> %.0f MB (%+.1f %%), median %.0f -> %.0f MB (%+.1f %%)\n", k, pe / 1024, pl / 1024,
+           100 * (pl - pe) / pe, me / 1024, ml / 1024, 100 * (ml - me) / me } }' "$out/rss.csv")
+echo "soak: RSS, first third after minute $warm -> last third:"; echo "$growth" | sed 's/^/  /'
+echo "$growth" | awk '{ for (i = 1; i <= NF; i++) if ($i ~ /^\(/) { v = substr($i, 2) + 0; if (v > 10) bad = 1 } } END { exit bad }' ||
+  { echo "soak: FAIL: a process grew > 10 %"; fail=1; }
 grep -q '"lost":[1-9]' "$out/monitor.json" && { echo "soak: FAIL: the monitor lost samples"; fail=1; }
 seen=$(grep -o '"vpf/observation":{"count":[0-9]*' "$out/monitor.json" | grep -o '[0-9]*$' || echo 0)
 recorded=$("$bin/vpf-bag" info "$out/soak.mcap" | awk '$1 == "vpf/observation" { print $3 }')
