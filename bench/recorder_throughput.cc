@@ -82,7 +82,7 @@ struct RecordRun {
 
 RecordRun record_run(const std::string& bin, const std::string& file, const std::string& compression,
                      const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
-  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench"});
+  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   Writer<msg::Observation> writer(participant);
   const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
                                 compression, "--domain", std::to_string(domain), "--quiet"});
@@ -119,7 +119,7 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
 }
 
 RecordRun replay_run(const std::string& bin, const std::string& file, uint32_t count, uint32_t domain) {
-  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench"});
+  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   Reader<msg::Observation> reader(participant);
   const pid_t player = spawn({bin + "/vpf-replay", file, "--max-speed", "--domain", std::to_string(domain), "--quiet"});
   uint32_t received = 0, expected_step = 0;

@@ -72,7 +72,7 @@ double env_rate(PpoAgent& agent, const std::string& bin, uint32_t domain, int en
   }
   double rate = 0;
   {
-    Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench"});
+    Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
     EnvDriver driver(participant, ids);
     driver.wait_matched(std::chrono::seconds(20));
     CollectorOptions o;

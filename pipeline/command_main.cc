@@ -1,7 +1,12 @@
 #include "pipeline/command_main.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <exception>
+#include <iostream>
+
+#include <fastdds/dds/log/Log.hpp>
 
 #include "pipeline/errors.h"
 
@@ -17,6 +22,14 @@ int run_command(const std::string& command, const std::function<int()>& body) {
     std::fprintf(stderr, "%s: error: %s\n", command.c_str(), e.what());
     return kExitError;
   }
+}
+
+void exit_skipping_teardown(int code) {
+  eprosima::fastdds::dds::Log::Flush();
+  std::cout.flush();
+  std::cerr.flush();
+  std::fflush(nullptr);
+  ::_exit(code);
 }
 
 }  // namespace vpf

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <thread>
-#include <thread>
 
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/status/BaseStatus.hpp>
@@ -33,21 +32,42 @@ ReaderCore::~ReaderCore() {
   participant_.subscriber()->delete_datareader(reader_);
 }
 
-bool ReaderCore::wait_for_data(std::chrono::nanoseconds timeout) {
+namespace {
+
+// A wait-set wait in slices of kStopPollInterval, so that SIGINT/SIGTERM end it: true when a
+// condition triggered, false on timeout or stop.
+bool wait_in_slices(dds::WaitSet& wait_set, std::chrono::nanoseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   dds::ConditionSeq active;
   while (!stop_requested()) {
     const auto left = deadline - std::chrono::steady_clock::now();
     if (left <= std::chrono::nanoseconds::zero()) return false;
     const auto slice = std::min<std::chrono::nanoseconds>(left, kStopPollInterval);
-    eprosima::fastrtps::Duration_t wait(0, static_cast<uint32_t>(slice.count()));
-    if (wait_set_.wait(active, wait) == ReturnCode_t::RETCODE_OK) {
-      if (batch_wait_.count() > 0) std::this_thread::sleep_for(batch_wait_);
+    if (wait_set.wait(active, eprosima::fastrtps::Duration_t(0, static_cast<uint32_t>(slice.count()))) ==
+        ReturnCode_t::RETCODE_OK)
       return true;
-    }
   }
   return false;
 }
+
+}  // namespace
+
+bool ReaderCore::wait_for_data(std::chrono::nanoseconds timeout) {
+  if (!wait_in_slices(wait_set_, timeout)) return false;
+  if (batch_wait_.count() > 0) std::this_thread::sleep_for(batch_wait_);
+  return true;
+}
+
+AnyReaderWait::AnyReaderWait(std::vector<ReaderCore*> readers) : readers_(std::move(readers)) {
+  // A reader's condition may be attached to several wait sets: its own stays in use.
+  for (ReaderCore* r : readers_) wait_set_.attach_condition(r->raw()->get_statuscondition());
+}
+
+AnyReaderWait::~AnyReaderWait() {
+  for (ReaderCore* r : readers_) wait_set_.detach_condition(r->raw()->get_statuscondition());
+}
+
+bool AnyReaderWait::wait(std::chrono::nanoseconds timeout) { return wait_in_slices(wait_set_, timeout); }
 
 size_t ReaderCore::matched_writers() const {
   dds::SubscriptionMatchedStatus status;

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -45,6 +46,23 @@ class ReaderCore {
   std::chrono::microseconds batch_wait_{0};
 };
 
+// One wait on several readers: wakes when any of them may have data. A lock-step answer
+// comes on several topics (a step's result, the next observation, its path state) that
+// arrive in either order: waiting on one of them alone sleeps through the others.
+class AnyReaderWait {
+ public:
+  explicit AnyReaderWait(std::vector<ReaderCore*> readers);
+  ~AnyReaderWait();
+  AnyReaderWait(const AnyReaderWait&) = delete;
+  AnyReaderWait& operator=(const AnyReaderWait&) = delete;
+  // True when one of them may have data; false on timeout or stop.
+  bool wait(std::chrono::nanoseconds timeout);
+
+ private:
+  std::vector<ReaderCore*> readers_;
+  eprosima::fastdds::dds::WaitSet wait_set_;
+};
+
 template <class T>
 class Reader {
  public:
@@ -77,6 +95,7 @@ class Reader {
   }
   uint64_t lost_samples() const { return core_.lost_samples(); }
   void set_batch_wait(std::chrono::microseconds wait) { core_.set_batch_wait(wait); }
+  ReaderCore& core() { return core_; }
 
  private:
   // Takes what is there now. Returns true if anything was taken.

@@ -11,7 +11,7 @@
 #include "sim_publisher/env/sim_node.h"
 
 int main(int argc, char** argv) {
-  return vpf::run_command("vpf sim", [&] {
+  vpf::exit_skipping_teardown(vpf::run_command("vpf sim", [&] {
     vpf::CliArgs args("vpf sim",
                       "Simulate a robot whose tool camera follows a line on a workbench, over DDS.\n"
                       "  vpf sim --mode expert --path train|test|FILE.csv [--robot irb4600|kr6r900] [--episodes N]\n"
@@ -37,5 +37,5 @@ int main(int argc, char** argv) {
                                              : vpf::sim::run_env(config, participant);
     std::printf("vpf sim summary: %s\n", vpf::sim::describe(summary).c_str());
     return vpf::kExitOk;
-  });
+  }));
 }

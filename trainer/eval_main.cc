@@ -38,5 +38,6 @@ int main(int argc, char** argv) {
     const std::vector<std::string> rest = all_but(argc, argv, i);  // A.json B.json [--names A,B]
     return vpf::run_command("vpf eval --compare", [&] { return vpf::report::run_compare(rest, std::cout, std::cerr); });
   }
-  return vpf::run_command("vpf eval", [&] { return vpf::policy::run_eval_command(argc, argv); });
+  vpf::exit_skipping_teardown(
+      vpf::run_command("vpf eval", [&] { return vpf::policy::run_eval_command(argc, argv); }));
 }

@@ -185,11 +185,12 @@
         <durability><kind>VOLATILE</kind></durability>
         <data_sharing><kind>OFF</kind></data_sharing>
       </qos>
-      <!-- Heartbeats every 100 ms (Fast DDS's default is 3 s): a writer that waits for its
-           readers' acknowledgements (a CLOSE sent, an env flushing its last END before it
-           exits) waits ~0.1 s instead of ~3 s. These topics carry a few samples a second. -->
+      <!-- Heartbeats every 10 ms (Fast DDS's default is 3 s): a writer that waits for its
+           readers' acknowledgements (a CLOSE sent before vpf eval ends) waits ~10 ms, not
+           ~3 s. Heartbeats go out only while a sample is unacknowledged, and commands are a
+           few a second, so it costs nothing in between. -->
       <times>
-        <heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
       </times>
     </data_writer>
 

@@ -206,12 +206,15 @@ TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheNumbersOfEvalsOwnSim) {
   for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(remote_s[i], local_s[i], 1e-6) << "run " << i;
   EXPECT_EQ(strings_after(remote_text, "env"), std::vector<std::string>{"env 3 on DDS domain 171"});
   EXPECT_EQ(strings_after(local_text, "env"), std::vector<std::string>{"vpf eval's own vpf sim --mode env"});
-  // Per-step inference latency: one time per step of both runs.
-  ASSERT_EQ(numbers_after(remote_text, "p50_ms").size(), 1u) << remote_text;
-  EXPECT_GT(numbers_after(remote_text, "p99_ms")[0], 0.0);
-  const std::vector<double> steps = numbers_after(remote_text, "steps");
-  EXPECT_NEAR(steps.back(), steps[0] + steps[1], 0.5) << "the latency sample covers every step";
+  // Per-step latencies, the policy's and the env's answer: one time per step of both runs each.
+  ASSERT_EQ(numbers_after(remote_text, "p50_ms").size(), 2u) << remote_text;
+  for (double p99_ms : numbers_after(remote_text, "p99_ms")) EXPECT_GT(p99_ms, 0.0);
+  const std::vector<double> steps = numbers_after(remote_text, "steps");  // the two runs', then the latencies'
+  ASSERT_EQ(steps.size(), 4u) << remote_text;
+  EXPECT_NEAR(steps[2], steps[0] + steps[1], 0.5) << "the inference sample covers every step";
+  EXPECT_NEAR(steps[3], steps[0] + steps[1], 0.5) << "the env_step sample covers every step";
   EXPECT_NE(out.find("inference  p50"), std::string::npos) << out;
+  EXPECT_NE(out.find("env step   p50"), std::string::npos) << out;
   for (const char* png : {"env_trajectory.png", "env_error.png"})
     EXPECT_GT(fs::file_size(dir / "plots" / png), 1000u) << png;
   fs::remove_all(dir);
@@ -244,7 +247,7 @@ TEST_F(EvalCli, ACheckpointDrivesTheRobotGateway) {
   emulator.join();
   ASSERT_EQ(code, 0) << err << gateway->stderr_text();
   const std::string text = read_text(json);
-  EXPECT_EQ(numbers_after(text, "steps").size(), 3u) << text;  // 2 runs + the latency's count
+  EXPECT_EQ(numbers_after(text, "steps").size(), 4u) << text;  // 2 runs + the two latencies' counts
   EXPECT_EQ(strings_after(text, "end_reason"), (std::vector<std::string>{"step_limit", "step_limit"})) << text;
   for (double mm : numbers_after(text, "mean_error_mm")) EXPECT_LT(mm, 5.0) << text;
   EXPECT_EQ(strings_after(text, "env"), std::vector<std::string>{"env 0 on DDS domain 173"});

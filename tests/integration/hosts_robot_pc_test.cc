@@ -102,18 +102,7 @@ TEST(RecorderAcrossHosts, AKilledRemoteRecorderIsRecoveredUpToTheLastFlush) {
 
   std::string err;
   ASSERT_EQ(hosts.run(1, "vpf-bag", {"recover", cut, fixed}, &err), 0) << err;
-  const auto samples = read_recording(fixed);
-  uint32_t expected = 1;
-  uint64_t last_log_ns = 0;
-  for (const auto& s : samples) {
-    if (s.topic != "vpf/observation") continue;
-    ASSERT_EQ(s.sequence, expected++) << "a message before the last flush is missing";
-    last_log_ns = s.log_time_ns;
-  }
-  EXPECT_GT(expected, 100u);
-  // At most the flush interval (0.5 s) is lost, plus scheduling slack on a loaded machine.
-  EXPECT_GT(last_log_ns + 1'500'000'000ull, killed_at_ns)
-      << "the recovered file ends " << (killed_at_ns - last_log_ns) * 1e-9 << " s before the kill";
+  expect_recovered_up_to_the_kill(fixed, killed_at_ns);
   fs::remove(cut);
   fs::remove(fixed);
 }

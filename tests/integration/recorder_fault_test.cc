@@ -31,21 +31,7 @@ TEST(RecorderFault, KilledRecorderIsRecoveredUpToTheLastFlush) {
   std::string err, out;
   EXPECT_NE(run_to_end("vpf-bag", {"info", cut}, &err, &out), -1);  // readable (scanned), or a clear error
   ASSERT_EQ(run_to_end("vpf-bag", {"recover", cut, fixed}, &err, &out), 0) << err;
-  const auto samples = read_recording(fixed);  // a valid, indexed file
-  ASSERT_FALSE(samples.empty());
-
-  // No hole: the observations kept are exactly the sim's sequence 1..k.
-  uint32_t expected = 1;
-  uint64_t last_log_ns = 0;
-  for (const auto& s : samples) {
-    if (s.topic != "vpf/observation") continue;
-    ASSERT_EQ(s.sequence, expected++) << "a message before the last flush is missing";
-    last_log_ns = s.log_time_ns;
-  }
-  EXPECT_GT(expected, 100u);
-  // Lost at most the flush interval (0.5 s), plus scheduling slack on a loaded machine.
-  EXPECT_GT(last_log_ns + 1'500'000'000ull, killed_at_ns)
-      << "the recovered file ends " << (killed_at_ns - last_log_ns) * 1e-9 << " s before the kill";
+  expect_recovered_up_to_the_kill(fixed, killed_at_ns);  // a valid, indexed file, no hole
   std::filesystem::remove(cut);
   std::filesystem::remove(fixed);
 }

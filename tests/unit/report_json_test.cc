@@ -102,7 +102,7 @@ TEST(EvalJson, FileRoundTrip) {
   EXPECT_EQ(to_json(back).dump(), to_json(sample_result()).dump());
 }
 
-TEST(EvalJson, WhereItRanAndTheInferenceLatencyRoundTrip) {
+TEST(EvalJson, WhereItRanAndTheLatenciesRoundTrip) {
   EvalResult r = sample_result();
   r.env = "env 3 on DDS domain 7";
   // 1..100 ms: R type 7 gives p50 = 50.5 and p99 = 99.01 by hand (1 + 0.99 * 99).
@@ -113,14 +113,19 @@ TEST(EvalJson, WhereItRanAndTheInferenceLatencyRoundTrip) {
   EXPECT_NEAR(r.inference.p99_ms, 99.01, 1e-12);
   EXPECT_DOUBLE_EQ(r.inference.max_ms, 100);
   EXPECT_EQ(r.inference.n, 100u);
+  r.env_step = latency_of({0.9, 0.8, 1.3});
   const std::string file = ::testing::TempDir() + "/vpf_eval_latency.json";
   write_eval_json(r, file);
   const EvalResult back = read_eval_json(file);
   EXPECT_EQ(back.env, r.env);
   EXPECT_DOUBLE_EQ(back.inference.p99_ms, r.inference.p99_ms);
   EXPECT_EQ(back.inference.n, 100u);
+  EXPECT_DOUBLE_EQ(back.env_step.p50_ms, 0.9);
+  EXPECT_DOUBLE_EQ(back.env_step.max_ms, 1.3);
+  EXPECT_EQ(back.env_step.n, 3u);
   EXPECT_EQ(latency_of({}).n, 0u) << "nothing measured: no latency in the file";
   EXPECT_EQ(to_json(sample_result()).find("inference"), nullptr);
+  EXPECT_EQ(to_json(sample_result()).find("env_step"), nullptr);
 }
 
 TEST(EvalJson, ShapeErrorsNameFileAndPlace) {

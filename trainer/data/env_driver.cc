@@ -15,12 +15,16 @@ struct EnvDriver::Impl {
   Impl(Participant& p, bool read_path_state)
       : commands(p), actions(p, kLockstepWriterProfile), observations(p), results(p), env_infos(p), episodes(p) {
     if (read_path_state) path_states.emplace(p);
+    std::vector<ReaderCore*> answer = {&observations.core(), &results.core()};
+    if (path_states) answer.push_back(&path_states->core());
+    any_answer.emplace(std::move(answer));
   }
   Writer<msg::EnvCommand> commands;
   Writer<msg::Action> actions;
   Reader<msg::Observation> observations;
   Reader<msg::StepResult> results;
   std::optional<Reader<msg::PathState>> path_states;
+  std::optional<AnyReaderWait> any_answer;  // of the three above; destroyed before them
   Reader<msg::EnvInfo> env_infos;
   std::map<uint32_t, msg::EnvInfo> newest_info;  // by env id
   Reader<msg::Episode> episodes;
@@ -128,41 +132,34 @@ size_t EnvDriver::poll(const std::function<void(size_t, const msg::Observation&)
                        const std::function<void(size_t, const msg::StepResult&)>& on_result,
                        std::chrono::nanoseconds timeout,
                        const std::function<void(size_t, const msg::PathState&)>& on_path_state) {
-  // Results first: a step's result is published before the next observation, and
-  // taking it first lets the collector close the step before it sees the successor.
-  size_t got = impl_->results.take_each(
-      [&](const Sample<msg::StepResult>& s) {
-        const int i = index_of(s.data.key().env_id());
-        if (i < 0) ++foreign_;
-        else on_result(static_cast<size_t>(i), s.data);
-      },
-      std::chrono::nanoseconds(0));
-  const auto take_path_states = [&] {
-    if (!impl_->path_states) return size_t{0};
-    return impl_->path_states->take_each(
-        [&](const Sample<msg::PathState>& s) {
+  const auto deliver = [&](auto& reader, const auto& on_sample) {
+    return reader.take_each(
+        [&](const auto& s) {
           const int i = index_of(s.data.key().env_id());
           if (i < 0) ++foreign_;
-          else if (on_path_state) on_path_state(static_cast<size_t>(i), s.data);
+          else on_sample(static_cast<size_t>(i), s.data);
         },
         std::chrono::nanoseconds(0));
   };
-  got += take_path_states();
-  got += impl_->observations.take_each(
-      [&](const Sample<msg::Observation>& s) {
-        const int i = index_of(s.data.key().env_id());
-        if (i < 0) ++foreign_;
-        else on_observation(static_cast<size_t>(i), s.data);
-      },
-      got ? std::chrono::nanoseconds(0) : timeout);
-  got += take_path_states();  // those that came while we waited on the observations
-  got += impl_->results.take_each(
-      [&](const Sample<msg::StepResult>& s) {
-        const int i = index_of(s.data.key().env_id());
-        if (i < 0) ++foreign_;
-        else on_result(static_cast<size_t>(i), s.data);
-      },
-      std::chrono::nanoseconds(0));
+  const auto take_path_states = [&] {
+    if (!impl_->path_states) return size_t{0};
+    return deliver(*impl_->path_states, [&](size_t i, const msg::PathState& p) {
+      if (on_path_state) on_path_state(i, p);
+    });
+  };
+  // Results first: a step's result is published before the next observation, and taking it
+  // first lets the collector close the step before it sees the successor. Path states come
+  // before the observation they describe.
+  const auto take_all = [&] {
+    size_t got = deliver(impl_->results, on_result);
+    got += take_path_states();
+    got += deliver(impl_->observations, on_observation);
+    got += take_path_states();  // those that came while the observations were taken
+    return got + deliver(impl_->results, on_result);
+  };
+  size_t got = take_all();
+  // Nothing yet: one wait on all three topics (the answer's parts arrive in any order).
+  if (got == 0 && impl_->any_answer->wait(timeout)) got = take_all();
   return got;
 }
 

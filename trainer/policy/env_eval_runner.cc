@@ -134,7 +134,7 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
   trainer::EnvDriver& driver = impl_->driver;
   driver.reset(0, spec);
   std::optional<Episode> run;
-  auto sent_at = Clock::now(), waiting_since = sent_at;
+  auto sent_at = Clock::now(), waiting_since = sent_at, acted_at = sent_at;  // acted_at: the last action's first send
   uint64_t states_seen = impl_->robot_states_seen;
   const std::string env_text = "env " + std::to_string(options_.env_id) + " on DDS domain " +
                                std::to_string(driver.domain_id());
@@ -154,6 +154,7 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
     run->obs = o;
     run->has_obs = true;
     waiting_since = Clock::now();
+    if (step > 0) env_step_ms_.push_back(std::chrono::duration<double, std::milli>(waiting_since - acted_at).count());
   };
   const auto on_result = [&](size_t, const msg::StepResult& r) {
     if (!run || !run->in_flight || r.key().episode() != run->id || r.key().step() != run->steps_done) return;
@@ -171,6 +172,7 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
     if (r.done() || r.truncated()) {
       run->ended = true;
       run->reason = r.reason();
+      env_step_ms_.push_back(std::chrono::duration<double, std::milli>(waiting_since - acted_at).count());
     }
   };
 
@@ -198,7 +200,7 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
       run->has_obs = false;
       run->in_flight = true;
       run->next_obs_step += 1;
-      sent_at = waiting_since = Clock::now();
+      acted_at = sent_at = waiting_since = Clock::now();
     }
     // A reset the env has begun is not resent (EnvDriver::reset_begun). While the gateway
     // drives to the path's start, its robot states say it is alive.

@@ -59,6 +59,8 @@ class EnvEvalRunner {
   eval::RunTrace run_one(const StepPolicy& policy, int direction, uint64_t seed);
   // Wall time of every policy call so far (ms), for the latency percentiles.
   const std::vector<double>& inference_ms() const { return inference_ms_; }
+  // Per step, from the action sent to the env's answer taken (ms): see EvalResult::env_step.
+  const std::vector<double>& env_step_ms() const { return env_step_ms_; }
   void close_env();  // COMMAND_CLOSE: the env exits (vpf eval leaves it running by default)
   const std::string& conventions_note() const { return conventions_note_; }  // "" or a line for the banner
 
@@ -71,6 +73,7 @@ class EnvEvalRunner {
   std::optional<uint32_t> last_episode_;  // the env's newest episode seen, across runs
   std::optional<uint32_t> episodes_before_;  // the env's newest episode before this runner
   std::vector<double> inference_ms_;
+  std::vector<double> env_step_ms_;
   std::string conventions_note_;
 };
 

@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <future>
+#include <memory>
 #include <optional>
 
 #include "pipeline/duration_text.h"
@@ -118,6 +120,10 @@ int report_runs(const EvalRequest& request, report::EvalResult result, const std
   if (result.inference.n > 0)
     std::printf("  inference  p50 %.2f ms, p99 %.2f ms, max %.2f ms per step (%llu steps)\n", result.inference.p50_ms,
                 result.inference.p99_ms, result.inference.max_ms, static_cast<unsigned long long>(result.inference.n));
+  if (result.env_step.n > 0)
+    std::printf("  env step   p50 %.2f ms, p99 %.2f ms, max %.2f ms from action to answer (%llu steps)\n",
+                result.env_step.p50_ms, result.env_step.p99_ms, result.env_step.max_ms,
+                static_cast<unsigned long long>(result.env_step.n));
   if (!request.json_file.empty()) std::printf("  json       %s\n", request.json_file.c_str());
   if (!request.plots_dir.empty()) {
     const eval::EvalFigureFiles files =
@@ -189,44 +195,52 @@ RunPolicies run_policies(const EvalRequest& request, const task::Path& file_orde
 }
 
 // Every run against one env over DDS: env K given with --drive-env, or vpf eval's own
-// `vpf sim --mode env` child.
+// `vpf sim --mode env` child. What only DDS costs is hidden where it can be: the child starts
+// and this process's participant is built (~0.2 s: its shared-memory segment) while the
+// checkpoint loads, and the child exits while this participant is torn down.
 int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   eval::check_eval_options(request.eval);
   const task::Path file_order = task::load_task_path(task::resolved_path_spec(request.eval.path, 0),
                                                      env_path_options(request));
-  // The child and DDS discovery get going while the checkpoint loads.
   std::optional<OwnSimEnv> own_sim;
   if (!request.drive_env) own_sim.emplace(request.own_sim_args);
-  Participant participant(dds);
+  std::future<std::unique_ptr<Participant>> joining =
+      std::async(std::launch::async, [&dds] { return std::make_unique<Participant>(dds); });
   RunPolicies policies = run_policies(request, file_order);
-  if (own_sim) own_sim->wait_ready(request.env_wait_s);
-  DriveEnvOptions options;
-  options.env_id = request.drive_env ? *request.drive_env : own_sim->env_id();
-  options.path = request.eval.path;
-  options.max_steps = request.eval.max_steps;
-  options.frame = policies.frame;
-  options.wait_timeout_s = request.env_wait_s;
-  options.checkpoint = request.expert ? "the expert" : request.policy_file;
-  options.policy_conventions = policies.conventions;
-  options.fresh_env = own_sim.has_value();
-  const std::string env_text = own_sim ? "vpf eval's own vpf sim --mode env" :
-      "env " + std::to_string(options.env_id) + " on DDS domain " + std::to_string(participant.options().domain_id);
-  if (!request.quiet && !own_sim) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
-  EnvEvalRunner runner(participant, options);
-  if (!runner.conventions_note().empty() && !request.quiet && !request.expert)  // the expert has none
-    std::fprintf(stderr, "vpf eval: note: %s\n", runner.conventions_note().c_str());
-  const std::vector<eval::RunTrace> traces = run_each(request, [&](int direction, uint64_t seed) {
-    if (own_sim) own_sim->check_running();
-    return runner.run_one(policies.for_run(direction, seed), direction, seed);
-  });
-  if (request.close_env || own_sim) runner.close_env();
+  int exit_code = kExitOk;
+  {
+    const std::unique_ptr<Participant> participant = joining.get();
+    if (own_sim) own_sim->wait_ready(request.env_wait_s);
+    DriveEnvOptions options;
+    options.env_id = request.drive_env ? *request.drive_env : own_sim->env_id();
+    options.path = request.eval.path;
+    options.max_steps = request.eval.max_steps;
+    options.frame = policies.frame;
+    options.wait_timeout_s = request.env_wait_s;
+    options.checkpoint = request.expert ? "the expert" : request.policy_file;
+    options.policy_conventions = policies.conventions;
+    options.fresh_env = own_sim.has_value();
+    const std::string env_text = own_sim ? "vpf eval's own vpf sim --mode env" :
+        "env " + std::to_string(options.env_id) + " on DDS domain " + std::to_string(participant->options().domain_id);
+    if (!request.quiet && !own_sim) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
+    EnvEvalRunner runner(*participant, options);
+    if (!runner.conventions_note().empty() && !request.quiet && !request.expert)  // the expert has none
+      std::fprintf(stderr, "vpf eval: note: %s\n", runner.conventions_note().c_str());
+    const std::vector<eval::RunTrace> traces = run_each(request, [&](int direction, uint64_t seed) {
+      if (own_sim) own_sim->check_running();
+      return runner.run_one(policies.for_run(direction, seed), direction, seed);
+    });
+    if (request.close_env || own_sim) runner.close_env();
+    report::EvalResult result = eval::to_eval_result(request.eval, traces);
+    if (own_sim) result.realism = sim::describe(request.eval.sim.realism);
+    result.policy_realism = request.expert ? result.realism : policies.realism;
+    result.env = env_text;
+    if (!request.expert) result.inference = report::latency_of(runner.inference_ms());
+    result.env_step = report::latency_of(runner.env_step_ms());
+    exit_code = report_runs(request, result, traces, file_order);
+  }  // the runner and the participant go while the child exits
   if (own_sim) own_sim->finish();
-  report::EvalResult result = eval::to_eval_result(request.eval, traces);
-  if (own_sim) result.realism = sim::describe(request.eval.sim.realism);
-  result.policy_realism = request.expert ? result.realism : policies.realism;
-  result.env = env_text;
-  if (!request.expert) result.inference = report::latency_of(runner.inference_ms());
-  return report_runs(request, result, traces, file_order);
+  return exit_code;
 }
 
 }  // namespace

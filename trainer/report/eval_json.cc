@@ -86,6 +86,25 @@ EvalRun run_from_json(const JsonValue& value, const std::string& where) {
   return run;
 }
 
+JsonValue latency_json(const EvalResult::Latency& l) {
+  JsonValue v;
+  v.set("p50_ms", l.p50_ms);
+  v.set("p99_ms", l.p99_ms);
+  v.set("max_ms", l.max_ms);
+  v.set("steps", static_cast<double>(l.n));
+  return v;
+}
+
+EvalResult::Latency latency_from_json(const JsonValue& value, const std::string& where) {
+  const FieldReader f(value, where);
+  EvalResult::Latency l;
+  l.p50_ms = f.number_or("p50_ms", 0);
+  l.p99_ms = f.number_or("p99_ms", 0);
+  l.max_ms = f.number_or("max_ms", 0);
+  l.n = static_cast<uint64_t>(f.number_or("steps", 0));
+  return l;
+}
+
 }  // namespace
 
 JsonValue to_json(const EvalResult& result) {
@@ -118,14 +137,8 @@ JsonValue to_json(const EvalResult& result) {
   doc.set("runs", std::move(runs));
   doc.set("summary", std::move(summary));
   if (!result.env.empty()) doc.set("env", result.env);
-  if (result.inference.n > 0) {
-    JsonValue latency;
-    latency.set("p50_ms", result.inference.p50_ms);
-    latency.set("p99_ms", result.inference.p99_ms);
-    latency.set("max_ms", result.inference.max_ms);
-    latency.set("steps", static_cast<double>(result.inference.n));
-    doc.set("inference", std::move(latency));
-  }
+  if (result.inference.n > 0) doc.set("inference", latency_json(result.inference));
+  if (result.env_step.n > 0) doc.set("env_step", latency_json(result.env_step));
   return doc;
 }
 
@@ -138,13 +151,10 @@ EvalResult eval_result_from_json(const JsonValue& document, const std::string& s
   result.realism = top.string_or("realism", "");
   result.policy_realism = top.string_or("policy_realism", "");
   result.env = top.string_or("env", "");
-  if (const JsonValue* latency = top.optional("inference")) {
-    const FieldReader l(*latency, source + ": inference");
-    result.inference.p50_ms = l.number_or("p50_ms", 0);
-    result.inference.p99_ms = l.number_or("p99_ms", 0);
-    result.inference.max_ms = l.number_or("max_ms", 0);
-    result.inference.n = static_cast<uint64_t>(l.number_or("steps", 0));
-  }
+  if (const JsonValue* latency = top.optional("inference"))
+    result.inference = latency_from_json(*latency, source + ": inference");
+  if (const JsonValue* latency = top.optional("env_step"))
+    result.env_step = latency_from_json(*latency, source + ": env_step");
   const JsonValue& runs = top.required("runs");
   if (!runs.is_array()) top.fail(std::string("\"runs\": expected an array, found ") + runs.type_name());
   for (std::size_t i = 0; i < runs.as_array().size(); ++i)

@@ -49,6 +49,10 @@ struct EvalResult {
     double p50_ms = 0, p99_ms = 0, max_ms = 0;
     uint64_t n = 0;
   } inference;
+  // Per-step wait for the env [ours, optional in files]: from an action sent to the env's
+  // answer taken (the next observation, or the last step's result): the env's step and
+  // render, or the robot's move, plus the transport. n = 0: not measured.
+  Latency env_step;
   std::vector<EvalRun> runs;
 };
 
