@@ -94,6 +94,22 @@ void ChildProcess::signal(int signal_number) {
 std::string ChildProcess::stdout_text() const { return read_file(stdout_file_); }
 std::string ChildProcess::stderr_text() const { return read_file(stderr_file_); }
 
+bool ChildProcess::wait_for_text(const std::string& file, const std::string& text, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (read_file(file).find(text) == std::string::npos) {
+    if (!running() || std::chrono::steady_clock::now() > deadline) return read_file(file).find(text) != std::string::npos;
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  return true;
+}
+
+bool ChildProcess::wait_for_stdout(const std::string& text, std::chrono::milliseconds timeout) {
+  return wait_for_text(stdout_file_, text, timeout);
+}
+bool ChildProcess::wait_for_stderr(const std::string& text, std::chrono::milliseconds timeout) {
+  return wait_for_text(stderr_file_, text, timeout);
+}
+
 int run_to_end(const std::string& program, const std::vector<std::string>& args, std::string* stderr_text,
                std::string* stdout_text, std::chrono::milliseconds timeout) {
   ChildProcess child(program, args);

@@ -25,12 +25,16 @@ class ChildProcess {
   bool running();
   std::string stdout_text() const;
   std::string stderr_text() const;
+  // Waits until its stdout (or stderr) holds `text`: false when it exits first or the time is up.
+  bool wait_for_stdout(const std::string& text, std::chrono::milliseconds timeout);
+  bool wait_for_stderr(const std::string& text, std::chrono::milliseconds timeout);
 
  private:
   pid_t pid_ = -1;
   int exit_code_ = -1;
   bool finished_ = false;
   std::string stdout_file_, stderr_file_;
+  bool wait_for_text(const std::string& file, const std::string& text, std::chrono::milliseconds timeout);
 };
 
 // Runs to completion and returns the exit code (-1 on timeout).

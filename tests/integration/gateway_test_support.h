@@ -56,6 +56,9 @@ inline std::string read_text(const std::string& file) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
+// What a gateway logs once its RSI socket is open.
+constexpr const char* kRsiOpen = "RSI on udp";
+
 // Starts a gateway and waits until its RSI socket is open.
 inline std::unique_ptr<ChildProcess> start_gateway(const std::string& config, uint32_t domain,
                                                    const std::string& summary_json,
@@ -64,11 +67,7 @@ inline std::unique_ptr<ChildProcess> start_gateway(const std::string& config, ui
                                    "--summary-json", summary_json};
   args.insert(args.end(), extra.begin(), extra.end());
   auto gateway = std::make_unique<ChildProcess>("vpf-gateway", args);
-  for (int i = 0; i < 200 && gateway->stderr_text().find("RSI on udp") == std::string::npos; ++i) {
-    if (!gateway->running()) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  EXPECT_NE(gateway->stderr_text().find("RSI on udp"), std::string::npos) << gateway->stderr_text();
+  EXPECT_TRUE(gateway->wait_for_stderr(kRsiOpen, std::chrono::seconds(5))) << gateway->stderr_text();
   return gateway;
 }
 

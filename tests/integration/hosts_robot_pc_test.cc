@@ -26,16 +26,6 @@ namespace fs = std::filesystem;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-// Waits until `child`'s stdout has `text` (false when it exits or the time is up).
-bool wait_for_stdout(ChildProcess& child, const std::string& text, seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (child.stdout_text().find(text) == std::string::npos) {
-    if (!child.running() || std::chrono::steady_clock::now() > deadline) return false;
-    std::this_thread::sleep_for(milliseconds(25));
-  }
-  return true;
-}
-
 // The first number after `label` in `text` (NaN when absent).
 double number_after(const std::string& text, const std::string& label) {
   std::smatch m;
@@ -52,14 +42,12 @@ TEST(RobotPcAcrossHosts, ALostNetworkBrakesTheArmAndTheTrainerDrivesAgainAfterTh
       "hosts_robot_pc", port,
       "camera:\n  source: " + write_camera_image() + "\n  fps: 100\nlimits:\n  watchdog_s: 0.2\nenv:\n  step_timeout_s: 60\n");
   auto gateway = hosts.start(0, "vpf-gateway", {"--config", config, "--domain", "210", "--quiet", "--summary-json", summary});
-  for (int i = 0; i < 200 && gateway->stderr_text().find("RSI on udp") == std::string::npos && gateway->running(); ++i)
-    std::this_thread::sleep_for(milliseconds(25));
-  ASSERT_NE(gateway->stderr_text().find("RSI on udp"), std::string::npos) << gateway->stderr_text();
+  ASSERT_TRUE(gateway->wait_for_stderr(kRsiOpen, seconds(5))) << gateway->stderr_text();
   auto controller = hosts.start(0, "vpf-rsi-emulator", {"--port", std::to_string(port), "--start", "500,0,800,0,90,0",
                                                         "--seconds", "120", "--timeout-cycles", "100"});
   // Half a metre: 2 s at the default 0.25 m/s, ten times what the 0.2 s watchdog allows.
   auto trainer = hosts.start(1, VPF_TEST_ENV_DRIVER, {"--domain", "210", "--dx-m", "0.5", "--hold-s", "12"});
-  ASSERT_TRUE(wait_for_stdout(*trainer, "action sent", seconds(60))) << trainer->stderr_text() << gateway->stderr_text();
+  ASSERT_TRUE(trainer->wait_for_stdout("action sent", seconds(60))) << trainer->stderr_text() << gateway->stderr_text();
   hosts.set_link_up(0, false);  // the robot PC's network cable, while the arm moves
   std::this_thread::sleep_for(seconds(10));
   EXPECT_TRUE(controller->running()) << "the RSI cycle stopped during the partition: " << controller->stdout_text();

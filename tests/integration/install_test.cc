@@ -39,9 +39,7 @@ TEST(Install, TheGatewayComponentRunsFromItsPrefix) {
   ASSERT_NE(config.find("env:"), std::string::npos) << "the shipped example is the documented one";
   ChildProcess gateway((prefix / "bin/vpf-gateway").string(),
                        {"--config", yaml, "--domain", "159", "--quiet"});
-  for (int i = 0; i < 200 && gateway.stderr_text().find("RSI on udp") == std::string::npos && gateway.running(); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  ASSERT_NE(gateway.stderr_text().find("RSI on udp"), std::string::npos) << gateway.stderr_text();
+  ASSERT_TRUE(gateway.wait_for_stderr(kRsiOpen, std::chrono::seconds(5))) << gateway.stderr_text();
   ChildProcess emulator((prefix / "bin/vpf-rsi-emulator").string(),
                         {"--port", "49659", "--start", "500,0,800,0,90,0", "--seconds", "60"});
   Participant trainer(test_dds(159));

@@ -139,6 +139,9 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
   const std::string env_text = "env " + std::to_string(options_.env_id) + " on DDS domain " +
                                std::to_string(driver.domain_id());
 
+  const auto answered = [&] {  // the env's answer to the last action is in
+    env_step_ms_.push_back(std::chrono::duration<double, std::milli>(waiting_since - acted_at).count());
+  };
   const auto on_observation = [&](size_t, const msg::Observation& o) {
     const uint32_t episode = o.key().episode(), step = o.key().step();
     if (step == 0 && (!last_episode_ || episode > *last_episode_)) {
@@ -154,7 +157,7 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
     run->obs = o;
     run->has_obs = true;
     waiting_since = Clock::now();
-    if (step > 0) env_step_ms_.push_back(std::chrono::duration<double, std::milli>(waiting_since - acted_at).count());
+    if (step > 0) answered();  // step 0 answers the reset
   };
   const auto on_result = [&](size_t, const msg::StepResult& r) {
     if (!run || !run->in_flight || r.key().episode() != run->id || r.key().step() != run->steps_done) return;
@@ -172,7 +175,7 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
     if (r.done() || r.truncated()) {
       run->ended = true;
       run->reason = r.reason();
-      env_step_ms_.push_back(std::chrono::duration<double, std::milli>(waiting_since - acted_at).count());
+      answered();  // the last step has no next observation
     }
   };
 
