@@ -35,3 +35,9 @@ if(TARGET vpf_policy)   # vpf eval over DDS vs the in-process loop it replaced, 
   target_compile_definitions(vpf_bench_eval_runs PRIVATE VPF_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   add_dependencies(vpf_bench_eval_runs vpf-eval vpf-sim)
 endif()
+
+# Google Benchmark micro-benchmarks: sim step and render, MCAP writer (vs memcpy), CRC-32 (vs zlib).
+find_package(benchmark REQUIRED)
+find_package(ZLIB REQUIRED)
+add_executable(vpf_bench_micro micro_benchmarks.cc)
+target_link_libraries(vpf_bench_micro PRIVATE vpf_sim vpf_mcap benchmark::benchmark ZLIB::ZLIB vpf_warnings)

@@ -4,20 +4,25 @@
 //   vpf_bench_recorder_throughput [--count N] [--dir DIR] [--domain D]
 //
 // 1. raw write: fwrite of N observation-sized blocks into DIR, then fflush + close.
-// 2. vpf record (another process) of N observations published here as fast as the
-//    recorder takes them (reliable: it back-pressures), for none / lz4 / zstd; every
-//    file is read back and must hold N messages with sequence 1..N.
-// 3. vpf replay --max-speed of the uncompressed file into a reader here.
+// 2. the delivery baseline: N observations published here into a vpf CallbackReader in
+//    another process that checks every sequence number, as fast as it takes them.
+// 3. vpf record (another process) of the same stream, for none / lz4 / zstd, as a share
+//    of 2 in the same run; every file is read back: messages 1..N in order.
+// 2 and 3 run with one observation per sample and with vpf/observation_batch (8 a sample).
+// 4. vpf replay --max-speed of the uncompressed file into a pull Reader here, with the
+//    observations sent one by one and 8 to a sample.
 // Frames are real renders of the training path, so compression ratios mean something.
 
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
 
+#include "pipeline/batch_writer.h"
 #include "pipeline/cli_args.h"
 #include "pipeline/clock.h"
 #include "pipeline/command_main.h"
@@ -80,29 +85,75 @@ struct RecordRun {
   bool lossless = false;
 };
 
-RecordRun record_run(const std::string& bin, const std::string& file, const std::string& compression,
+// Publishes `count` frames here, one per sample or 8 per sample (vpf/observation_batch),
+// as fast as the reliable subscriber in another process takes them. Returns obs/s.
+double publish_frames(Participant& participant, bool batch, const std::vector<msg::Observation>& frames,
+                      uint32_t count) {
+  auto publish = [&](auto& writer) {
+    if (!writer.wait_for_readers(1, std::chrono::seconds(30))) throw InputError("the subscriber did not match");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    msg::Observation obs;
+    const int64_t start_ns = steady_clock_ns();
+    for (uint32_t i = 0; i < count; ++i) {
+      obs = frames[i % frames.size()];
+      obs.key().step(i);
+      writer.write(obs);
+    }
+    writer.wait_acknowledged(std::chrono::seconds(60));  // the subscriber has taken every sample
+    return count / ((steady_clock_ns() - start_ns) * 1e-9);
+  };
+  if (batch) {
+    ObservationBatchWriter writer(participant);
+    return publish(writer);
+  }
+  Writer<msg::Observation> writer(participant);
+  return publish(writer);
+}
+
+// The delivery baseline: the same stream into a bare vpf CallbackReader process that
+// checks every sequence number (--role subscriber).
+RecordRun delivery_run(const std::string& self, bool batch, const std::vector<msg::Observation>& frames,
+                       uint32_t count, uint32_t domain) {
+  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
+  const pid_t subscriber =
+      spawn({self, "--role", "subscriber", "--count", std::to_string(count), "--domain", std::to_string(domain)});
+  RecordRun run;
+  run.obs_per_s = publish_frames(participant, batch, frames, count);
+  run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
+  run.lossless = wait_exit(subscriber) == 0;
+  return run;
+}
+
+int run_subscriber(uint32_t count, uint32_t domain) {
+  Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
+  std::atomic<uint32_t> received{0}, wrong{0};
+  CallbackReader<msg::Observation> reader(participant, [&](Sample<msg::Observation>& s) {
+    const uint32_t index = received.load();
+    if (s.id.sequence_number != index + 1u || s.data.key().step() != index) wrong.fetch_add(1);
+    received.store(index + 1);
+  });
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (received.load() < count && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  if (received.load() != count || wrong.load() != 0)
+    std::fprintf(stderr, "subscriber: %u of %u, %u out of order\n", received.load(), count, wrong.load());
+  return received.load() == count && wrong.load() == 0 ? 0 : 1;
+}
+
+RecordRun record_run(const std::string& bin, const std::string& file, const std::string& compression, bool batch,
                      const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
-  Writer<msg::Observation> writer(participant);
-  const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
-                                compression, "--domain", std::to_string(domain), "--quiet"});
-  if (!writer.wait_for_readers(1, std::chrono::seconds(30))) throw InputError("the recorder did not subscribe");
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  msg::Observation obs;
-  const int64_t start_ns = steady_clock_ns();
-  for (uint32_t i = 0; i < count; ++i) {
-    obs = frames[i % frames.size()];
-    obs.key().step(i);
-    writer.write(obs);
-  }
-  writer.wait_acknowledged(std::chrono::seconds(60));  // the recorder has taken every sample
-  const double seconds = (steady_clock_ns() - start_ns) * 1e-9;
+  const std::string topic = batch ? "vpf/observation_batch" : "vpf/observation";
+  const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", topic, "--compression", compression,
+                                "--domain", std::to_string(domain), "--quiet"});
+  RecordRun run;
+  run.obs_per_s = publish_frames(participant, batch, frames, count);
   kill(recorder, SIGINT);
   wait_exit(recorder);
-
-  RecordRun run;
-  run.obs_per_s = count / seconds;
   run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
+
+  // One message per observation, or per batch of 8: sequence 1..messages either way.
+  const uint32_t messages = batch ? (count + 7) / 8 : count;
   uint32_t expected = 1;
   bool in_order = true;
   mcap::McapReader reader(file);
@@ -111,17 +162,19 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
       std::fprintf(stderr, "%s: message %u has sequence %u\n", file.c_str(), expected, m.sequence);
     in_order &= m.sequence == expected++;
   });
-  run.lossless = in_order && expected == count + 1;
-  if (expected != count + 1) std::fprintf(stderr, "%s: %u of %u messages\n", file.c_str(), expected - 1, count);
+  run.lossless = in_order && expected == messages + 1;
+  if (expected != messages + 1) std::fprintf(stderr, "%s: %u of %u messages\n", file.c_str(), expected - 1, messages);
   const mcap::McapInfo info = mcap::info(file);
   if (info.chunk_compressed_bytes) run.ratio = double(info.chunk_uncompressed_bytes) / info.chunk_compressed_bytes;
   return run;
 }
 
-RecordRun replay_run(const std::string& bin, const std::string& file, uint32_t count, uint32_t domain) {
+RecordRun replay_run(const std::string& bin, const std::string& file, const std::string& batch, uint32_t count,
+                     uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   Reader<msg::Observation> reader(participant);
-  const pid_t player = spawn({bin + "/vpf-replay", file, "--max-speed", "--domain", std::to_string(domain), "--quiet"});
+  const pid_t player = spawn(
+      {bin + "/vpf-replay", file, "--max-speed", "--batch", batch, "--domain", std::to_string(domain), "--quiet"});
   uint32_t received = 0, expected_step = 0;
   bool in_order = true;
   int64_t first_ns = 0, last_ns = 0;
@@ -152,35 +205,50 @@ int main(int argc, char** argv) {
     CliArgs args("vpf_bench_recorder_throughput", "Recorder / replay throughput of camera frames, zero loss.");
     args.add_option("count", "N", "observations per run", "20000");
     args.add_option("dir", "DIR", "where the files go (the disk under test)", "/tmp");
-    args.add_option("domain", "D", "first DDS domain id (uses D..D+3)", "210");
+    args.add_option("domain", "D", "first DDS domain id (uses D and D+1)", "205");
+    args.add_option("role", "all|subscriber", "subscriber: the delivery baseline's reader (used internally)", "all");
     if (!args.parse(argc, argv)) return kExitOk;
     const uint32_t count = static_cast<uint32_t>(args.get_uint("count"));
     const std::string dir = args.get("dir");
     const uint32_t domain = static_cast<uint32_t>(args.get_uint("domain"));
-    const std::string bin = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
+    if (args.get("role") == "subscriber") return run_subscriber(count, domain);
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string bin = std::filesystem::path(self).parent_path().string();
     const auto frames = render_frames(600);
     const std::string base = dir + "/vpf_bench_" + std::to_string(getpid());
 
     std::printf("%u observations of %zu bytes (rendered camera frames), files in %s\n", count,
                 sizeof(msg::Observation), dir.c_str());
     const double raw = raw_write_mb_s(base + "_raw.bin", frames, count);
-    std::printf("%-32s %8.0f obs/s %7.1f MB/s\n", "raw fwrite of the same bytes", raw * 1e6 / sizeof(msg::Observation),
+    std::printf("%-40s %8.0f obs/s %7.1f MB/s\n", "raw fwrite of the same bytes", raw * 1e6 / sizeof(msg::Observation),
                 raw);
     bool all_lossless = true;
-    for (const std::string compression : {"none", "lz4", "zstd"}) {
-      const std::string file = base + "_" + compression + ".mcap";
-      const RecordRun r = record_run(bin, file, compression, frames, count, domain);
-      std::printf("%-32s %8.0f obs/s %7.1f MB/s  %3.0f%% of raw  ratio %.2f  %s\n",
-                  ("vpf record, " + compression).c_str(), r.obs_per_s, r.mb_per_s, 100 * r.mb_per_s / raw, r.ratio,
-                  r.lossless ? "lossless" : "LOST MESSAGES");
+    auto verdict = [&](const RecordRun& r) {
       all_lossless &= r.lossless;
-      if (compression == "none") {
-        const RecordRun p = replay_run(bin, file, count, domain + 1);
-        std::printf("%-32s %8.0f obs/s %7.1f MB/s  %s\n", "vpf replay --max-speed, none", p.obs_per_s, p.mb_per_s,
-                    p.lossless ? "lossless" : "LOST MESSAGES");
-        all_lossless &= p.lossless;
+      return r.lossless ? "lossless" : "LOST MESSAGES";
+    };
+    for (const bool batch : {false, true}) {
+      const char* stream = batch ? "batches of 8" : "one per sample";
+      const RecordRun delivered = delivery_run(self, batch, frames, count, domain);
+      std::printf("%-40s %8.0f obs/s %7.1f MB/s  100%% of delivery  %s\n",
+                  (std::string("delivery to a CallbackReader, ") + stream).c_str(), delivered.obs_per_s,
+                  delivered.mb_per_s, verdict(delivered));
+      for (const std::string compression : {"none", "lz4", "zstd"}) {
+        const std::string file = base + "_" + compression + ".mcap";
+        const RecordRun r = record_run(bin, file, compression, batch, frames, count, domain);
+        std::printf("%-40s %8.0f obs/s %7.1f MB/s  %3.0f%% of delivery  %3.0f%% of raw  ratio %.2f  %s\n",
+                    ("vpf record, " + compression + ", " + stream).c_str(), r.obs_per_s, r.mb_per_s,
+                    100 * r.obs_per_s / delivered.obs_per_s, 100 * r.mb_per_s / raw, r.ratio, verdict(r));
+        if (compression == "none" && !batch) {
+          for (const std::string replay_batch : {"off", "on"}) {
+            const RecordRun p = replay_run(bin, file, replay_batch, count, domain + 1);
+            std::printf("%-40s %8.0f obs/s %7.1f MB/s  %s\n",
+                        ("vpf replay --max-speed --batch " + replay_batch).c_str(), p.obs_per_s, p.mb_per_s,
+                        verdict(p));
+          }
+        }
+        std::filesystem::remove(file);
       }
-      std::filesystem::remove(file);
     }
     return all_lossless ? kExitOk : kExitError;
   });

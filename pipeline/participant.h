@@ -32,7 +32,15 @@ class Participant {
   eprosima::fastdds::dds::Topic* topic() {
     using Traits = TopicTraits<T>;
     return topic_for(std::string(Traits::name), [] {
-      return eprosima::fastdds::dds::TypeSupport(new typename Traits::PubSubType());
+      auto* type = new typename Traits::PubSubType();
+      // Fast DDS 2.9 crashes (TypeObjectFactory::get_array_identifier) in every process
+      // that discovers an endpoint whose announced type object holds an array of structs;
+      // such types (ObservationBatch) announce their name only.
+      if constexpr (!announces_type_object<T>) {
+        type->auto_fill_type_object(false);
+        type->auto_fill_type_information(false);
+      }
+      return eprosima::fastdds::dds::TypeSupport(type);
     });
   }
 

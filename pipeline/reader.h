@@ -1,52 +1,118 @@
 #pragma once
-// Typed DDS reader for one vpf topic: a wait-set take loop that keeps each
-// sample's identity (writer GUID, sequence number, source timestamp).
-// Waits in slices of kStopPollInterval so SIGINT/SIGTERM end it cleanly.
+// Typed DDS reader for one vpf topic. Samples are taken in Fast DDS's own receive
+// thread (a listener) into a small ring of ready samples, and the application takes
+// them from the ring; each keeps its identity (writer GUID, sequence number, stamps).
+//
+// Why not a wait set and take() in the application thread (vpf did that first): the
+// application's take and the receive thread's insert then fight over the DDS reader's
+// lock for every sample, and every sample is a wake-up through the hypervisor. The
+// bare listener in bench/observation_delivery reached 40 k obs/s where that reached
+// 17-19 k. The ring keeps the pull API and its back-pressure: when it is full the
+// listener leaves samples in the DDS history, which fills, and reliable writers wait.
+// Waits go in slices of kStopPollInterval so SIGINT/SIGTERM end them cleanly.
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
-#include <fastdds/dds/core/condition/WaitSet.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastrtps/types/TypesBase.h>
 
 #include "pipeline/participant.h"
 #include "pipeline/sample_identity.h"
+#include "pipeline/stop.h"
 
 namespace vpf {
 
+// A generation counter that waiters watch: producers bump it, waiters wake on a change.
+class ArrivalSignal {
+ public:
+  void notify();
+  // Waits until ready() holds, up to `timeout`, in stop-aware slices. ready() is
+  // evaluated under the signal's lock, so a notify between check and sleep is not lost.
+  template <class Ready>
+  bool wait_until(Ready&& ready, std::chrono::nanoseconds timeout);
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+};
+
+// What the typed layer gives the core: where samples taken from DDS go.
+class SampleSink {
+ public:
+  virtual ~SampleSink() = default;
+  // Takes from DDS reader `which` (the core's subscriptions, in order) while there is room;
+  // returns how many samples became ready to the application.
+  virtual size_t take_from_dds(eprosima::fastdds::dds::DataReader& reader, size_t which) = 0;
+  virtual bool has_ready() const = 0;
+};
+
+// One DDS reader per subscription (a topic and, for vpf/observation, its batch topic),
+// one listener and one pump for all of them.
+struct Subscription {
+  eprosima::fastdds::dds::Topic* topic;
+  std::string profile;
+  // A batch topic is optional: where DDS Security does not permit it (permissions written
+  // before it existed), the reader reads its main topic alone.
+  bool optional = false;
+};
+
 class ReaderCore {
  public:
-  ReaderCore(Participant& participant, eprosima::fastdds::dds::Topic* topic, std::string_view profile);
+  ReaderCore(Participant& participant, std::vector<Subscription> subscriptions, SampleSink& sink);
   ~ReaderCore();
   ReaderCore(const ReaderCore&) = delete;
   ReaderCore& operator=(const ReaderCore&) = delete;
 
-  // True when data may be available; false on timeout or stop.
+  // True when samples are ready in the ring; false on timeout or stop.
   bool wait_for_data(std::chrono::nanoseconds timeout);
-  size_t matched_writers() const;
+  bool has_ready() const { return sink_.has_ready(); }
+  // Moves what DDS holds into the ring. Called by the listener on each arrival and by
+  // the application when it freed ring slots. Never blocks on another pump: whoever
+  // holds the pump takes what the others announced (see reader.cc).
+  void pump();
+  size_t matched_writers() const;  // over all subscriptions
   bool wait_for_writers(size_t count, std::chrono::milliseconds timeout) const;
-  uint64_t lost_samples() const;  // as Fast DDS counts them (SampleLostStatus)
-  // After waking up for data, wait this long before taking, so one wake-up takes a batch.
-  // Each wake-up is a futex round trip through the hypervisor here; batching 200 us
-  // raised lossless throughput from ~13 k to ~20 k obs/s (bench/observation_delivery)
-  // at the cost of that much latency. Off (0) by default: lock-step RL wants latency.
+  uint64_t lost_samples() const;  // as Fast DDS counts them (SampleLostStatus), summed
+  // After waking up for data, wait this long before taking, so one wake-up takes a batch
+  // (latency does not matter to a recorder). Off (0) by default: lock-step RL wants latency.
   void set_batch_wait(std::chrono::microseconds wait) { batch_wait_ = wait; }
-  eprosima::fastdds::dds::DataReader* raw() { return reader_; }
+  eprosima::fastdds::dds::DataReader* raw() { return readers_.front(); }
   const std::string& topic_name() const { return topic_name_; }
 
+  // AnyReaderWait's signal is told of every arrival too.
+  void add_observer(ArrivalSignal* signal);
+  void remove_observer(ArrivalSignal* signal);
+
  private:
+  class Listener;
+  void notify_arrival();
+  void delete_readers();
+
   Participant& participant_;
-  eprosima::fastdds::dds::DataReader* reader_ = nullptr;
-  eprosima::fastdds::dds::WaitSet wait_set_;
+  SampleSink& sink_;
+  std::unique_ptr<Listener> listener_;
+  std::vector<eprosima::fastdds::dds::DataReader*> readers_;  // null: an optional one not permitted
   std::string topic_name_;
   std::chrono::microseconds batch_wait_{0};
+  std::atomic<bool> pump_requested_{false};
+  std::mutex pump_mutex_;
+  ArrivalSignal arrivals_;
+  std::mutex observers_mutex_;
+  std::vector<ArrivalSignal*> observers_;
 };
 
-// One wait on several readers: wakes when any of them may have data. A lock-step answer
+// One wait on several readers: wakes when any of them has data. A lock-step answer
 // comes on several topics (a step's result, the next observation, its path state) that
 // arrive in either order: waiting on one of them alone sleeps through the others.
 class AnyReaderWait {
@@ -55,32 +121,116 @@ class AnyReaderWait {
   ~AnyReaderWait();
   AnyReaderWait(const AnyReaderWait&) = delete;
   AnyReaderWait& operator=(const AnyReaderWait&) = delete;
-  // True when one of them may have data; false on timeout or stop.
+  // True when one of them has data; false on timeout or stop.
   bool wait(std::chrono::nanoseconds timeout);
 
  private:
   std::vector<ReaderCore*> readers_;
-  eprosima::fastdds::dds::WaitSet wait_set_;
+  ArrivalSignal signal_;
 };
 
+// Batch topics (pipeline/topics.h BatchTopic): a reader of T reads them too and hands
+// out their elements as samples of T, numbered like the writer's own samples would be.
 template <class T>
-class Reader {
+constexpr bool has_batch_topic = !std::is_void_v<typename BatchTopic<T>::type>;
+
+struct NoBatch {};
+template <class T>
+using BatchBuffer = std::conditional_t<has_batch_topic<T>, typename BatchTopic<T>::type, NoBatch>;
+
+template <class T>
+constexpr size_t batch_capacity = has_batch_topic<T> ? msg::OBSERVATION_BATCH_SIZE : 0;
+
+// Element i of a batch gets the batch's writer, stamps and sequence first_sequence + i.
+template <class F>
+void for_each_in_batch(const msg::ObservationBatch& batch, const eprosima::fastdds::dds::SampleInfo& info, F&& f) {
+  SampleIdentity id = identity_of(info);
+  const uint32_t count = std::min<uint32_t>(batch.count(), msg::OBSERVATION_BATCH_SIZE);
+  for (uint32_t i = 0; i < count; ++i) {
+    id.sequence_number = batch.first_sequence() + i;
+    f(batch.observations()[i], id);
+  }
+}
+template <class F>
+void for_each_in_batch(const NoBatch&, const eprosima::fastdds::dds::SampleInfo&, F&&) {}
+
+// The subscriptions of a reader of T: T's topic with `profile`, and its batch topic with
+// the batch class's profile (the monitor's best-effort profile when `profile` is that).
+std::string batch_reader_profile_for(std::string_view profile);
+template <class T>
+std::vector<Subscription> subscriptions_of(Participant& participant, std::string_view profile) {
+  std::vector<Subscription> subscriptions{{participant.topic<T>(), std::string(profile)}};
+  if constexpr (has_batch_topic<T>)
+    subscriptions.push_back(
+        {participant.topic<typename BatchTopic<T>::type>(), batch_reader_profile_for(profile), true});
+  return subscriptions;
+}
+
+// Fixed slots filled by one producer at a time (the pump holder) and emptied by the
+// application. A slot is published only once fully written, and refilled only after
+// the application popped it, so neither side copies a sample under the lock.
+template <class T>
+class SampleRing {
  public:
+  explicit SampleRing(size_t capacity) : slots_(capacity) {}
+  Sample<T>* free_slot() {
+    std::lock_guard lock(mutex_);
+    return tail_ - head_ < slots_.size() ? &slots_[tail_ % slots_.size()] : nullptr;
+  }
+  void publish() {
+    std::lock_guard lock(mutex_);
+    ++tail_;
+  }
+  size_t free_slots() {
+    std::lock_guard lock(mutex_);
+    return slots_.size() - static_cast<size_t>(tail_ - head_);
+  }
+  Sample<T>* front() {
+    std::lock_guard lock(mutex_);
+    return head_ != tail_ ? &slots_[head_ % slots_.size()] : nullptr;
+  }
+  // Frees the front slot. True if the ring was full (the listener may have left samples in DDS).
+  bool pop() {
+    std::lock_guard lock(mutex_);
+    const bool was_full = tail_ - head_ == slots_.size();
+    ++head_;
+    return was_full;
+  }
+  bool empty() const {
+    std::lock_guard lock(mutex_);
+    return head_ == tail_;
+  }
+
+ private:
+  std::vector<Sample<T>> slots_;
+  uint64_t head_ = 0, tail_ = 0;
+  mutable std::mutex mutex_;
+};
+
+// Ready samples a reader holds beside the DDS history. Enough to cover a wake-up's
+// worth of a fast stream and a whole batch; memory is capacity x sizeof(T) (64 x 12 KB
+// for observations).
+constexpr size_t kReaderRingSlots = 64;
+
+template <class T>
+class Reader : private SampleSink {
+ public:
+  // Reads T's topic and, if T has one, its batch topic (BatchTopic<T>).
   explicit Reader(Participant& participant,
                   std::string_view profile = reader_profile(TopicTraits<T>::traffic))
-      : core_(participant, participant.topic<T>(), profile) {}
+      : ring_(kReaderRingSlots), core_(participant, subscriptions_of<T>(participant, profile), *this) {}
+  // A topic whose type support is the caller's (the recorder's raw bytes); no batch topic.
+  Reader(Participant& participant, eprosima::fastdds::dds::Topic* topic, std::string_view profile)
+      : ring_(kReaderRingSlots), core_(participant, {{topic, std::string(profile)}}, *this) {}
 
-  // Calls on_sample(const Sample<T>&) for every sample available now, waiting up to
-  // `timeout` for the first. Returns how many were delivered. One reused buffer:
-  // on_sample must copy what it keeps.
+  // Calls on_sample(Sample<T>&) for every sample available now, waiting up to `timeout`
+  // for the first. Returns how many were delivered. The sample lives in a ring slot that
+  // is refilled afterwards: on_sample copies (or moves out) what it keeps.
   template <class OnSample>
   size_t take_each(OnSample&& on_sample, std::chrono::nanoseconds timeout,
                    size_t max_samples = static_cast<size_t>(-1)) {
-    size_t delivered = 0;
-    if (!take_ready(on_sample, delivered, max_samples) && delivered == 0) {
-      if (!core_.wait_for_data(timeout)) return 0;
-      take_ready(on_sample, delivered, max_samples);
-    }
+    size_t delivered = take_ready(on_sample, max_samples);
+    if (delivered == 0 && max_samples > 0 && core_.wait_for_data(timeout)) delivered = take_ready(on_sample, max_samples);
     return delivered;
   }
 
@@ -98,25 +248,127 @@ class Reader {
   ReaderCore& core() { return core_; }
 
  private:
-  // Takes what is there now. Returns true if anything was taken.
   template <class OnSample>
-  bool take_ready(OnSample& on_sample, size_t& delivered, size_t max_samples) {
-    bool took = false;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (delivered < max_samples &&
-           core_.raw()->take_next_sample(&buffer_.data, &info) ==
-               eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      took = true;
-      if (!info.valid_data) continue;  // disposal / liveliness notices carry no data
-      buffer_.id = identity_of(info);
-      on_sample(static_cast<const Sample<T>&>(buffer_));
+  size_t take_ready(OnSample& on_sample, size_t max_samples) {
+    size_t delivered = 0;
+    while (delivered < max_samples) {
+      Sample<T>* sample = ring_.front();
+      if (sample == nullptr) break;
+      on_sample(*sample);
       ++delivered;
+      if (ring_.pop()) core_.pump();  // the listener stopped at a full ring: refill it
     }
-    return took;
+    return delivered;
   }
 
+  size_t take_from_dds(eprosima::fastdds::dds::DataReader& reader, size_t which) override {
+    if constexpr (has_batch_topic<T>) {
+      if (which == 1) return take_batches(reader);
+    }
+    size_t taken = 0;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (Sample<T>* slot = ring_.free_slot()) {
+      if (reader.take_next_sample(&slot->data, &info) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
+      if (!info.valid_data) continue;  // disposal / liveliness notices carry no data
+      slot->id = identity_of(info);
+      ring_.publish();
+      ++taken;
+    }
+    return taken;
+  }
+  // A batch is taken only when the ring has room for all of it.
+  size_t take_batches(eprosima::fastdds::dds::DataReader& reader) {
+    size_t taken = 0;
+    eprosima::fastdds::dds::SampleInfo info;
+    while (ring_.free_slots() >= batch_capacity<T>) {
+      if (reader.take_next_sample(&batch_, &info) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
+      if (!info.valid_data) continue;
+      for_each_in_batch(batch_, info, [&](const T& data, const SampleIdentity& id) {
+        Sample<T>* slot = ring_.free_slot();
+        slot->data = data;
+        slot->id = id;
+        ring_.publish();
+        ++taken;
+      });
+    }
+    return taken;
+  }
+  bool has_ready() const override { return !ring_.empty(); }
+
+  [[no_unique_address]] BatchBuffer<T> batch_;
+  SampleRing<T> ring_;  // before core_: the listener may fill it as soon as core_ exists
   ReaderCore core_;
-  Sample<T> buffer_{};
 };
+
+// Push variant for streams at full rate: on_sample(Sample<T>&) runs in Fast DDS's receive
+// thread for every sample, in order, with no hand-off to another thread (the bare
+// listener's speed). It must be quick: while it runs, this participant receives nothing
+// else. A slow on_sample (a full recorder queue) holds the samples back in DDS, and
+// reliable writers wait. The callback starts as soon as the constructor returns and
+// never runs after the destructor returned.
+template <class T>
+class CallbackReader : private SampleSink {
+ public:
+  using OnSample = std::function<void(Sample<T>&)>;
+  CallbackReader(Participant& participant, OnSample on_sample,
+                 std::string_view profile = reader_profile(TopicTraits<T>::traffic))
+      : on_sample_(std::move(on_sample)), core_(participant, subscriptions_of<T>(participant, profile), *this) {}
+  CallbackReader(Participant& participant, eprosima::fastdds::dds::Topic* topic, OnSample on_sample,
+                 std::string_view profile)
+      : on_sample_(std::move(on_sample)), core_(participant, {{topic, std::string(profile)}}, *this) {}
+
+  size_t matched_writers() const { return core_.matched_writers(); }
+  bool wait_for_writers(size_t count, std::chrono::milliseconds timeout) const {
+    return core_.wait_for_writers(count, timeout);
+  }
+  uint64_t lost_samples() const { return core_.lost_samples(); }
+  uint64_t delivered() const { return delivered_.load(); }
+
+ private:
+  size_t take_from_dds(eprosima::fastdds::dds::DataReader& reader, size_t which) override {
+    eprosima::fastdds::dds::SampleInfo info;
+    if constexpr (has_batch_topic<T>) {
+      if (which == 1) {
+        while (reader.take_next_sample(&batch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+          if (!info.valid_data) continue;
+          for_each_in_batch(batch_, info, [&](const T& data, const SampleIdentity& id) {
+            buffer_.data = data;
+            buffer_.id = id;
+            on_sample_(buffer_);
+            delivered_.fetch_add(1);
+          });
+        }
+        return 0;
+      }
+    }
+    while (reader.take_next_sample(&buffer_.data, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) continue;
+      buffer_.id = identity_of(info);
+      on_sample_(buffer_);
+      delivered_.fetch_add(1);
+    }
+    return 0;  // nothing waits in a ring
+  }
+  bool has_ready() const override { return false; }
+
+  OnSample on_sample_;
+  Sample<T> buffer_{};
+  [[no_unique_address]] BatchBuffer<T> batch_;
+  std::atomic<uint64_t> delivered_{0};
+  ReaderCore core_;  // last: destroyed first, so no callback outlives the members above
+};
+
+template <class Ready>
+bool ArrivalSignal::wait_until(Ready&& ready, std::chrono::nanoseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  std::unique_lock lock(mutex_);
+  while (!ready()) {
+    if (stop_requested()) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= deadline) return false;
+    changed_.wait_until(lock, std::min(deadline, now + kStopPollInterval));
+  }
+  return true;
+}
 
 }  // namespace vpf

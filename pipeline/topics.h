@@ -12,6 +12,7 @@ namespace vpf {
 enum class TrafficClass {
   image_stream,  // opt-in: stream over data-sharing (faster; lost wake-ups, see the profile file)
   stream,   // training data: reliable, lossless
+  batch_stream,  // stream of batches (vpf/observation_batch): lossless, fewer and larger samples
   event,    // episode markers, status: reliable, transient-local
   command,  // env commands: reliable
 };
@@ -29,6 +30,7 @@ struct TopicTraits;  // specialised below, one per topic
   };
 
 VPF_TOPIC(Observation, "vpf/observation", TrafficClass::stream)
+VPF_TOPIC(ObservationBatch, "vpf/observation_batch", TrafficClass::batch_stream)
 VPF_TOPIC(Action, "vpf/action", TrafficClass::stream)
 VPF_TOPIC(PathState, "vpf/path_state", TrafficClass::stream)
 VPF_TOPIC(StepResult, "vpf/step_result", TrafficClass::stream)
@@ -42,6 +44,20 @@ VPF_TOPIC(RecorderControl, "vpf/recorder_control", TrafficClass::command)
 VPF_TOPIC(RecorderStatus, "vpf/recorder_status", TrafficClass::event)
 
 #undef VPF_TOPIC
+
+// Whether a topic's type object goes out in discovery (pipeline/participant.h says why not).
+template <class T>
+constexpr bool announces_type_object = TopicTraits<T>::traffic != TrafficClass::batch_stream;
+
+// A topic whose samples may also come K at a time on a batch topic (its readers read both).
+template <class T>
+struct BatchTopic {
+  using type = void;
+};
+template <>
+struct BatchTopic<msg::Observation> {
+  using type = msg::ObservationBatch;
+};
 
 std::string_view writer_profile(TrafficClass traffic);
 std::string_view reader_profile(TrafficClass traffic);

@@ -1,12 +1,11 @@
 #include "recorder/raw_topic_reader.h"
 
 #include <algorithm>
+#include <cstdio>
 
-#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include "recorder/observation_batch_cdr.h"
 
 #include "pipeline/clock.h"
-#include "pipeline/stop.h"
-#include "recorder/raw_type.h"
 
 namespace vpf::recorder {
 
@@ -17,53 +16,60 @@ eprosima::fastdds::dds::Topic* raw_topic(Participant& participant, const TopicIn
 
 RawTopicReader::RawTopicReader(Participant& participant, const TopicInfo& topic, size_t topic_index,
                                MessageQueue& queue)
-    : core_(participant, raw_topic(participant, topic), topic.reader_profile),
-      topic_index_(topic_index),
+    : topic_index_(topic_index),
       queue_(queue),
-      thread_([this] {
-        // Latency does not matter to a recorder; fewer wake-ups raise its throughput.
-        core_.set_batch_wait(std::chrono::microseconds(200));
-        run();
-      }) {}
-
-RawTopicReader::~RawTopicReader() { stop(); }
-
-void RawTopicReader::stop() {
-  stopping_ = true;
-  if (thread_.joinable()) thread_.join();
+      topic_name_(topic.topic),
+      reader_(participant, raw_topic(participant, topic), [this](Sample<RawSample>& s) { queue_sample(s); },
+              topic.reader_profile) {
+  if (!topic.batch) return;
+  const TopicInfo::BatchSource& batch = *topic.batch;
+  eprosima::fastdds::dds::Topic* batch_topic = participant.topic(
+      batch.topic, eprosima::fastdds::dds::TypeSupport(new RawPubSubType(batch.type_name, batch.max_serialized_bytes)));
+  batch_reader_ = std::make_unique<CallbackReader<RawSample>>(
+      participant, batch_topic, [this](Sample<RawSample>& s) { queue_batch(s); }, batch.reader_profile);
 }
 
-void RawTopicReader::run() {
-  RawSample sample;
-  eprosima::fastdds::dds::SampleInfo info;
-  auto take_all = [&] {
-    bool took = false;
-    while (core_.raw()->take_next_sample(&sample, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      took = true;
-      if (!info.valid_data) continue;
-      const SampleIdentity id = identity_of(info);
-      RecordedMessage message;
-      message.topic_index = topic_index_;
-      message.sequence = id.sequence_number;
-      // Log time = when the recorder took it, never before the previous one: DDS's own
-      // reception stamp is earlier for a sample that overtook a retransmitted one, and
-      // readers sort by log time, which would undo the writer's order.
-      last_log_time_ns_ = std::max<uint64_t>(last_log_time_ns_ + 1, static_cast<uint64_t>(wall_clock_ns()));
-      message.log_time_ns = last_log_time_ns_;
-      message.publish_time_ns = static_cast<uint64_t>(id.source_stamp_ns);
-      message.cdr = std::move(sample.cdr);
-      queue_.push(std::move(message));
-      ++received_;
-    }
-    return took;
-  };
-  while (!stopping_) {
-    if (take_all()) continue;
-    // After SIGINT wait_for_data returns at once; the owner stops us after draining.
-    if (!core_.wait_for_data(std::chrono::milliseconds(50)) && stop_requested())
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+// Announce, then check: finished() reads the two in the other order, so either it sees a
+// callback queuing or that callback sees the stop (both atomics are seq_cst).
+void RawTopicReader::queue_sample(Sample<RawSample>& sample) {
+  queuing_.fetch_add(1);
+  if (!stopping_.load()) queue_message(sample.id.sequence_number, sample.id.source_stamp_ns, std::move(sample.data.cdr));
+  queuing_.fetch_sub(1);
+}
+
+// Each observation of a batch becomes the message its own sample would have been,
+// numbered as the batch's writer counted it (first_sequence + i).
+void RawTopicReader::queue_batch(Sample<RawSample>& batch) {
+  queuing_.fetch_add(1);
+  std::string error;
+  const std::optional<ObservationBatchView> view = view_observation_batch(batch.data.cdr, error);
+  if (!view) {
+    if (bad_batches_++ == 0)
+      std::fprintf(stderr, "vpf record: %s: skipping a malformed batch (writer sequence %llu): %s\n",
+                   topic_name_.c_str(), static_cast<unsigned long long>(batch.id.sequence_number), error.c_str());
+  } else if (!stopping_.load()) {
+    for (uint32_t i = 0; i < view->count; ++i)
+      queue_message(view->first_sequence + i, batch.id.source_stamp_ns, view->observation_cdr(i));
   }
-  take_all();  // what arrived while stopping
-  finished_ = true;
+  queuing_.fetch_sub(1);
 }
+
+void RawTopicReader::queue_message(uint64_t sequence, int64_t source_stamp_ns, std::vector<uint8_t>&& cdr) {
+  RecordedMessage message;
+  message.topic_index = topic_index_;
+  message.sequence = sequence;
+  {
+    // Log time = when the recorder took it, never before the previous one: DDS's own
+    // reception stamp is earlier for a sample that overtook a retransmitted one, and
+    // readers sort by log time, which would undo the writer's order.
+    std::lock_guard lock(log_time_mutex_);
+    last_log_time_ns_ = std::max<uint64_t>(last_log_time_ns_ + 1, static_cast<uint64_t>(wall_clock_ns()));
+    message.log_time_ns = last_log_time_ns_;
+  }
+  message.publish_time_ns = static_cast<uint64_t>(source_stamp_ns);
+  message.cdr = std::move(cdr);
+  queue_.push(std::move(message));
+  received_.fetch_add(1);
+}
+
 }  // namespace vpf::recorder

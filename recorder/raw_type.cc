@@ -2,12 +2,20 @@
 
 #include <cstring>
 
+#include "pipeline/topics.h"
+
 namespace vpf::recorder {
 
 RawPubSubType::RawPubSubType(const std::string& type_name, uint32_t max_serialized_bytes) {
   setName(type_name.c_str());
   m_typeSize = max_serialized_bytes;
   m_isGetKeyDefined = false;  // vpf topics are keyless
+  // As the typed topics do (pipeline/participant.h): Fast DDS 2.9 crashes in any process
+  // that discovers a type object holding an array of structs.
+  if (type_name == TopicTraits<msg::ObservationBatch>::type_name) {
+    auto_fill_type_object(false);
+    auto_fill_type_information(false);
+  }
 }
 
 bool RawPubSubType::serialize(void* data, eprosima::fastrtps::rtps::SerializedPayload_t* payload) {

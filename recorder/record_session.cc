@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <memory>
 #include <set>
+#include <thread>
 
 #include "pipeline/clock.h"
 #include "pipeline/reader.h"
@@ -70,6 +71,8 @@ std::string split_file_name(const std::string& output_file, size_t index) {
   return stem + suffix;
 }
 
+constexpr size_t kSmallBatch = 64;
+
 RecordSummary record(const RecordOptions& options, Participant& participant) {
   const bool splitting = options.split_size_bytes > 0 || options.split_duration_s > 0;
   MessageQueue queue(4096);
@@ -122,6 +125,9 @@ RecordSummary record(const RecordOptions& options, Participant& participant) {
       ++per_topic[m.topic_index];
       note_episode(m, options, episodes);
     }
+    // A short batch means the writer thread woke for a few messages: let the next batch
+    // gather for 1 ms (a recorder's latency does not matter; each wake-up costs here).
+    if (batch.size() < kSmallBatch && !batch.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
     batch.clear();
     const int64_t now_ns = steady_clock_ns();
     if ((now_ns - last_flush_ns) * 1e-9 >= options.flush_interval_s) {

@@ -13,12 +13,16 @@ int main(int argc, char** argv) {
   return run_command("vpf replay", [&] {
     CliArgs args("vpf replay",
                  "Publish the messages of an MCAP recording on their topics, byte for byte, in recorded order.\n"
-                 "  vpf replay RUN.mcap [--rate R | --max-speed] [--loop] [--topics a,b] [--episode N]\n"
-                 "             [--start S --end S]");
+                 "  vpf replay RUN.mcap [--rate R | --max-speed] [--batch auto|on|off] [--loop] [--topics a,b]\n"
+                 "             [--episode N]"
+                 " [--start S --end S]");
     args.allow_positionals("RUN.mcap", 1, 1);
     add_dds_options(args);
     args.add_option("rate", "R", "playback speed relative to the recording", "1");
     args.add_switch("max-speed", "as fast as reliable readers take them (lossless)");
+    args.add_option("batch", "auto|on|off",
+                    "send observations 8 to a sample on vpf/observation_batch (vpf's readers take both); "
+                    "auto: on with --max-speed", "auto");
     args.add_switch("loop", "start again at the end");
     args.add_option("topics", "a,b", "only these topics (default: all in the file)");
     args.add_option("episode", "N", "only messages of episode N");
@@ -36,6 +40,10 @@ int main(int argc, char** argv) {
     if (!(options.rate > 0)) throw UsageError("option '--rate' must be > 0");
     options.max_speed = args.get_switch("max-speed");
     options.loop = args.get_switch("loop");
+    const std::string batch = args.get("batch");
+    if (batch != "auto" && batch != "on" && batch != "off")
+      throw UsageError("option '--batch' must be auto, on or off, got '" + batch + "'");
+    options.batch_observations = batch == "on" || (batch == "auto" && options.max_speed);
     if (args.has("episode")) options.episode = static_cast<uint32_t>(args.get_uint("episode"));
     options.start_s = args.get_double("start");
     if (args.has("end")) options.end_s = args.get_double("end");

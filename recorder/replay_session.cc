@@ -1,10 +1,13 @@
 #include "recorder/replay_session.h"
 
 #include <algorithm>
+#include <cstring>
+#include <optional>
 #include <cstdio>
 #include <memory>
 #include <thread>
 
+#include "pipeline/batch_writer.h"
 #include "pipeline/clock.h"
 #include "pipeline/errors.h"
 #include "pipeline/stop.h"
@@ -23,9 +26,22 @@ struct StopReplay {};  // thrown out of the reader's callback to end playback
 // A channel of the file, and the raw writer that plays it.
 struct PlayedChannel {
   const TopicInfo* topic = nullptr;
-  std::unique_ptr<WriterCore> writer;
+  std::unique_ptr<WriterCore> writer;                // raw bytes, as recorded
+  std::unique_ptr<ObservationBatchWriter> batches;   // or, for vpf/observation, batched
   uint64_t messages = 0;
 };
+
+constexpr const char* kObservationTopic = "vpf/observation";
+
+std::optional<msg::Observation> decode_observation(const mcap::Message& m) {
+  TopicTraits<msg::Observation>::PubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(m.size));
+  std::memcpy(payload.data, m.data, m.size);
+  payload.length = static_cast<uint32_t>(m.size);
+  msg::Observation observation;
+  if (!type.deserialize(&payload, &observation)) return std::nullopt;
+  return observation;
+}
 
 std::map<uint16_t, PlayedChannel> open_channels(const ReplayOptions& options, mcap::McapReader& reader,
                                                 Participant& participant) {
@@ -46,7 +62,10 @@ std::map<uint16_t, PlayedChannel> open_channels(const ReplayOptions& options, mc
     }
     PlayedChannel entry;
     entry.topic = topic;
-    entry.writer = std::make_unique<WriterCore>(participant, raw_topic(participant, *topic), topic->writer_profile);
+    if (options.batch_observations && topic->topic == kObservationTopic)
+      entry.batches = std::make_unique<ObservationBatchWriter>(participant);
+    else
+      entry.writer = std::make_unique<WriterCore>(participant, raw_topic(participant, *topic), topic->writer_profile);
     played.emplace(id, std::move(entry));
   }
   if (played.empty()) throw InputError(options.file + ": nothing to replay");
@@ -56,16 +75,33 @@ std::map<uint16_t, PlayedChannel> open_channels(const ReplayOptions& options, mc
 void wait_for_subscribers(const ReplayOptions& options, std::map<uint16_t, PlayedChannel>& played) {
   if (options.wait_subscribers == 0) return;
   // Training reads observations; any channel will do for other selections.
-  WriterCore* gate = played.begin()->second.writer.get();
+  const PlayedChannel* gate = &played.begin()->second;
   for (auto& [id, channel] : played)
-    if (channel.topic->topic == "vpf/observation") gate = channel.writer.get();
+    if (channel.topic->topic == kObservationTopic) gate = &channel;
   if (!options.quiet)
     std::fprintf(stderr, "vpf replay: waiting for %u subscriber(s) of %s (--wait-subscribers 0 to skip)\n",
-                 options.wait_subscribers, gate->topic_name().c_str());
+                 options.wait_subscribers, gate->batches ? "vpf/observation_batch" : gate->topic->topic.c_str());
   const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(options.wait_timeout_s * 1e3));
-  if (!gate->wait_for_readers(options.wait_subscribers, timeout) && !stop_requested())
+  const bool matched = gate->batches ? gate->batches->wait_for_readers(options.wait_subscribers, timeout)
+                                     : gate->writer->wait_for_readers(options.wait_subscribers, timeout);
+  if (!matched && !stop_requested())
     std::fprintf(stderr, "vpf replay: warning: no subscriber after %.0f s, publishing anyway\n", options.wait_timeout_s);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the other topics' readers match too
+}
+
+// One recorded message onto its channel: raw, or an observation into its batch.
+bool play(PlayedChannel& channel, const mcap::Message& m, RawSample& sample) {
+  if (!channel.batches) return channel.writer->write(&sample);
+  const std::optional<msg::Observation> observation = decode_observation(m);
+  if (!observation)
+    throw InputError("vpf/observation message at log time " + std::to_string(m.log_time_ns) +
+                     " ns is not a valid Observation (" + std::to_string(m.size) + " bytes)");
+  return channel.batches->write(*observation);
+}
+
+void flush_batches(std::map<uint16_t, PlayedChannel>& played) {
+  for (auto& [id, channel] : played)
+    if (channel.batches) channel.batches->flush();
 }
 
 }  // namespace
@@ -127,12 +163,15 @@ ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
             if (!first_log_ns) first_log_ns = m.log_time_ns;
             const double position_s = (m.log_time_ns - *first_log_ns) * 1e-9;
             wait_until_due(position_s);
-            if (!channel.writer->write(&sample)) throw StopReplay{};
+            // Batched images go out before an episode marker: a reader sees them before the END.
+            if (channel.topic->topic == "vpf/episode") flush_batches(played);
+            if (!play(channel, m, sample)) throw StopReplay{};
             ++channel.messages;
             ++summary.messages;
             control.publish_status("running", summary.messages, 0, position_s, selection_s);
           },
           filter);
+      flush_batches(played);
       ++summary.loops;
     } while (options.loop && !stop_requested());
   } catch (const StopReplay&) {
@@ -142,7 +181,11 @@ ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
   const int64_t acknowledged_by_ns = steady_clock_ns() + 10'000'000'000;
   for (auto& [id, channel] : played) {
     const int64_t left_ns = std::max<int64_t>(0, acknowledged_by_ns - steady_clock_ns());
-    channel.writer->wait_acknowledged(std::chrono::milliseconds(left_ns / 1'000'000));
+    const std::chrono::milliseconds left(left_ns / 1'000'000);
+    if (channel.batches)
+      channel.batches->wait_acknowledged(left);
+    else
+      channel.writer->wait_acknowledged(left);
     summary.messages_per_topic[channel.topic->topic] += channel.messages;
   }
   summary.wall_s = (steady_clock_ns() - start_ns) * 1e-9;

@@ -2,7 +2,8 @@
 // `vpf replay`: publishes a recording's messages back on their topics, with their
 // types and their bytes unchanged, in recorded (log-time) order: at the recorded
 // relative timing scaled by `rate`, or as fast as reliable readers take them
-// (max_speed; nothing is lost, writers wait for slow readers).
+// (max_speed; nothing is lost, writers wait for slow readers). Observations may go out
+// in batches (batch_observations): vpf's readers take them as single samples.
 
 #include <cstdint>
 #include <map>
@@ -20,6 +21,8 @@ struct ReplayOptions {
   double rate = 1.0;                 // 2.0 plays twice as fast
   bool max_speed = false;
   bool loop = false;
+  // vpf/observation goes out 8 to a sample on vpf/observation_batch (pipeline/batch_writer.h).
+  bool batch_observations = false;
   std::optional<uint32_t> episode;   // only messages of this episode
   double start_s = 0;                // selection, relative to the recording's first message
   double end_s = -1;                 // < 0: to the end

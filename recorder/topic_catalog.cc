@@ -1,6 +1,7 @@
 #include "recorder/topic_catalog.h"
 
 #include <cstring>
+#include <type_traits>
 
 #include <fastdds/rtps/common/SerializedPayload.h>
 
@@ -32,11 +33,27 @@ std::optional<uint32_t> episode_from_episode(const std::vector<uint8_t>& cdr) {
 std::optional<uint32_t> no_episode(const std::vector<uint8_t>&) { return std::nullopt; }
 
 template <class T>
+std::optional<TopicInfo::BatchSource> batch_source_of() {
+  if constexpr (std::is_void_v<typename BatchTopic<T>::type>) {
+    return std::nullopt;
+  } else {
+    using Batch = typename BatchTopic<T>::type;
+    typename TopicTraits<Batch>::PubSubType type;
+    return TopicInfo::BatchSource{std::string(TopicTraits<Batch>::name), type.getName(),
+                                  std::string(reader_profile(TopicTraits<Batch>::traffic)), type.m_typeSize};
+  }
+}
+
+template <class T>
 TopicInfo info(std::optional<uint32_t> (*episode_of)(const std::vector<uint8_t>&)) {
   typename TopicTraits<T>::PubSubType type;
-  return TopicInfo{std::string(TopicTraits<T>::name), type.getName(), type.m_typeSize,
+  return TopicInfo{std::string(TopicTraits<T>::name),
+                   type.getName(),
+                   type.m_typeSize,
                    std::string(writer_profile(TopicTraits<T>::traffic)),
-                   std::string(reader_profile(TopicTraits<T>::traffic)), episode_of};
+                   std::string(reader_profile(TopicTraits<T>::traffic)),
+                   episode_of,
+                   batch_source_of<T>()};
 }
 
 }  // namespace

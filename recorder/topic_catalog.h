@@ -18,6 +18,13 @@ struct TopicInfo {
   std::string writer_profile, reader_profile;
   // The step key's episode field, for `vpf replay --episode N` (nullopt: no episode).
   std::optional<uint32_t> (*episode_of)(const std::vector<uint8_t>& cdr);
+  // A batch topic that carries this topic's samples K at a time (vpf/observation_batch):
+  // the recorder reads it too and stores its samples one by one on this channel.
+  struct BatchSource {
+    std::string topic, type_name, reader_profile;
+    uint32_t max_serialized_bytes;
+  };
+  std::optional<BatchSource> batch;
 };
 
 const std::vector<TopicInfo>& vpf_topics();

@@ -7,11 +7,14 @@ bash scripts/build.sh >/dev/null
 echo "== simulation steps/s, one core, with rendering"
 build/bin/vpf_bench_sim_steps --steps 20000
 echo
+echo "== micro-benchmarks: sim step, MCAP writer vs memcpy, CRC-32 vs zlib"
+build/bin/vpf_bench_micro --benchmark_min_time=0.2
+echo
 echo "== Observation delivery between two processes"
 build/bin/vpf_bench_observation_delivery --count 30000 --domain 201 2> >(grep -v '^writer:' >&2)
 echo
 echo "== vpf record / vpf replay of camera frames"
-build/bin/vpf_bench_recorder_throughput --count 20000 --domain 210
+build/bin/vpf_bench_recorder_throughput --count 20000 --domain 205
 echo
 echo "== RSI reply latency: bare UDP echo vs vpf-gateway, with and without DDS load (3 x 60 s)"
 build/bin/vpf_bench_gateway_latency --seconds 60 --domain 212

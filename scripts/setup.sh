@@ -9,8 +9,9 @@ PACKAGES=(
   libeigen3-dev libopencv-dev libbullet-dev liburdfdom-dev  # maths, images, physics, URDF
   libsuitesparse-dev                                        # CHOLMOD path smoothing
   libtorch-dev libopenblas0-openmp                          # networks; OpenBLAS, not reference BLAS
-  libzstd-dev liblz4-dev                                    # MCAP chunk compression
+  libzstd-dev liblz4-dev zlib1g-dev                         # MCAP chunk compression; CRC-32 (zlib)
   libgtest-dev libgmock-dev                                 # tests
+  libbenchmark-dev                                          # micro-benchmarks (bench/micro_benchmarks.cc)
   nodejs npm                                                # @mcap/core reader in tests
   openssl iproute2 nftables                                 # DDS Security CA; emulated hosts, packet loss
   libyaml-cpp-dev                                           # gateway.yaml

@@ -17,6 +17,7 @@
              delays (without these, lossless delivery ran at 3-9 k obs/s, not 40 k+).
              Data-sharing is OFF: out of the box (AUTOMATIC) it lost samples under load,
              and even the fixed variant below lost wake-ups with several readers.
+    batch_stream  vpf/observation_batch: the stream class, 32 deep (8 observations a sample).
     image_stream  opt-in data-sharing variant of stream (see below).
     event    episode begin/end, trainer status: RELIABLE, TRANSIENT_LOCAL, so a
              late joiner (monitor, recorder) still gets the recent history.
@@ -127,6 +128,57 @@
           <allocated_samples>256</allocated_samples>
           <max_instances>1</max_instances>
           <max_samples_per_instance>256</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability><kind>RELIABLE</kind></reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <initialAcknackDelay><sec>0</sec><nanosec>0</nanosec></initialAcknackDelay>
+        <heartbeatResponseDelay><sec>0</sec><nanosec>0</nanosec></heartbeatResponseDelay>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
+    <!-- batch_stream: the stream class for vpf/observation_batch (8 observations, 99 KB a
+         sample). 32 deep holds as many observations in flight as the stream's 256, in an
+         eighth of the samples; 256 of these would preallocate 25 MB per reader and writer. -->
+    <data_writer profile_name="vpf_batch_stream_writer">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>32</max_samples>
+          <allocated_samples>32</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>32</max_samples_per_instance>
+        </resourceLimitsQos>
+      </topic>
+      <qos>
+        <reliability>
+          <kind>RELIABLE</kind>
+          <max_blocking_time><sec>1</sec></max_blocking_time>
+        </reliability>
+        <durability><kind>VOLATILE</kind></durability>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
+        <data_sharing><kind>OFF</kind></data_sharing>
+      </qos>
+      <times>
+        <heartbeatPeriod><sec>0</sec><nanosec>10000000</nanosec></heartbeatPeriod>
+        <nackResponseDelay><sec>0</sec><nanosec>0</nanosec></nackResponseDelay>
+        <nackSupressionDuration><sec>0</sec><nanosec>0</nanosec></nackSupressionDuration>
+      </times>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_writer>
+    <data_reader profile_name="vpf_batch_stream_reader">
+      <topic>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos>
+          <max_samples>32</max_samples>
+          <allocated_samples>32</allocated_samples>
+          <max_instances>1</max_instances>
+          <max_samples_per_instance>32</max_samples_per_instance>
         </resourceLimitsQos>
       </topic>
       <qos>

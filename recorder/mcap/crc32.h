@@ -1,7 +1,6 @@
 #pragma once
 // CRC-32 as MCAP uses it (the zlib/PNG polynomial 0xEDB88320, reflected, init and final
-// xor 0xFFFFFFFF). Computed slicing-by-16: every recorded byte passes through here, so
-// it has to run at several GB/s.
+// xor 0xFFFFFFFF), computed by zlib: every recorded byte passes through here.
 
 #include <cstddef>
 #include <cstdint>

@@ -84,7 +84,7 @@ grant() {  # role, publish topics, subscribe topics
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance">'
   echo '  <permissions>'
   grant gateway "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode vpf/env_info" "vpf/action vpf/env_command vpf/camera_frame"
-  grant trainer "vpf/action vpf/env_command vpf/trainer_status" "vpf/observation vpf/path_state vpf/step_result vpf/robot_state vpf/episode vpf/env_info"
+  grant trainer "vpf/action vpf/env_command vpf/trainer_status" "vpf/observation vpf/observation_batch vpf/path_state vpf/step_result vpf/robot_state vpf/episode vpf/env_info"
   grant camera "vpf/camera_frame" "vpf/robot_state"
   grant monitor "" "vpf/*"
   echo '  </permissions>'

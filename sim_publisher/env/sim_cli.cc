@@ -127,6 +127,8 @@ void add_sim_options(CliArgs& a) {
   a.add_option("corrective-offset", "M", "lateral offset range of corrective samples (+-M)", "0.015");
   a.add_option("corrective-yaw", "DEG", "camera yaw range of corrective samples (+-DEG)", "20");
   a.add_option("rate-hz", "R", "expert mode: steps per second (0: as fast as possible)", "0");
+  a.add_switch("batch", "expert mode: send observations 8 to a sample on vpf/observation_batch (vpf's readers "
+                        "take them as single observations; for streaming at full rate)");
   a.add_option("wait-subscribers", "N", "expert mode: wait for N observation subscribers first", "1");
   a.add_option("wait-timeout", "S", "how long to wait for them", "30");
   a.add_option("render-to", "DIR", "also write every camera frame as PNG into DIR");
@@ -176,6 +178,9 @@ SimConfig sim_config_from(const CliArgs& a) {
   c.camera_fps = positive(a, "camera-fps");
   if (c.camera_fps > 1000) throw UsageError("option '--camera-fps' must be at most 1000");
   c.wait_subscribers = static_cast<uint32_t>(a.get_uint("wait-subscribers"));
+  c.batch_observations = a.get_switch("batch");
+  if (c.batch_observations && c.mode != SimMode::expert)
+    throw UsageError("option '--batch' is for --mode expert (lock-step envs answer one observation at a time)");
   c.wait_timeout_s = non_negative(a, "wait-timeout");
   c.render_to_dir = a.get("render-to");
   c.autostart = a.get_switch("autostart");

@@ -84,6 +84,7 @@ struct SimConfig {
   double rate_hz = 0;              // expert mode pacing; 0 = as fast as readers take it
   double camera_fps = 60;          // camera mode: frames per second at most
   uint32_t wait_subscribers = 1;   // expert mode: wait for this many observation readers
+  bool batch_observations = false; // expert mode: observations 8 to a sample on vpf/observation_batch
   double wait_timeout_s = 30;
   std::string render_to_dir;       // non-empty: also write every frame as PNG there
   bool autostart = false;          // env mode: begin an episode without waiting for a reset

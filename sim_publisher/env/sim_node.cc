@@ -99,7 +99,7 @@ bool publish_corrective(const SimConfig& config, SimWorld& world, uint32_t episo
     const Eigen::Vector2d step_m = world.expert_step_from(pose, config.camera_frame_actions);
     action.dx_m(step_m.x());
     action.dy_m(step_m.y());
-    if (!writers.observation.write(observation) || !actions.write(action)) return false;
+    if (!writers.write_observation(observation) || !actions.write(action)) return false;
   }
   return true;
 }
@@ -109,6 +109,7 @@ bool publish_corrective(const SimConfig& config, SimWorld& world, uint32_t episo
 RunSummary run_expert(const SimConfig& config, Participant& participant) {
   SimWorld world(config);
   SimWriters writers(participant);
+  if (config.batch_observations) writers.batch_observations(participant);
   writers.publish_env_info(config);  // before any sample: the trainer records it in checkpoints
   Writer<msg::Action> actions(participant);
   Reader<msg::EnvCommand> commands(participant);
@@ -119,7 +120,10 @@ RunSummary run_expert(const SimConfig& config, Participant& participant) {
       std::fprintf(stderr, "vpf sim [env %u]: waiting for %u subscriber(s) of vpf/observation (--wait-subscribers 0 to skip)\n",
                    config.env_id, config.wait_subscribers);
     const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(config.wait_timeout_s * 1e3));
-    if (!writers.observation.wait_for_readers(config.wait_subscribers, timeout) && !stop_requested())
+    const bool matched = writers.observation_batches
+                             ? writers.observation_batches->wait_for_readers(config.wait_subscribers, timeout)
+                             : writers.observation.wait_for_readers(config.wait_subscribers, timeout);
+    if (!matched && !stop_requested())
       std::fprintf(stderr, "vpf sim [env %u]: warning: no subscriber after %.0f s, publishing anyway\n", config.env_id,
                    config.wait_timeout_s);
     // The matched reader also needs the other topics matched before the first sample.
@@ -143,7 +147,7 @@ RunSummary run_expert(const SimConfig& config, Participant& participant) {
       if (!publish_corrective(config, world, episode, step, rng, observation, writers, actions)) break;
       fill_observation(world, key, observation);
       const msg::Action action = expert_action_message(world, key, config.camera_frame_actions);
-      if (!writers.observation.write(observation) || !actions.write(action)) break;
+      if (!writers.write_observation(observation) || !actions.write(action)) break;
       frames.write(observation);
       const task::StepOutcome outcome = world.apply({action.dx_m(), action.dy_m()}, config.camera_frame_actions, 0.0);
       writers.step_result.write(step_result_message(world, key, outcome));
@@ -152,6 +156,7 @@ RunSummary run_expert(const SimConfig& config, Participant& participant) {
       if (outcome.ended() && outcome.reason != msg::END_PATH_COMPLETE) break;
     }
     world.stop_episode();  // no-op when it already ended
+    writers.flush_observations();
     writers.episode.write(episode_message(world, config.env_id, episode, msg::EPISODE_END, msg::MODE_COLLECT, seed));
     print_episode_line(config, world, episode, (steady_clock_ns() - episode_start_ns) * 1e-9);
     summary.add_episode(world.episode());

@@ -59,6 +59,24 @@ add_test(NAME ObservationDelivery.StreamLosesNothing
          COMMAND vpf_bench_observation_delivery --role pair --profile stream --count 20000 --domain 117)
 add_test(NAME ObservationDelivery.BatchedStreamLosesNothing
          COMMAND vpf_bench_observation_delivery --role pair --profile stream --batch-us 200 --count 20000 --domain 118)
+# The same checks for each other path a sample can take: delivered in the receive thread
+# (CallbackReader), to two reader processes, and 8 to a sample on vpf/observation_batch
+# to either kind of reader.
+add_test(NAME ObservationDelivery.CallbackReaderLosesNothing
+         COMMAND vpf_bench_observation_delivery --role pair --reader callback --count 20000 --domain 214)
+add_test(NAME ObservationDelivery.TwoReaderProcessesLoseNothing
+         COMMAND vpf_bench_observation_delivery --role pair --reader callback --readers 2 --count 20000 --domain 215)
+add_test(NAME ObservationDelivery.BatchTopicLosesNothingToAPullReader
+         COMMAND vpf_bench_observation_delivery --role pair --writer batch --count 40003 --domain 216)
+add_test(NAME ObservationDelivery.BatchTopicLosesNothingToACallbackReader
+         COMMAND vpf_bench_observation_delivery --role pair --writer batch --reader callback --count 40003 --domain 217)
+# A reader that takes nothing for 1 s: its ring and DDS history fill, the writer waits, and
+# taking again must drain everything in order.
+add_test(NAME ObservationDelivery.APausedPullReaderLosesNothing
+         COMMAND vpf_bench_observation_delivery --role pair --pause-ms 1000 --count 5000 --domain 218)
 set_tests_properties(ObservationDelivery.StreamLosesNothing ObservationDelivery.BatchedStreamLosesNothing
+                     ObservationDelivery.APausedPullReaderLosesNothing ObservationDelivery.CallbackReaderLosesNothing ObservationDelivery.TwoReaderProcessesLoseNothing
+                     ObservationDelivery.BatchTopicLosesNothingToAPullReader
+                     ObservationDelivery.BatchTopicLosesNothingToACallbackReader
                      PROPERTIES LABELS integration TIMEOUT 180)
 endif()

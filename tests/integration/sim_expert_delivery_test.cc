@@ -1,6 +1,8 @@
 // An expert episode published by `vpf sim` is received by another process complete,
-// in order, nothing lost, observation and action paired by key.
-// DDS domains: 110.
+// in order, nothing lost, observation and action paired by key: observations one per
+// sample, and with --batch 8 to a sample on vpf/observation_batch (the reader is the same
+// Reader<Observation>, and sees the same numbering).
+// DDS domains: 110, 221.
 #include <gtest/gtest.h>
 
 #include "pipeline/writer.h"
@@ -22,13 +24,19 @@ int count_line_coloured_pixels(const msg::Observation& obs) {
   return count;
 }
 
-TEST(SimExpertDelivery, TestPathEpisodeArrivesCompleteAndInOrder) {
-  Participant participant(test_dds(kDomain));
+class SimExpertDelivery : public ::testing::TestWithParam<bool> {};
+
+TEST_P(SimExpertDelivery, TestPathEpisodeArrivesCompleteAndInOrder) {
+  const bool batch = GetParam();
+  const uint32_t domain = batch ? 221 : kDomain;
+  Participant participant(test_dds(domain));
   Reader<msg::Observation> observations(participant);
   Reader<msg::Action> actions(participant);
   Reader<msg::Episode> episodes(participant);
 
-  ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", "test", "--domain", domain_arg(kDomain), "--quiet"});
+  std::vector<std::string> args = {"--mode", "expert", "--path", "test", "--domain", domain_arg(domain), "--quiet"};
+  if (batch) args.push_back("--batch");
+  ChildProcess sim("vpf-sim", args);
   const size_t expected_steps = task::builtin_test_path().waypoints_m.size() - 1;  // 145
 
   std::vector<Sample<msg::Observation>> obs;
@@ -65,6 +73,9 @@ TEST(SimExpertDelivery, TestPathEpisodeArrivesCompleteAndInOrder) {
   EXPECT_LT(eps[1].data.mean_distance_m(), 0.001);  // the expert stays on the line
   EXPECT_GT(eps[1].data.energy_j(), 0.0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Observations, SimExpertDelivery, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "BatchesOf8" : "OnePerSample"; });
 
 }  // namespace
 }  // namespace vpf::testing
