@@ -143,17 +143,17 @@ int run_subscriber(uint32_t count, uint32_t domain) {
 RecordRun record_run(const std::string& bin, const std::string& file, const std::string& compression, bool batch,
                      const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
-  const std::string topic = batch ? "vpf/observation_batch" : "vpf/observation";
-  const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", topic, "--compression", compression,
-                                "--domain", std::to_string(domain), "--quiet"});
+  // vpf/observation: the recorder reads its batch topic too and stores single observations.
+  const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
+                                compression, "--domain", std::to_string(domain), "--quiet"});
   RecordRun run;
   run.obs_per_s = publish_frames(participant, batch, frames, count);
   kill(recorder, SIGINT);
   wait_exit(recorder);
   run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
 
-  // One message per observation, or per batch of 8: sequence 1..messages either way.
-  const uint32_t messages = batch ? (count + 7) / 8 : count;
+  // One message per observation, sequence 1..N, batched or not.
+  const uint32_t messages = count;
   uint32_t expected = 1;
   bool in_order = true;
   mcap::McapReader reader(file);

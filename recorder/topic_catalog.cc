@@ -10,7 +10,9 @@ namespace {
 
 template <class T>
 std::optional<T> decode(const std::vector<uint8_t>& cdr) {
-  typename TopicTraits<T>::PubSubType type;
+  // Built once per thread: a generated PubSubType's constructor registers type objects,
+  // which cost more than the decoding (`vpf replay --episode` decodes every message).
+  static thread_local typename TopicTraits<T>::PubSubType type;
   eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<uint32_t>(cdr.size()));
   std::memcpy(payload.data, cdr.data(), cdr.size());
   payload.length = static_cast<uint32_t>(cdr.size());
