@@ -153,7 +153,6 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
   run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
 
   // One message per observation, sequence 1..N, batched or not.
-  const uint32_t messages = count;
   uint32_t expected = 1;
   bool in_order = true;
   mcap::McapReader reader(file);
@@ -162,8 +161,8 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
       std::fprintf(stderr, "%s: message %u has sequence %u\n", file.c_str(), expected, m.sequence);
     in_order &= m.sequence == expected++;
   });
-  run.lossless = in_order && expected == messages + 1;
-  if (expected != messages + 1) std::fprintf(stderr, "%s: %u of %u messages\n", file.c_str(), expected - 1, messages);
+  run.lossless = in_order && expected == count + 1;
+  if (expected != count + 1) std::fprintf(stderr, "%s: %u of %u messages\n", file.c_str(), expected - 1, count);
   const mcap::McapInfo info = mcap::info(file);
   if (info.chunk_compressed_bytes) run.ratio = double(info.chunk_uncompressed_bytes) / info.chunk_compressed_bytes;
   return run;

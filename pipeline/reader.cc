@@ -42,15 +42,17 @@ class ReaderCore::Listener : public dds::DataReaderListener {
 ReaderCore::ReaderCore(Participant& participant, std::vector<Subscription> subscriptions, SampleSink& sink)
     : participant_(participant), sink_(sink), listener_(std::make_unique<Listener>(*this)),
       topic_name_(subscriptions.front().topic->get_name()) {
-  for (const Subscription& s : subscriptions) {
+  for (size_t which = 0; which < subscriptions.size(); ++which) {
+    const Subscription& s = subscriptions[which];
     dds::DataReader* reader = participant_.subscriber()->create_datareader_with_profile(
         s.topic, s.profile, listener_.get(), dds::StatusMask::data_available());
-    if (!reader && !s.optional) {
+    if (reader) {
+      readers_.push_back({reader, which});
+    } else if (!s.optional) {
       delete_readers();
       throw InputError("could not create a DDS reader for " + s.topic->get_name() + " with profile '" + s.profile +
                        "'");
     }
-    readers_.push_back(reader);
   }
   listener_->set_alive(true);
   pump();  // what arrived (a TRANSIENT_LOCAL history) before the listener was alive
@@ -62,8 +64,7 @@ ReaderCore::~ReaderCore() {
 }
 
 void ReaderCore::delete_readers() {
-  for (dds::DataReader* reader : readers_)
-    if (reader) participant_.subscriber()->delete_datareader(reader);
+  for (const Subscribed& s : readers_) participant_.subscriber()->delete_datareader(s.reader);
   readers_.clear();
 }
 
@@ -85,8 +86,7 @@ void ReaderCore::pump() {
     std::unique_lock lock(pump_mutex_, std::try_to_lock);
     if (!lock.owns_lock()) break;
     pump_requested_.store(false);
-    for (size_t i = 0; i < readers_.size(); ++i)
-      if (readers_[i]) taken += sink_.take_from_dds(*readers_[i], i);
+    for (const Subscribed& s : readers_) taken += sink_.take_from_dds(*s.reader, s.which);
   }
   if (taken > 0) notify_arrival();
 }
@@ -134,10 +134,9 @@ bool AnyReaderWait::wait(std::chrono::nanoseconds timeout) {
 
 size_t ReaderCore::matched_writers() const {
   size_t count = 0;
-  for (dds::DataReader* reader : readers_) {
-    if (!reader) continue;
+  for (const Subscribed& s : readers_) {
     dds::SubscriptionMatchedStatus status;
-    reader->get_subscription_matched_status(status);
+    s.reader->get_subscription_matched_status(status);
     count += static_cast<size_t>(status.current_count);
   }
   return count;
@@ -154,10 +153,9 @@ bool ReaderCore::wait_for_writers(size_t count, std::chrono::milliseconds timeou
 
 uint64_t ReaderCore::lost_samples() const {
   uint64_t lost = 0;
-  for (dds::DataReader* reader : readers_) {
-    if (!reader) continue;
+  for (const Subscribed& s : readers_) {
     dds::SampleLostStatus status;
-    reader->get_sample_lost_status(status);
+    s.reader->get_sample_lost_status(status);
     lost += static_cast<uint64_t>(status.total_count);
   }
   return lost;

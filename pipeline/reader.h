@@ -87,7 +87,7 @@ class ReaderCore {
   // After waking up for data, wait this long before taking, so one wake-up takes a batch
   // (latency does not matter to a recorder). Off (0) by default: lock-step RL wants latency.
   void set_batch_wait(std::chrono::microseconds wait) { batch_wait_ = wait; }
-  eprosima::fastdds::dds::DataReader* raw() { return readers_.front(); }
+  eprosima::fastdds::dds::DataReader* raw() { return readers_.front().reader; }
   const std::string& topic_name() const { return topic_name_; }
 
   // AnyReaderWait's signal is told of every arrival too.
@@ -102,7 +102,11 @@ class ReaderCore {
   Participant& participant_;
   SampleSink& sink_;
   std::unique_ptr<Listener> listener_;
-  std::vector<eprosima::fastdds::dds::DataReader*> readers_;  // null: an optional one not permitted
+  struct Subscribed {
+    eprosima::fastdds::dds::DataReader* reader;
+    size_t which;  // index into the constructor's subscriptions (an optional one may be missing)
+  };
+  std::vector<Subscribed> readers_;
   std::string topic_name_;
   std::chrono::microseconds batch_wait_{0};
   std::atomic<bool> pump_requested_{false};

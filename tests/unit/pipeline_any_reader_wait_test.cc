@@ -8,19 +8,12 @@
 #include "pipeline/participant.h"
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
+#include "tests/integration/dds_test_support.h"
 
 namespace vpf {
 namespace {
 
 using std::chrono::milliseconds;
-
-DdsOptions local_dds(uint32_t domain_id) {
-  DdsOptions options;
-  options.domain_id = domain_id;
-  options.profiles_file = default_profiles_file();
-  options.participant_name = "vpf any-reader-wait test";
-  return options;
-}
 
 struct Topics {
   explicit Topics(Participant& p) : observations(p), results(p), observation_writer(p), result_writer(p) {}
@@ -31,7 +24,7 @@ struct Topics {
 };
 
 TEST(AnyReaderWait, WakesForDataOnAnyOfItsReadersAndTimesOutWithoutData) {
-  Participant participant(local_dds(212));
+  Participant participant(testing::test_dds(212));
   Topics t(participant);
   ASSERT_TRUE(t.results.wait_for_writers(1, milliseconds(5000)));
   ASSERT_TRUE(t.observations.wait_for_writers(1, milliseconds(5000)));
@@ -51,7 +44,7 @@ TEST(AnyReaderWait, WakesForDataOnAnyOfItsReadersAndTimesOutWithoutData) {
 }
 
 TEST(AnyReaderWait, TheReadersOwnWaitsWorkBesideIt) {
-  Participant participant(local_dds(213));
+  Participant participant(testing::test_dds(213));
   Topics t(participant);
   ASSERT_TRUE(t.observations.wait_for_writers(1, milliseconds(5000)));
   AnyReaderWait any({&t.observations.core(), &t.results.core()});

@@ -16,19 +16,12 @@
 #include "pipeline/participant.h"
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
+#include "tests/integration/dds_test_support.h"
 
 namespace vpf {
 namespace {
 
 using std::chrono::milliseconds;
-
-DdsOptions local_dds(uint32_t domain_id) {
-  DdsOptions options;
-  options.domain_id = domain_id;
-  options.profiles_file = default_profiles_file();
-  options.participant_name = "vpf reader delivery test";
-  return options;
-}
 
 msg::Observation observation(uint32_t step) {
   msg::Observation o;
@@ -54,7 +47,7 @@ struct OrderCheck {
 };
 
 TEST(ReaderDelivery, BatchedObservationsReachAPullReaderOneByOneWithTheWritersNumbers) {
-  Participant participant(local_dds(219));
+  Participant participant(testing::test_dds(219));
   Reader<msg::Observation> reader(participant);
   ObservationBatchWriter writer(participant);
   ASSERT_TRUE(writer.wait_for_readers(1, milliseconds(5000)));
@@ -76,7 +69,7 @@ TEST(ReaderDelivery, BatchedObservationsReachAPullReaderOneByOneWithTheWritersNu
 }
 
 TEST(ReaderDelivery, ACallbackReaderGetsSingleAndBatchedObservationsInTheReceiveThread) {
-  Participant participant(local_dds(220));
+  Participant participant(testing::test_dds(220));
   std::mutex mutex;
   OrderCheck single, batched;
   std::atomic<uint32_t> calls{0};
