@@ -254,7 +254,7 @@ ReadResult run_pair(const std::string& self, uint32_t domain, const PairRun& run
   }
   if (run.reader == ReaderKind::callback) {
     CallbackReader<msg::Observation> reader(
-        participant, [&](Sample<msg::Observation>& s) { checker.check(s.id, s.data); }, reader_profile);
+        participant, [&](msg::Observation& data, const SampleIdentity& id) { checker.check(id, data); }, reader_profile);
     return read_with_writer([&] { checker.wait_until_done(); });
   }
   Reader<msg::Observation> reader(participant, reader_profile);
@@ -267,7 +267,7 @@ int run_second_reader(uint32_t domain, const std::string& profile, uint32_t coun
   Participant participant(bench_dds(domain));
   SampleChecker checker(count);
   CallbackReader<msg::Observation> reader(
-      participant, [&](Sample<msg::Observation>& s) { checker.check(s.id, s.data); }, reader_profile_for(profile));
+      participant, [&](msg::Observation& data, const SampleIdentity& id) { checker.check(id, data); }, reader_profile_for(profile));
   checker.wait_until_done();
   const ReadResult r = checker.result();
   std::fprintf(stderr, "second reader: %.0f obs/s, received %u/%u lost %u bad %u\n",

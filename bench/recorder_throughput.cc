@@ -12,6 +12,8 @@
 // 4. vpf replay --max-speed of the uncompressed file into a pull Reader here, with the
 //    observations sent one by one and 8 to a sample.
 // Frames are real renders of the training path, so compression ratios mean something.
+// Each row of 2 and 3 also prints the cores that the publisher and the reading process
+// used while the stream ran: where their sum reaches the machine's cores, the CPU is the bound.
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +22,8 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <thread>
 
 #include "pipeline/batch_writer.h"
@@ -80,19 +84,47 @@ int wait_exit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
+// CPU time (user + system, all threads) a process has used so far, from /proc/PID/stat.
+double cpu_seconds_of(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // Fields after the command name, which is in parentheses and may hold spaces.
+  std::istringstream fields(text.substr(text.rfind(')') + 2));
+  std::string field;
+  unsigned long long utime = 0, stime = 0;
+  for (int i = 3; i <= 15 && fields >> field; ++i) {
+    if (i == 14) utime = std::stoull(field);
+    if (i == 15) stime = std::stoull(field);
+  }
+  return double(utime + stime) / sysconf(_SC_CLK_TCK);
+}
+
+// What the two processes of a run used while the stream ran, in cores (CPU s per s):
+// their sum against the machine's cores says whether the CPU is what bounds the rate.
+struct CpuShare {
+  double publisher_cores = 0, reader_cores = 0;
+};
+
 struct RecordRun {
   double obs_per_s = 0, mb_per_s = 0, ratio = 1;
   bool lossless = false;
+  CpuShare cpu;
+};
+
+struct Published {
+  double obs_per_s = 0;
+  CpuShare cpu;
 };
 
 // Publishes `count` frames here, one per sample or 8 per sample (vpf/observation_batch),
-// as fast as the reliable subscriber in another process takes them. Returns obs/s.
-double publish_frames(Participant& participant, bool batch, const std::vector<msg::Observation>& frames,
-                      uint32_t count) {
+// as fast as the reliable subscriber (process `reader`) takes them.
+Published publish_frames(Participant& participant, bool batch, const std::vector<msg::Observation>& frames,
+                         uint32_t count, pid_t reader) {
   auto publish = [&](auto& writer) {
     if (!writer.wait_for_readers(1, std::chrono::seconds(30))) throw InputError("the subscriber did not match");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     msg::Observation obs;
+    const double publisher_cpu_s = cpu_seconds_of(getpid()), reader_cpu_s = cpu_seconds_of(reader);
     const int64_t start_ns = steady_clock_ns();
     for (uint32_t i = 0; i < count; ++i) {
       obs = frames[i % frames.size()];
@@ -100,7 +132,12 @@ double publish_frames(Participant& participant, bool batch, const std::vector<ms
       writer.write(obs);
     }
     writer.wait_acknowledged(std::chrono::seconds(60));  // the subscriber has taken every sample
-    return count / ((steady_clock_ns() - start_ns) * 1e-9);
+    const double seconds = (steady_clock_ns() - start_ns) * 1e-9;
+    Published out;
+    out.obs_per_s = count / seconds;
+    out.cpu.publisher_cores = (cpu_seconds_of(getpid()) - publisher_cpu_s) / seconds;
+    out.cpu.reader_cores = (cpu_seconds_of(reader) - reader_cpu_s) / seconds;
+    return out;
   };
   if (batch) {
     ObservationBatchWriter writer(participant);
@@ -118,7 +155,8 @@ RecordRun delivery_run(const std::string& self, bool batch, const std::vector<ms
   const pid_t subscriber =
       spawn({self, "--role", "subscriber", "--count", std::to_string(count), "--domain", std::to_string(domain)});
   RecordRun run;
-  run.obs_per_s = publish_frames(participant, batch, frames, count);
+  const Published published = publish_frames(participant, batch, frames, count, subscriber);
+  run.obs_per_s = published.obs_per_s, run.cpu = published.cpu;
   run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
   run.lossless = wait_exit(subscriber) == 0;
   return run;
@@ -127,9 +165,9 @@ RecordRun delivery_run(const std::string& self, bool batch, const std::vector<ms
 int run_subscriber(uint32_t count, uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   std::atomic<uint32_t> received{0}, wrong{0};
-  CallbackReader<msg::Observation> reader(participant, [&](Sample<msg::Observation>& s) {
+  CallbackReader<msg::Observation> reader(participant, [&](msg::Observation& data, const SampleIdentity& id) {
     const uint32_t index = received.load();
-    if (s.id.sequence_number != index + 1u || s.data.key().step() != index) wrong.fetch_add(1);
+    if (id.sequence_number != index + 1u || data.key().step() != index) wrong.fetch_add(1);
     received.store(index + 1);
   });
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
@@ -147,7 +185,8 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
   const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
                                 compression, "--domain", std::to_string(domain), "--quiet"});
   RecordRun run;
-  run.obs_per_s = publish_frames(participant, batch, frames, count);
+  const Published published = publish_frames(participant, batch, frames, count, recorder);
+  run.obs_per_s = published.obs_per_s, run.cpu = published.cpu;
   kill(recorder, SIGINT);
   wait_exit(recorder);
   run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
@@ -197,6 +236,13 @@ RecordRun replay_run(const std::string& bin, const std::string& file, const std:
   return run;
 }
 
+std::string cpu_text(const CpuShare& cpu, const char* reader) {
+  char text[160];
+  std::snprintf(text, sizeof text, "cores: publisher %.2f + %s %.2f = %.2f of %ld", cpu.publisher_cores, reader,
+                cpu.reader_cores, cpu.publisher_cores + cpu.reader_cores, sysconf(_SC_NPROCESSORS_ONLN));
+  return text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -229,15 +275,16 @@ int main(int argc, char** argv) {
     for (const bool batch : {false, true}) {
       const char* stream = batch ? "batches of 8" : "one per sample";
       const RecordRun delivered = delivery_run(self, batch, frames, count, domain);
-      std::printf("%-40s %8.0f obs/s %7.1f MB/s  100%% of delivery  %s\n",
+      std::printf("%-40s %8.0f obs/s %7.1f MB/s  100%% of delivery  %s  %s\n",
                   (std::string("delivery to a CallbackReader, ") + stream).c_str(), delivered.obs_per_s,
-                  delivered.mb_per_s, verdict(delivered));
+                  delivered.mb_per_s, verdict(delivered), cpu_text(delivered.cpu, "reader").c_str());
       for (const std::string compression : {"none", "lz4", "zstd"}) {
         const std::string file = base + "_" + compression + ".mcap";
         const RecordRun r = record_run(bin, file, compression, batch, frames, count, domain);
-        std::printf("%-40s %8.0f obs/s %7.1f MB/s  %3.0f%% of delivery  %3.0f%% of raw  ratio %.2f  %s\n",
+        std::printf("%-40s %8.0f obs/s %7.1f MB/s  %3.0f%% of delivery  %3.0f%% of raw  ratio %.2f  %s  %s\n",
                     ("vpf record, " + compression + ", " + stream).c_str(), r.obs_per_s, r.mb_per_s,
-                    100 * r.obs_per_s / delivered.obs_per_s, 100 * r.mb_per_s / raw, r.ratio, verdict(r));
+                    100 * r.obs_per_s / delivered.obs_per_s, 100 * r.mb_per_s / raw, r.ratio, verdict(r),
+                    cpu_text(r.cpu, "recorder").c_str());
         if (compression == "none" && !batch) {
           for (const std::string replay_batch : {"off", "on"}) {
             const RecordRun p = replay_run(bin, file, replay_batch, count, domain + 1);

@@ -23,6 +23,7 @@
 #include <type_traits>
 #include <vector>
 
+#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastrtps/types/TypesBase.h>
@@ -147,7 +148,7 @@ constexpr size_t batch_capacity = has_batch_topic<T> ? msg::OBSERVATION_BATCH_SI
 
 // Element i of a batch gets the batch's writer, stamps and sequence first_sequence + i.
 template <class F>
-void for_each_in_batch(const msg::ObservationBatch& batch, const eprosima::fastdds::dds::SampleInfo& info, F&& f) {
+void for_each_in_batch(msg::ObservationBatch& batch, const eprosima::fastdds::dds::SampleInfo& info, F&& f) {
   SampleIdentity id = identity_of(info);
   const uint32_t count = std::min<uint32_t>(batch.count(), msg::OBSERVATION_BATCH_SIZE);
   for (uint32_t i = 0; i < count; ++i) {
@@ -156,7 +157,29 @@ void for_each_in_batch(const msg::ObservationBatch& batch, const eprosima::fastd
   }
 }
 template <class F>
-void for_each_in_batch(const NoBatch&, const eprosima::fastdds::dds::SampleInfo&, F&&) {}
+void for_each_in_batch(NoBatch&, const eprosima::fastdds::dds::SampleInfo&, F&&) {}
+
+// Takes up to `max_samples` from `reader` on loan and calls f(T&, const SampleInfo&) for
+// each one that carries data; returns how many were taken (0: nothing there). A plain type
+// (fixed size, its memory layout its CDR: every IDL type of vpf's but the recorder's raw
+// bytes) is read in place in the DDS history's payload, so a 99 KB batch is not copied
+// into a buffer first. The loans go back when f returns (or throws).
+template <class T, class F>
+int32_t take_on_loan(eprosima::fastdds::dds::DataReader& reader, int32_t max_samples, F&& f) {
+  eprosima::fastdds::dds::LoanableSequence<T> data;
+  eprosima::fastdds::dds::SampleInfoSeq infos;
+  if (reader.take(data, infos, max_samples) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) return 0;
+  struct ReturnLoan {
+    eprosima::fastdds::dds::DataReader& reader;
+    eprosima::fastdds::dds::LoanableSequence<T>& data;
+    eprosima::fastdds::dds::SampleInfoSeq& infos;
+    ~ReturnLoan() { reader.return_loan(data, infos); }
+  } give_back{reader, data, infos};
+  const int32_t taken = infos.length();
+  for (int32_t i = 0; i < taken; ++i)
+    if (infos[i].valid_data) f(data[i], infos[i]);  // disposal / liveliness notices carry no data
+  return taken;
+}
 
 // The subscriptions of a reader of T: T's topic with `profile`, and its batch topic with
 // the batch class's profile (the monitor's best-effort profile when `profile` is that).
@@ -280,40 +303,44 @@ class Reader : private SampleSink {
     }
     return taken;
   }
-  // A batch is taken only when the ring has room for all of it.
+  // A batch is taken only when the ring has room for all of it; its observations are
+  // copied once, from the loaned batch into the slots.
   size_t take_batches(eprosima::fastdds::dds::DataReader& reader) {
     size_t taken = 0;
-    eprosima::fastdds::dds::SampleInfo info;
-    while (ring_.free_slots() >= batch_capacity<T>) {
-      if (reader.take_next_sample(&batch_, &info) != eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) break;
-      if (!info.valid_data) continue;
-      for_each_in_batch(batch_, info, [&](const T& data, const SampleIdentity& id) {
-        Sample<T>* slot = ring_.free_slot();
-        slot->data = data;
-        slot->id = id;
-        ring_.publish();
-        ++taken;
+    while (true) {
+      const auto batches = static_cast<int32_t>(ring_.free_slots() / batch_capacity<T>);
+      if (batches == 0) break;
+      const int32_t got = take_on_loan<BatchBuffer<T>>(reader, batches, [&](BatchBuffer<T>& batch, const auto& info) {
+        for_each_in_batch(batch, info, [&](const T& data, const SampleIdentity& id) {
+          Sample<T>* slot = ring_.free_slot();
+          slot->data = data;
+          slot->id = id;
+          ring_.publish();
+          ++taken;
+        });
       });
+      if (got == 0) break;
     }
     return taken;
   }
   bool has_ready() const override { return !ring_.empty(); }
 
-  [[no_unique_address]] BatchBuffer<T> batch_;
   SampleRing<T> ring_;  // before core_: the listener may fill it as soon as core_ exists
   ReaderCore core_;
 };
 
-// Push variant for streams at full rate: on_sample(Sample<T>&) runs in Fast DDS's receive
-// thread for every sample, in order, with no hand-off to another thread (the bare
-// listener's speed). It must be quick: while it runs, this participant receives nothing
-// else. A slow on_sample (a full recorder queue) holds the samples back in DDS, and
-// reliable writers wait. The callback starts as soon as the constructor returns and
-// never runs after the destructor returned.
+// Push variant for streams at full rate: on_sample(T& data, const SampleIdentity& id) runs
+// in Fast DDS's receive thread for every sample, in order, with no hand-off to another
+// thread (the bare listener's speed). `data` is valid only during the call (for vpf's IDL
+// types it is the DDS history's own payload, on loan: no copy); copy or move out what you
+// keep. on_sample must be quick: while it runs, this participant receives nothing else. A
+// slow on_sample (a full recorder queue) holds the samples back in DDS, and reliable
+// writers wait. The callback starts as soon as the constructor returns and never runs
+// after the destructor returned.
 template <class T>
 class CallbackReader : private SampleSink {
  public:
-  using OnSample = std::function<void(Sample<T>&)>;
+  using OnSample = std::function<void(T& data, const SampleIdentity& id)>;
   CallbackReader(Participant& participant, OnSample on_sample,
                  std::string_view profile = reader_profile(TopicTraits<T>::traffic))
       : on_sample_(std::move(on_sample)), core_(participant, subscriptions_of<T>(participant, profile), *this) {}
@@ -329,35 +356,38 @@ class CallbackReader : private SampleSink {
   uint64_t delivered() const { return delivered_.load(); }
 
  private:
+  static constexpr int32_t kLoansPerTake = 16;
+
   size_t take_from_dds(eprosima::fastdds::dds::DataReader& reader, size_t which) override {
-    eprosima::fastdds::dds::SampleInfo info;
     if constexpr (has_batch_topic<T>) {
       if (which == 1) {
-        while (reader.take_next_sample(&batch_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-          if (!info.valid_data) continue;
-          for_each_in_batch(batch_, info, [&](const T& data, const SampleIdentity& id) {
-            buffer_.data = data;
-            buffer_.id = id;
-            on_sample_(buffer_);
-            delivered_.fetch_add(1);
-          });
+        while (take_on_loan<BatchBuffer<T>>(reader, kLoansPerTake, [&](BatchBuffer<T>& batch, const auto& info) {
+          for_each_in_batch(batch, info, [&](T& data, const SampleIdentity& id) { deliver(data, id); });
+        })) {
         }
         return 0;
       }
     }
-    while (reader.take_next_sample(&buffer_.data, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK) {
-      if (!info.valid_data) continue;
-      buffer_.id = identity_of(info);
-      on_sample_(buffer_);
-      delivered_.fetch_add(1);
+    if (reader.type()->is_plain()) {
+      while (take_on_loan<T>(reader, kLoansPerTake,
+                             [&](T& data, const eprosima::fastdds::dds::SampleInfo& info) { deliver(data, identity_of(info)); })) {
+      }
+      return 0;
     }
+    // Not plain (the recorder's raw bytes): one buffer, reused, whose contents on_sample may move out.
+    eprosima::fastdds::dds::SampleInfo info;
+    while (reader.take_next_sample(&buffer_, &info) == eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK)
+      if (info.valid_data) deliver(buffer_, identity_of(info));
     return 0;  // nothing waits in a ring
+  }
+  void deliver(T& data, const SampleIdentity& id) {
+    on_sample_(data, id);
+    delivered_.fetch_add(1);
   }
   bool has_ready() const override { return false; }
 
   OnSample on_sample_;
-  Sample<T> buffer_{};
-  [[no_unique_address]] BatchBuffer<T> batch_;
+  T buffer_{};
   std::atomic<uint64_t> delivered_{0};
   ReaderCore core_;  // last: destroyed first, so no callback outlives the members above
 };

@@ -19,37 +19,37 @@ RawTopicReader::RawTopicReader(Participant& participant, const TopicInfo& topic,
     : topic_index_(topic_index),
       queue_(queue),
       topic_name_(topic.topic),
-      reader_(participant, raw_topic(participant, topic), [this](Sample<RawSample>& s) { queue_sample(s); },
+      reader_(participant, raw_topic(participant, topic), [this](RawSample& data, const SampleIdentity& id) { queue_sample(data, id); },
               topic.reader_profile) {
   if (!topic.batch) return;
   const TopicInfo::BatchSource& batch = *topic.batch;
   eprosima::fastdds::dds::Topic* batch_topic = participant.topic(
       batch.topic, eprosima::fastdds::dds::TypeSupport(new RawPubSubType(batch.type_name, batch.max_serialized_bytes)));
   batch_reader_ = std::make_unique<CallbackReader<RawSample>>(
-      participant, batch_topic, [this](Sample<RawSample>& s) { queue_batch(s); }, batch.reader_profile);
+      participant, batch_topic, [this](RawSample& data, const SampleIdentity& id) { queue_batch(data, id); }, batch.reader_profile);
 }
 
 // Announce, then check: finished() reads the two in the other order, so either it sees a
 // callback queuing or that callback sees the stop (both atomics are seq_cst).
-void RawTopicReader::queue_sample(Sample<RawSample>& sample) {
+void RawTopicReader::queue_sample(RawSample& sample, const SampleIdentity& id) {
   queuing_.fetch_add(1);
-  if (!stopping_.load()) queue_message(sample.id.sequence_number, sample.id.source_stamp_ns, std::move(sample.data.cdr));
+  if (!stopping_.load()) queue_message(id.sequence_number, id.source_stamp_ns, std::move(sample.cdr));
   queuing_.fetch_sub(1);
 }
 
 // Each observation of a batch becomes the message its own sample would have been,
 // numbered as the batch's writer counted it (first_sequence + i).
-void RawTopicReader::queue_batch(Sample<RawSample>& batch) {
+void RawTopicReader::queue_batch(RawSample& batch, const SampleIdentity& id) {
   queuing_.fetch_add(1);
   std::string error;
-  const std::optional<ObservationBatchView> view = view_observation_batch(batch.data.cdr, error);
+  const std::optional<ObservationBatchView> view = view_observation_batch(batch.cdr, error);
   if (!view) {
     if (bad_batches_++ == 0)
       std::fprintf(stderr, "vpf record: %s: skipping a malformed batch (writer sequence %llu): %s\n",
-                   topic_name_.c_str(), static_cast<unsigned long long>(batch.id.sequence_number), error.c_str());
+                   topic_name_.c_str(), static_cast<unsigned long long>(id.sequence_number), error.c_str());
   } else if (!stopping_.load()) {
     for (uint32_t i = 0; i < view->count; ++i)
-      queue_message(view->first_sequence + i, batch.id.source_stamp_ns, view->observation_cdr(i));
+      queue_message(view->first_sequence + i, id.source_stamp_ns, view->observation_cdr(i));
   }
   queuing_.fetch_sub(1);
 }

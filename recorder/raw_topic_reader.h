@@ -32,8 +32,8 @@ class RawTopicReader {
   uint64_t received() const { return received_.load(); }
 
  private:
-  void queue_sample(Sample<RawSample>& sample);
-  void queue_batch(Sample<RawSample>& batch);
+  void queue_sample(RawSample& sample, const SampleIdentity& id);
+  void queue_batch(RawSample& batch, const SampleIdentity& id);
   void queue_message(uint64_t sequence, int64_t source_stamp_ns, std::vector<uint8_t>&& cdr);
 
   size_t topic_index_;

@@ -1,4 +1,6 @@
 // vpf record: subscribe to vpf topics and write every sample to MCAP (record_session.h).
+#include <malloc.h>
+
 #include <csignal>
 #include <cstdio>
 
@@ -9,8 +11,19 @@
 #include "recorder/record_session.h"
 #include "recorder/recorder_cli.h"
 
+// Every message is a heap buffer (12 KB for an image) allocated in the DDS receive thread
+// and freed by the file writer thread. glibc hands the top of a heap back to the kernel
+// once 128 KB there are free, so at full rate the recorder faulted the same pages in
+// again and again: keeping freed memory (up to 256 MB, about the queue's worth) raised
+// vpf record from 54-68 % to ~90 % of the delivery rate (bench/recorder_throughput.cc).
+void keep_freed_heap_memory() {
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
+}
+
 int main(int argc, char** argv) {
   using namespace vpf;
+  keep_freed_heap_memory();
   return run_command("vpf record", [&] {
     CliArgs args("vpf record",
                  "Record vpf topics to an MCAP file: raw CDR bytes, log/publish time and sequence per message.\n"

@@ -73,7 +73,8 @@ TEST(ReaderDelivery, ACallbackReaderGetsSingleAndBatchedObservationsInTheReceive
   std::mutex mutex;
   OrderCheck single, batched;
   std::atomic<uint32_t> calls{0};
-  CallbackReader<msg::Observation> reader(participant, [&](Sample<msg::Observation>& s) {
+  CallbackReader<msg::Observation> reader(participant, [&](msg::Observation& data, const SampleIdentity& id) {
+    Sample<msg::Observation> s{data, id};
     std::lock_guard lock(mutex);
     // The two writers have their own GUIDs: tell them apart by the step range.
     if (s.data.key().step() >= 100000) {

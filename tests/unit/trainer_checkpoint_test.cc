@@ -77,17 +77,30 @@ TEST_F(TrainerCheckpoint, SaveLoadKeepsEverything) {
   expect_same_weights(state.actor, loaded->actor);
 }
 
-TEST_F(TrainerCheckpoint, ResumeContinuesExactlyAtTheStoredEpoch) {
+// In both precisions: a bf16 run stores fp32 master weights and its precision, and its
+// resumed run continues exactly as the uninterrupted one.
+class TrainerCheckpointResume : public TrainerCheckpoint, public ::testing::WithParamInterface<const char*> {
+ protected:
+  SlConfig config(int64_t epochs) const {
+    SlConfig c = tiny_config(epochs);
+    c.precision = GetParam();
+    return c;
+  }
+};
+
+TEST_P(TrainerCheckpointResume, ResumeContinuesExactlyAtTheStoredEpoch) {
   const SlData data = tiny_data();
-  SlState straight(tiny_config(4), fit_output_scaling(data.train));
+  SlState straight(config(4), fit_output_scaling(data.train));
   std::vector<double> straight_losses;
   train_supervised(straight, data, {[&](const SlEpochStats& s, SlState&) { straight_losses.push_back(s.test_loss); }, {}});
 
-  SlState first(tiny_config(2), fit_output_scaling(data.train));
+  SlState first(config(2), fit_output_scaling(data.train));
   train_supervised(first, data);
-  const std::string file = temp_file("resume.ckpt");
+  const std::string file = temp_file(std::string("resume_") + GetParam() + ".ckpt");
   save_sl_checkpoint(file, first);
   std::unique_ptr<SlState> resumed = load_sl_checkpoint(file);
+  EXPECT_EQ(resumed->config.precision, GetParam());
+  for (const auto& p : resumed->actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
   resumed->config.epochs = 4;
   std::vector<int64_t> epochs_run;
   std::vector<double> resumed_losses;
@@ -101,6 +114,8 @@ TEST_F(TrainerCheckpoint, ResumeContinuesExactlyAtTheStoredEpoch) {
   ASSERT_EQ(straight_losses.size(), 4u);
   EXPECT_DOUBLE_EQ(resumed_losses[1], straight_losses[3]);
 }
+
+INSTANTIATE_TEST_SUITE_P(Precisions, TrainerCheckpointResume, ::testing::Values("fp32", "bf16"));
 
 TEST_F(TrainerCheckpoint, BadFilesGiveOneClearErrorNamingTheFile) {
   const SlData data = tiny_data();
