@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "monitor/monitor.h"
+#include "pipeline/json.h"
 #include "pipeline/message_names.h"
 
 namespace vpf::monitor {
@@ -18,19 +19,10 @@ std::string fixed(double value, int decimals) {
   return text;
 }
 
-std::string json_number(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.9g", value);
-  return text;
-}
-
 template <class T>
-std::string json_optional(const std::optional<T>& value) {
-  if (!value) return "null";
-  if constexpr (std::is_floating_point_v<T>) return json_number(*value);
-  return std::to_string(*value);
+Json json_optional(const std::optional<T>& value) {
+  return value ? Json(*value) : Json(nullptr);
 }
-
 
 }  // namespace
 
@@ -67,33 +59,42 @@ std::string render_table(const std::vector<Monitor::TopicView>& topics, const Ep
 
 std::string render_json(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes,
                         double elapsed_s, uint32_t domain_id) {
-  std::ostringstream out;
-  out << "{\"domain\":" << domain_id << ",\"duration_s\":" << json_number(elapsed_s) << ",\"topics\":{";
-  for (size_t i = 0; i < topics.size(); ++i) {
-    const auto& s = topics[i].stats;
+  Json by_topic = Json::object();
+  for (const auto& topic : topics) {
+    const auto& s = topic.stats;
     const auto& last = s.last();
-    out << (i ? "," : "") << "\"" << topics[i].name << "\":{\"count\":" << s.count() << ",\"lost\":" << s.lost()
-        << ",\"out_of_order\":" << s.out_of_order() << ",\"writers\":" << s.writers()
-        << ",\"mean_rate_hz\":" << json_number(s.mean_rate_hz()) << ",\"last_env_id\":" << json_optional(last.env_id)
-        << ",\"last_episode\":" << json_optional(last.episode) << ",\"last_step\":" << json_optional(last.step)
-        << ",\"last_reward\":" << json_optional(last.reward) << ",\"last_distance_m\":" << json_optional(last.distance_m);
-    if (s.reward_count()) out << ",\"mean_reward\":" << json_number(s.mean_reward());
-    out << "}";
+    Json t{{"count", s.count()},
+           {"lost", s.lost()},
+           {"out_of_order", s.out_of_order()},
+           {"writers", s.writers()},
+           {"mean_rate_hz", s.mean_rate_hz()},
+           {"last_env_id", json_optional(last.env_id)},
+           {"last_episode", json_optional(last.episode)},
+           {"last_step", json_optional(last.step)},
+           {"last_reward", json_optional(last.reward)},
+           {"last_distance_m", json_optional(last.distance_m)}};
+    if (s.reward_count()) t["mean_reward"] = s.mean_reward();
+    by_topic[topic.name] = std::move(t);
   }
-  out << "},\"episodes\":{\"begun\":" << episodes.begun << ",\"ended\":" << episodes.ended << ",\"last_end\":";
+  Json last_end = nullptr;
   if (episodes.last_end) {
     const auto& e = *episodes.last_end;
-    out << "{\"env_id\":" << e.env_id() << ",\"episode\":" << e.episode() << ",\"path\":\"" << e.path_name()
-        << "\",\"direction\":" << e.direction() << ",\"steps\":" << e.steps()
-        << ",\"total_reward\":" << json_number(e.total_reward())
-        << ",\"mean_distance_m\":" << json_number(e.mean_distance_m()) << ",\"energy_j\":" << json_number(e.energy_j())
-        << ",\"duration_s\":" << json_number(e.duration_s()) << ",\"reason\":\"" << end_reason_name(e.reason())
-        << "\"}";
-  } else {
-    out << "null";
+    last_end = Json{{"env_id", e.env_id()},
+                    {"episode", e.episode()},
+                    {"path", e.path_name()},
+                    {"direction", e.direction()},
+                    {"steps", e.steps()},
+                    {"total_reward", e.total_reward()},
+                    {"mean_distance_m", e.mean_distance_m()},
+                    {"energy_j", e.energy_j()},
+                    {"duration_s", e.duration_s()},
+                    {"reason", end_reason_name(e.reason())}};
   }
-  out << "}}\n";
-  return out.str();
+  const Json doc{{"domain", domain_id},
+                 {"duration_s", elapsed_s},
+                 {"topics", std::move(by_topic)},
+                 {"episodes", {{"begun", episodes.begun}, {"ended", episodes.ended}, {"last_end", std::move(last_end)}}}};
+  return dump_json(doc, -1, "vpf monitor --json") + "\n";
 }
 
 }  // namespace vpf::monitor

@@ -3,4 +3,9 @@
 add_library(vpf_pipeline STATIC
   child_processes.cc cli_args.cc command_main.cc dds_options.cc discovery_servers.cc participant.cc reader.cc
   batch_writer.cc conventions.cc message_names.cc sample_identity.cc stop.cc topics.cc writer.cc)
-target_link_libraries(vpf_pipeline PUBLIC vpf_idl vpf_root_includes vpf_data_paths Threads::Threads PRIVATE vpf_warnings)
+target_link_libraries(vpf_pipeline PUBLIC vpf_idl vpf_root_includes vpf_data_paths vpf_json Threads::Threads PRIVATE vpf_warnings)
+
+# JSON files and --json output (nlohmann-json), for every library and command.
+find_package(nlohmann_json 3.10 REQUIRED)
+add_library(vpf_json STATIC json.cc)
+target_link_libraries(vpf_json PUBLIC vpf_root_includes nlohmann_json::nlohmann_json PRIVATE vpf_warnings)

@@ -6,6 +6,7 @@
 #include "pipeline/cli_args.h"
 #include "pipeline/command_main.h"
 #include "pipeline/errors.h"
+#include "pipeline/json.h"
 #include "recorder/mcap/mcap_info.h"
 #include "recorder/mcap/mcap_reader.h"
 #include "recorder/mcap/mcap_recover.h"
@@ -38,21 +39,6 @@ std::vector<EpisodeLine> recorded_episodes(const std::string& file) {
   return episodes;
 }
 
-std::string json_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      char hex[8];
-      std::snprintf(hex, sizeof hex, "\\u%04x", c);
-      out += hex;
-      continue;
-    }
-    out += c;
-  }
-  return out;
-}
-
 std::string compression_summary(const vpf::mcap::McapInfo& info) {
   std::string text;
   for (const auto& [name, count] : info.chunks_by_compression)
@@ -83,42 +69,42 @@ void print_info_text(const vpf::mcap::McapInfo& info, const std::vector<EpisodeL
 }
 
 void print_info_json(const vpf::mcap::McapInfo& info, const std::vector<EpisodeLine>& episodes) {
-  std::ostringstream out;
-  out << "{\"file\":\"" << json_escape(info.file) << "\",\"size_bytes\":" << info.file_size_bytes
-      << ",\"indexed\":" << (info.indexed ? "true" : "false") << ",\"messages\":" << info.message_count
-      << ",\"start_ns\":" << info.start_ns << ",\"end_ns\":" << info.end_ns
-      << ",\"duration_s\":" << info.duration_ns * 1e-9 << ",\"chunks\":" << info.chunk_count << ",\"compression\":{";
-  bool first = true;
-  for (const auto& [name, count] : info.chunks_by_compression) {
-    out << (first ? "" : ",") << "\"" << (name.empty() ? "none" : name) << "\":" << count;
-    first = false;
+  using vpf::Json;
+  Json compression = Json::object();
+  for (const auto& [name, count] : info.chunks_by_compression) compression[name.empty() ? "none" : name] = count;
+  Json topics = Json::array();
+  for (const auto& t : info.topics)
+    topics.push_back({{"topic", t.topic},
+                      {"type", t.schema_name},
+                      {"schema_encoding", t.schema_encoding},
+                      {"message_encoding", t.message_encoding},
+                      {"messages", t.message_count}});
+  Json episode_list = Json::array();
+  for (const auto& e : episodes)
+    episode_list.push_back({{"env_id", e.env_id},
+                            {"episode", e.episode},
+                            {"path", e.path},
+                            {"direction", e.direction < 0 ? "-x" : "+x"},
+                            {"seed", e.seed}});
+  Json metadata = Json::object();
+  for (const auto& m : info.metadata) {
+    Json entries = Json::object();
+    for (const auto& [key, value] : m.entries) entries[key] = value;
+    metadata[m.name] = std::move(entries);
   }
-  out << "},\"topics\":[";
-  for (size_t i = 0; i < info.topics.size(); ++i) {
-    const auto& t = info.topics[i];
-    out << (i ? "," : "") << "{\"topic\":\"" << json_escape(t.topic) << "\",\"type\":\"" << json_escape(t.schema_name)
-        << "\",\"schema_encoding\":\"" << t.schema_encoding << "\",\"message_encoding\":\"" << t.message_encoding
-        << "\",\"messages\":" << t.message_count << "}";
-  }
-  out << "],\"episodes\":[";
-  for (size_t i = 0; i < episodes.size(); ++i) {
-    const auto& e = episodes[i];
-    out << (i ? "," : "") << "{\"env_id\":" << e.env_id << ",\"episode\":" << e.episode << ",\"path\":\""
-        << json_escape(e.path) << "\",\"direction\":\"" << (e.direction < 0 ? "-x" : "+x") << "\",\"seed\":" << e.seed
-        << "}";
-  }
-  out << "],\"metadata\":{";
-  for (size_t i = 0; i < info.metadata.size(); ++i) {
-    out << (i ? "," : "") << "\"" << json_escape(info.metadata[i].name) << "\":{";
-    bool first_entry = true;
-    for (const auto& [key, value] : info.metadata[i].entries) {
-      out << (first_entry ? "" : ",") << "\"" << json_escape(key) << "\":\"" << json_escape(value) << "\"";
-      first_entry = false;
-    }
-    out << "}";
-  }
-  out << "}}\n";
-  std::fputs(out.str().c_str(), stdout);
+  const Json doc{{"file", info.file},
+                 {"size_bytes", info.file_size_bytes},
+                 {"indexed", info.indexed},
+                 {"messages", info.message_count},
+                 {"start_ns", info.start_ns},
+                 {"end_ns", info.end_ns},
+                 {"duration_s", info.duration_ns * 1e-9},
+                 {"chunks", info.chunk_count},
+                 {"compression", std::move(compression)},
+                 {"topics", std::move(topics)},
+                 {"episodes", std::move(episode_list)},
+                 {"metadata", std::move(metadata)}};
+  std::fputs((vpf::dump_json(doc, -1, "vpf bag info --json") + "\n").c_str(), stdout);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ PACKAGES=(
   nodejs npm                                                # @mcap/core reader in tests
   openssl iproute2 nftables                                 # DDS Security CA; emulated hosts, packet loss
   libyaml-cpp-dev                                           # gateway.yaml
+  nlohmann-json3-dev                                        # every JSON file and --json output
 )
 # `scripts/setup.sh bench`: also what the benchmarks compare against (not needed to build).
 if [ "${1:-}" = bench ]; then

@@ -222,7 +222,7 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   const std::string json = read_text(summary);
   EXPECT_GE(stats.fuzz_sent, 300u);  // 10 steps take ~1.5 s or more: >= 375 cycles, a fuzz every second
   EXPECT_NEAR(static_cast<double>(stats.fuzz_sent), static_cast<double>(stats.cycles) / 2.0, 1.0);
-  EXPECT_EQ(summary_value(json, "malformed") + summary_value(json, "oversized"), stats.fuzz_sent) << json;
+  EXPECT_EQ(summary_value(json, "dropped.malformed") + summary_value(json, "dropped.oversized"), stats.fuzz_sent) << json;
   EXPECT_EQ(summary_value(json, "answered"), stats.cycles) << json;
   EXPECT_GE(stats.replies, stats.cycles * 95 / 100);  // shared CI cores may delay a few replies
   EXPECT_EQ(stats.wrong_ipoc, 0u);

@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/json.h"
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
 #include "robot_gateway/rsi/rsi_emulator.h"
@@ -41,14 +42,23 @@ inline std::string write_gateway_config(const std::string& name, int port, const
   return file;
 }
 
-// The number after "key": in the gateway's --summary-json (first occurrence).
+// A number (or a boolean, as 0/1) in the gateway's --summary-json, which must parse: "steps",
+// or a member of an object, "dropped.malformed".
 inline double summary_value(const std::string& json, const std::string& key) {
-  std::smatch m;
-  if (!std::regex_search(json, m, std::regex("\"" + key + "\":(-?[0-9.eE+]+|true|false)"))) {
-    ADD_FAILURE() << "no " << key << " in " << json;
+  const Json doc = parse_json(json, "--summary-json");
+  const Json* value = &doc;
+  for (size_t start = 0; value != nullptr;) {
+    const size_t dot = key.find('.', start);
+    const std::string name = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    value = value->is_object() && value->contains(name) ? &(*value)[name] : nullptr;
+    if (dot == std::string::npos) break;
+    start = dot + 1;
+  }
+  if (value == nullptr || !(value->is_number() || value->is_boolean())) {
+    ADD_FAILURE() << "no number " << key << " in " << json;
     return -1;
   }
-  return m[1] == "true" ? 1 : m[1] == "false" ? 0 : std::stod(m[1]);
+  return value->is_boolean() ? (value->get<bool>() ? 1 : 0) : value->get<double>();
 }
 
 inline std::string read_text(const std::string& file) {

@@ -16,6 +16,7 @@
 #include <regex>
 #include <thread>
 
+#include "pipeline/json.h"
 #include "recorder/mcap/testing/mcap_js_checker.h"
 #include "tests/integration/emulated_hosts.h"
 #include "tests/integration/recording_test_support.h"
@@ -36,12 +37,11 @@ std::string discovery_name(const ::testing::TestParamInfo<Discovery>& info) {
   return info.param == Discovery::multicast ? "Multicast" : "DiscoveryServers";
 }
 
-// "vpf/observation":{"count":N,"lost":L in vpf monitor --json: {N, L}, or {-1, -1}.
+// {count, lost} of `topic` in vpf monitor --json (which must parse), or {-1, -1}.
 std::pair<long, long> monitor_count(const std::string& json, const std::string& topic) {
-  const std::regex pattern("\"" + topic + "\":\\{\"count\":([0-9]+),\"lost\":([0-9]+)");
-  std::smatch match;
-  if (!std::regex_search(json, match, pattern)) return {-1, -1};
-  return {std::stol(match[1]), std::stol(match[2])};
+  const Json doc = parse_json(json, "vpf monitor --json");
+  if (!doc.contains("topics") || !doc["topics"].contains(topic)) return {-1, -1};
+  return {doc["topics"][topic]["count"].get<long>(), doc["topics"][topic]["lost"].get<long>()};
 }
 
 class SeveralHosts : public ::testing::TestWithParam<Discovery> {

@@ -6,22 +6,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
+#include "pipeline/json.h"
 #include "tests/integration/child_process.h"
 
 namespace vpf::testing {
 namespace {
 
-long json_count(const std::string& json, const std::string& topic) {
-  const std::regex pattern("\"" + topic + "\":\\{\"count\":([0-9]+),\"lost\":([0-9]+)");
-  std::smatch match;
-  if (!std::regex_search(json, match, pattern)) return -1;
-  return std::stol(match[1]);
-}
-
+// The CSV's name holds a quote: the episode's path name is in the JSON, which must stay valid.
 TEST(MonitorJson, SummarisesAnExpertEpisodeFromACsvPath) {
-  const auto csv = std::filesystem::temp_directory_path() / ("vpf_monitor_" + std::to_string(getpid()) + ".csv");
+  const auto csv =
+      std::filesystem::temp_directory_path() / ("vpf_monitor_\"quoted\"_" + std::to_string(getpid()) + ".csv");
   {
     std::ofstream out(csv);
     out << "x_m,y_m\n";
@@ -31,12 +26,19 @@ TEST(MonitorJson, SummarisesAnExpertEpisodeFromACsvPath) {
   ChildProcess sim("vpf-sim", {"--path", csv.string(), "--domain", "115", "--quiet"});
   ASSERT_EQ(sim.wait(std::chrono::seconds(40)), 0) << sim.stderr_text();
   ASSERT_EQ(monitor.wait(std::chrono::seconds(40)), 0) << monitor.stderr_text();
-  const std::string json = monitor.stdout_text();
-  EXPECT_EQ(json_count(json, "vpf/observation"), 40) << json;
-  EXPECT_EQ(json_count(json, "vpf/action"), 40) << json;
-  EXPECT_EQ(json_count(json, "vpf/step_result"), 40) << json;
-  EXPECT_NE(json.find("\"episodes\":{\"begun\":1,\"ended\":1"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"reason\":\"path_complete\""), std::string::npos) << json;
+  const std::string text = monitor.stdout_text();
+  const Json json = parse_json(text, "vpf monitor --json");
+  for (const char* topic : {"vpf/observation", "vpf/action", "vpf/step_result"}) {
+    EXPECT_EQ(json["topics"][topic]["count"], 40) << topic << ": " << text;
+    EXPECT_EQ(json["topics"][topic]["lost"], 0) << topic << ": " << text;
+  }
+  EXPECT_EQ(json["domain"], 115);
+  EXPECT_EQ(json["episodes"]["begun"], 1) << text;
+  EXPECT_EQ(json["episodes"]["ended"], 1) << text;
+  const Json& last = json["episodes"]["last_end"];
+  EXPECT_EQ(last["reason"], "path_complete") << text;
+  EXPECT_NE(last["path"].get<std::string>().find("\"quoted\""), std::string::npos) << text;
+  EXPECT_EQ(last["steps"], 40) << text;
   std::filesystem::remove(csv);
 }
 

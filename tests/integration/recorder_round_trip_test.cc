@@ -3,10 +3,12 @@
 // DDS domains: 120 (first recording), 121 (replay and second recording); 124, 125.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <functional>
 #include <thread>
 
+#include "pipeline/json.h"
 #include "recorder/mcap/testing/mcap_js_checker.h"
 #include "tests/integration/child_process.h"
 #include "tests/integration/recording_test_support.h"
@@ -57,13 +59,20 @@ TEST(RecorderRoundTrip, RecordReplayRecordIsByteIdentical) {
 
   std::string out, err;
   ASSERT_EQ(run_to_end("vpf-bag", {"info", first, "--json"}, &err, &out), 0) << err;
-  EXPECT_NE(out.find("\"topic\":\"vpf/observation\",\"type\":\"vpf::msg::Observation\",\"schema_encoding\":\"omgidl\","
-                     "\"message_encoding\":\"cdr\",\"messages\":290"),
-            std::string::npos)
-      << out;
-  EXPECT_NE(out.find("\"compression\":{\"zstd\":"), std::string::npos) << out;
-  EXPECT_NE(out.find("\"path\":\"test\",\"direction\":\"-x\""), std::string::npos) << out;
-  EXPECT_NE(out.find("\"git_revision\""), std::string::npos) << out;
+  const Json info = parse_json(out, "vpf bag info --json");
+  const Json observation{{"topic", "vpf/observation"},
+                         {"type", "vpf::msg::Observation"},
+                         {"schema_encoding", "omgidl"},
+                         {"message_encoding", "cdr"},
+                         {"messages", 290}};
+  EXPECT_NE(std::find(info["topics"].begin(), info["topics"].end(), observation), info["topics"].end()) << out;
+  EXPECT_GT(info["compression"].value("zstd", 0), 0) << out;
+  ASSERT_FALSE(info["episodes"].empty()) << out;
+  EXPECT_EQ(info["episodes"].back()["path"], "test") << out;
+  EXPECT_EQ(info["episodes"].back()["direction"], "-x") << out;
+  bool has_revision = false;
+  for (const auto& [name, entries] : info["metadata"].items()) has_revision |= entries.contains("git_revision");
+  EXPECT_TRUE(has_revision) << out;
 
   // A reader nobody on this project wrote: @mcap/core (indexed reader, CRCs checked).
   const std::string checker = mcap::prepare_checker();

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "trainer/report/eval_json.h"
-#include "trainer/report/json_parser.h"
+#include "pipeline/json.h"
 
 namespace vpf::report {
 namespace {
@@ -22,40 +22,48 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(JsonParser, ParsesEveryKind) {
-  const JsonValue v = parse_json(R"( {"a": [1, -2.5e3, 0.125], "b": true, "c": null, "d": "x\"\u00e9\n"} )", "t");
+  const Json v = parse_json(R"( {"a": [1, -2.5e3, 0.125], "b": true, "c": null, "d": "x\"\u00e9\n"} )", "t");
   ASSERT_TRUE(v.is_object());
-  EXPECT_DOUBLE_EQ(v.find("a")->as_array()[1].as_number(), -2500);
-  EXPECT_TRUE(v.find("b")->as_bool());
-  EXPECT_TRUE(v.find("c")->is_null());
-  EXPECT_EQ(v.find("d")->as_string(), "x\"\xC3\xA9\n");
-  EXPECT_EQ(v.find("missing"), nullptr);
+  EXPECT_DOUBLE_EQ(v["a"][1].get<double>(), -2500);
+  EXPECT_TRUE(v["b"].get<bool>());
+  EXPECT_TRUE(v["c"].is_null());
+  EXPECT_EQ(v["d"].get<std::string>(), "x\"\xC3\xA9\n");
+  EXPECT_EQ(v.find("missing"), v.end());
 }
 
-TEST(JsonParser, RoundTripsDoublesExactly) {
-  JsonValue v;
-  v.set("third", 1.0 / 3);
-  v.set("tiny", 4.9e-324);
-  v.set("tenth", 0.1);
-  v.set("nan", std::nan(""));
-  const std::string text = v.dump(-1);
-  EXPECT_EQ(text, R"({"third":0.3333333333333333,"tiny":5e-324,"tenth":0.1,"nan":null})");
-  const JsonValue back = parse_json(text, "t");
-  EXPECT_EQ(back.find("third")->as_number(), 1.0 / 3);
-  EXPECT_EQ(back.find("tiny")->as_number(), 4.9e-324);
+TEST(JsonParser, RoundTripsDoublesExactlyAndWritesNonFiniteAsNullNamingTheField) {
+  Json v{{"third", 1.0 / 3}, {"tiny", 4.9e-324}, {"tenth", 0.1}, {"runs", {{{"mean_mm", std::nan("")}}}}};
+  ::testing::internal::CaptureStderr();
+  const std::string text = dump_json(v, -1, "out.json");
+  const std::string warning = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(text, R"({"third":0.3333333333333333,"tiny":5e-324,"tenth":0.1,"runs":[{"mean_mm":null}]})");
+  EXPECT_NE(warning.find("out.json: runs[0].mean_mm is NaN, written as null"), std::string::npos) << warning;
+  const Json back = parse_json(text, "t");
+  EXPECT_EQ(back["third"].get<double>(), 1.0 / 3);
+  EXPECT_EQ(back["tiny"].get<double>(), 4.9e-324);
+  EXPECT_TRUE(back["runs"][0]["mean_mm"].is_null());
+}
+
+TEST(JsonParser, StringsAreEscaped) {
+  const Json v{{"path", "a \"quoted\" \\ path\n"}};
+  const std::string text = dump_json(v, -1, "t");
+  EXPECT_EQ(text, R"({"path":"a \"quoted\" \\ path\n"})");
+  EXPECT_EQ(parse_json(text, "t")["path"], v["path"]);
 }
 
 TEST(JsonParser, MalformedTextNamesFileLineAndColumn) {
-  EXPECT_EQ(error_of("{\"a\": 1,\n \"b\": }"), "f.json:2:7: unexpected character '}', expected a value");
-  EXPECT_EQ(error_of("{\"a\": 1,}"), "f.json:1:9: expected a string key in object");  // trailing comma
-  EXPECT_EQ(error_of("[1 2]"), "f.json:1:4: expected ']' or ',' in array");
-  EXPECT_EQ(error_of("{\"a\": 1} x"), "f.json:1:10: unexpected text after the JSON value");
-  EXPECT_EQ(error_of(""), "f.json:1:1: unexpected end of file, expected a value");
-  EXPECT_NE(error_of("{\"a\": 01}").find("f.json:1:8:"), std::string::npos);  // leading zero
-  EXPECT_NE(error_of("{\"a\": NaN}").find("f.json:1:7:"), std::string::npos);
+  EXPECT_EQ(error_of("{\"a\": 1,\n \"b\": }").rfind("f.json:2:7: ", 0), 0u) << error_of("{\"a\": 1,\n \"b\": }");
+  EXPECT_EQ(error_of("{\"a\": 1,}").rfind("f.json:1:9: ", 0), 0u) << error_of("{\"a\": 1,}");  // trailing comma
+  EXPECT_EQ(error_of("[1 2]").rfind("f.json:1:4: ", 0), 0u) << error_of("[1 2]");
+  EXPECT_EQ(error_of("{\"a\": 1} x").rfind("f.json:1:10: ", 0), 0u) << error_of("{\"a\": 1} x");
+  EXPECT_NE(error_of("").find("f.json:1:1: "), std::string::npos) << error_of("");
+  EXPECT_NE(error_of("{\"a\": 01}").find("f.json:1:"), std::string::npos);  // leading zero
+  EXPECT_NE(error_of("{\"a\": NaN}").find("f.json:1:7: "), std::string::npos) << error_of("{\"a\": NaN}");
   EXPECT_NE(error_of("{\"a\": 1, \"a\": 2}").find("duplicate key \"a\""), std::string::npos);
-  EXPECT_NE(error_of("\"abc").find("unterminated string"), std::string::npos);
-  EXPECT_NE(error_of("[1.]").find("expected a digit after '.'"), std::string::npos);
-  EXPECT_NE(error_of("tru").find("invalid literal"), std::string::npos);
+  EXPECT_EQ(error_of("{\"x\": {\"a\": 1}, \"y\": {\"a\": 2}}"), "(no error)") << "one key in two objects is fine";
+  EXPECT_NE(error_of("// comment\n{}"), "(no error)");
+  EXPECT_NE(error_of("\"abc"), "(no error)");
+  EXPECT_NE(error_of("tru").find("f.json:1:"), std::string::npos);
 }
 
 EvalResult sample_result() {
@@ -69,22 +77,22 @@ EvalResult sample_result() {
 }
 
 TEST(EvalJson, WritesTheDocumentedFormat) {
-  const JsonValue doc = to_json(sample_result());
-  const std::string text = doc.dump(-1);
+  const Json doc = to_json(sample_result());
+  const std::string text = doc.dump();
   EXPECT_NE(text.find(R"("runs":[{"direction":"+x","mean_error_mm":30.5,"duration_s":31.7,"completed":true,"energy_j":812.25)"),
             std::string::npos)
       << text;
-  const JsonValue& summary = *doc.find("summary");
+  const Json& summary = doc["summary"];
   // error over all 3 runs; duration and energy over the 2 completed runs.
-  EXPECT_DOUBLE_EQ(summary.find("error_mm")->find("mean")->as_number(), (30.5 + 31.0 + 60.0) / 3);
-  EXPECT_DOUBLE_EQ(summary.find("error_mm")->find("max")->as_number(), 60.0);
-  EXPECT_DOUBLE_EQ(summary.find("duration_s")->find("median")->as_number(), 31.65);
-  EXPECT_DOUBLE_EQ(summary.find("duration_s")->find("n")->as_number(), 2);
-  EXPECT_DOUBLE_EQ(summary.find("energy_j")->find("min")->as_number(), 800.0);
-  EXPECT_NEAR(summary.find("completion_rate")->as_number(), 2.0 / 3, 1e-15);
+  EXPECT_DOUBLE_EQ(summary["error_mm"]["mean"].get<double>(), (30.5 + 31.0 + 60.0) / 3);
+  EXPECT_DOUBLE_EQ(summary["error_mm"]["max"].get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(summary["duration_s"]["median"].get<double>(), 31.65);
+  EXPECT_DOUBLE_EQ(summary["duration_s"]["n"].get<double>(), 2);
+  EXPECT_DOUBLE_EQ(summary["energy_j"]["min"].get<double>(), 800.0);
+  EXPECT_NEAR(summary["completion_rate"].get<double>(), 2.0 / 3, 1e-15);
   for (const char* key : {"mean", "sd", "min", "max", "median", "iqr"})
-    EXPECT_NE(summary.find("error_mm")->find(key), nullptr) << key;
-  EXPECT_EQ(doc.find("policy")->as_string(), "checkpoints/hybrid_epoch500.pt");
+    EXPECT_TRUE(summary["error_mm"].contains(key)) << key;
+  EXPECT_EQ(doc["policy"].get<std::string>(), "checkpoints/hybrid_epoch500.pt");
 }
 
 TEST(EvalJson, FileRoundTrip) {
@@ -124,8 +132,8 @@ TEST(EvalJson, WhereItRanAndTheLatenciesRoundTrip) {
   EXPECT_DOUBLE_EQ(back.env_step.max_ms, 1.3);
   EXPECT_EQ(back.env_step.n, 3u);
   EXPECT_EQ(latency_of({}).n, 0u) << "nothing measured: no latency in the file";
-  EXPECT_EQ(to_json(sample_result()).find("inference"), nullptr);
-  EXPECT_EQ(to_json(sample_result()).find("env_step"), nullptr);
+  EXPECT_FALSE(to_json(sample_result()).contains("inference"));
+  EXPECT_FALSE(to_json(sample_result()).contains("env_step"));
 }
 
 TEST(EvalJson, ShapeErrorsNameFileAndPlace) {
@@ -148,8 +156,8 @@ TEST(EvalJson, ShapeErrorsNameFileAndPlace) {
   EXPECT_EQ(error_for(R"({"summary": {}})"), file + ": missing \"runs\"");
   EXPECT_EQ(error_for(R"({"runs": [], "summary": {"error_mm": 3, "duration_s": {}}})"),
             file + ": summary.error_mm: expected an object, found number");
-  EXPECT_EQ(error_for("{\"runs\": [\n  {\"direction\": \"+x\",, }]}"),
-            file + ":2:22: expected a string key in object");
+  EXPECT_EQ(error_for("{\"runs\": [\n  {\"direction\": \"+x\",, }]}").rfind(file + ":2:22: ", 0), 0u)
+      << error_for("{\"runs\": [\n  {\"direction\": \"+x\",, }]}");
   EXPECT_EQ(error_for("[]"), file + ": expected an object, found array");
   try {
     read_eval_json("/nonexistent/eval.json");

@@ -70,8 +70,12 @@ TEST(SeedComparison, OneOutcomePerSeedWithCiAndTests) {
   EXPECT_NE(md.find("| -3.00, 0.035 |"), std::string::npos) << md;
   EXPECT_NE(md.find("SL (baseline)"), std::string::npos) << md;
   EXPECT_NE(md.find("One outcome per training seed"), std::string::npos) << md;
-  const std::string json = seed_table_json(s, arms).dump();
-  EXPECT_NE(json.find("\"distinct_runs\": 3"), std::string::npos) << json;
+  ::testing::internal::CaptureStderr();
+  const Json json = parse_json(dump_json(seed_table_json(s, arms), 2, "t.json"), "t.json");
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "") << "a baseline's tests are null, not NaN";
+  EXPECT_EQ(json["arms"][1]["distinct_runs"], 3) << json;
+  EXPECT_NEAR(json["arms"][1]["paired_t_p"].get<double>(), 0.035099, 1e-5);
+  EXPECT_TRUE(json["arms"][0]["paired_t_p"].is_null()) << json;
   EXPECT_THROW(compare_seeds(arms, "PPO"), std::invalid_argument);
 }
 

@@ -6,8 +6,6 @@ add_library(vpf_report STATIC
   special_functions.cc
   mann_whitney.cc
   welch_t_test.cc
-  json_value.cc
-  json_parser.cc
   eval_result.cc
   eval_json.cc
   table_iv.cc
@@ -20,5 +18,5 @@ add_library(vpf_report STATIC
   ppo_diagnostics_plot.cc
   seed_comparison.cc)
 target_link_libraries(vpf_report
-  PUBLIC vpf_root_includes ${OpenCV_LIBS}
+  PUBLIC vpf_root_includes vpf_json ${OpenCV_LIBS}
   PRIVATE vpf_warnings)

@@ -4,69 +4,63 @@
 #include <fstream>
 #include <limits>
 
-#include "trainer/report/json_parser.h"
 
 namespace vpf::report {
 namespace {
 
-JsonValue summary_json(const Summary& s) {
-  JsonValue out;
-  out.set("n", s.n);
-  out.set("mean", s.mean);
-  out.set("sd", s.sd);
-  out.set("min", s.min);
-  out.set("max", s.max);
-  out.set("median", s.median);
-  out.set("iqr", s.iqr);
-  return out;
+Json summary_json(const Summary& s) {
+  return Json{{"n", s.n},     {"mean", s.mean},     {"sd", s.sd}, {"min", s.min},
+              {"max", s.max}, {"median", s.median}, {"iqr", s.iqr}};
 }
 
 // Reads fields of one object, every error naming the file and the object's place.
 class FieldReader {
  public:
-  FieldReader(const JsonValue& object, std::string where) : object_(object), where_(std::move(where)) {
-    if (!object.is_object()) fail(std::string("expected an object, found ") + object.type_name());
+  FieldReader(const Json& object, std::string where) : object_(object), where_(std::move(where)) {
+    if (!object.is_object()) fail(std::string("expected an object, found ") + type_of(object));
   }
 
   [[noreturn]] void fail(const std::string& what) const { throw JsonError(where_ + ": " + what); }
 
-  const JsonValue* optional(const std::string& key) const { return object_.find(key); }
-  const JsonValue& required(const std::string& key) const {
-    const JsonValue* v = object_.find(key);
+  const Json* optional(const std::string& key) const {
+    const auto it = object_.find(key);
+    return it == object_.end() ? nullptr : &*it;
+  }
+  const Json& required(const std::string& key) const {
+    const Json* v = optional(key);
     if (!v) fail("missing \"" + key + "\"");
     return *v;
   }
-  template <class Get>
-  auto typed(const JsonValue& v, const std::string& key, Get get) const {
-    try {
-      return get(v);
-    } catch (const JsonError& e) {
-      fail("\"" + key + "\": " + e.what());
-    }
-  }
-  double number(const std::string& key) const {
-    const double d = typed(required(key), key, [](const JsonValue& v) { return v.as_number(); });
-    return d;
-  }
+  double number(const std::string& key) const { return number_of(required(key), key); }
   bool boolean(const std::string& key) const {
-    return typed(required(key), key, [](const JsonValue& v) { return v.as_bool(); });
+    const Json& v = required(key);
+    if (!v.is_boolean()) fail("\"" + key + "\": expected a boolean, found " + type_of(v));
+    return v.get<bool>();
   }
   std::string string_or(const std::string& key, const std::string& fallback) const {
-    const JsonValue* v = optional(key);
-    return v ? typed(*v, key, [](const JsonValue& x) { return x.as_string(); }) : fallback;
+    const Json* v = optional(key);
+    if (!v) return fallback;
+    if (!v->is_string()) fail("\"" + key + "\": expected a string, found " + type_of(*v));
+    return v->get<std::string>();
   }
   double number_or(const std::string& key, double fallback) const {
-    const JsonValue* v = optional(key);
-    return v ? typed(*v, key, [](const JsonValue& x) { return x.as_number(); }) : fallback;
+    const Json* v = optional(key);
+    return v ? number_of(*v, key) : fallback;
   }
   const std::string& where() const { return where_; }
 
+  static std::string type_of(const Json& v) { return v.type_name(); }
+
  private:
-  const JsonValue& object_;
+  double number_of(const Json& v, const std::string& key) const {
+    if (!v.is_number()) fail("\"" + key + "\": expected a number, found " + type_of(v));
+    return v.get<double>();
+  }
+  const Json& object_;
   std::string where_;
 };
 
-EvalRun run_from_json(const JsonValue& value, const std::string& where) {
+EvalRun run_from_json(const Json& value, const std::string& where) {
   const FieldReader f(value, where);
   EvalRun run;
   run.direction = f.string_or("direction", "");
@@ -86,16 +80,11 @@ EvalRun run_from_json(const JsonValue& value, const std::string& where) {
   return run;
 }
 
-JsonValue latency_json(const EvalResult::Latency& l) {
-  JsonValue v;
-  v.set("p50_ms", l.p50_ms);
-  v.set("p99_ms", l.p99_ms);
-  v.set("max_ms", l.max_ms);
-  v.set("steps", static_cast<double>(l.n));
-  return v;
+Json latency_json(const EvalResult::Latency& l) {
+  return Json{{"p50_ms", l.p50_ms}, {"p99_ms", l.p99_ms}, {"max_ms", l.max_ms}, {"steps", l.n}};
 }
 
-EvalResult::Latency latency_from_json(const JsonValue& value, const std::string& where) {
+EvalResult::Latency latency_from_json(const Json& value, const std::string& where) {
   const FieldReader f(value, where);
   EvalResult::Latency l;
   l.p50_ms = f.number_or("p50_ms", 0);
@@ -107,42 +96,35 @@ EvalResult::Latency latency_from_json(const JsonValue& value, const std::string&
 
 }  // namespace
 
-JsonValue to_json(const EvalResult& result) {
-  JsonValue::Array runs;
-  for (const EvalRun& run : result.runs) {
-    JsonValue r;
-    r.set("direction", run.direction);
-    r.set("mean_error_mm", run.mean_error_mm);
-    r.set("duration_s", run.duration_s);
-    r.set("completed", run.completed);
-    r.set("energy_j", run.energy_j);
-    r.set("seed", static_cast<double>(run.seed));
-    r.set("steps", static_cast<double>(run.steps));
-    r.set("end_reason", run.end_reason);
-    runs.push_back(std::move(r));
-  }
+Json to_json(const EvalResult& result) {
+  Json runs = Json::array();
+  for (const EvalRun& run : result.runs)
+    runs.push_back(Json{{"direction", run.direction},
+                        {"mean_error_mm", run.mean_error_mm},
+                        {"duration_s", run.duration_s},
+                        {"completed", run.completed},
+                        {"energy_j", run.energy_j},
+                        {"seed", run.seed},
+                        {"steps", run.steps},
+                        {"end_reason", run.end_reason}});
   const EvalSummary s = summarise(result);
-  JsonValue summary;
-  summary.set("error_mm", summary_json(s.error_mm));
-  summary.set("duration_s", summary_json(s.duration_s));
-  summary.set("energy_j", summary_json(s.energy_j));
-  summary.set("completion_rate", s.completion_rate);
+  const Json summary{{"error_mm", summary_json(s.error_mm)},
+                     {"duration_s", summary_json(s.duration_s)},
+                     {"energy_j", summary_json(s.energy_j)},
+                     {"completion_rate", s.completion_rate}};
 
-  JsonValue doc;
-  doc.set("policy", result.policy);
-  doc.set("path", result.path);
-  doc.set("workbench", result.workbench);
-  if (!result.realism.empty()) doc.set("realism", result.realism);
-  if (!result.policy_realism.empty()) doc.set("policy_realism", result.policy_realism);
-  doc.set("runs", std::move(runs));
-  doc.set("summary", std::move(summary));
-  if (!result.env.empty()) doc.set("env", result.env);
-  if (result.inference.n > 0) doc.set("inference", latency_json(result.inference));
-  if (result.env_step.n > 0) doc.set("env_step", latency_json(result.env_step));
+  Json doc{{"policy", result.policy}, {"path", result.path}, {"workbench", result.workbench}};
+  if (!result.realism.empty()) doc["realism"] = result.realism;
+  if (!result.policy_realism.empty()) doc["policy_realism"] = result.policy_realism;
+  doc["runs"] = std::move(runs);
+  doc["summary"] = summary;
+  if (!result.env.empty()) doc["env"] = result.env;
+  if (result.inference.n > 0) doc["inference"] = latency_json(result.inference);
+  if (result.env_step.n > 0) doc["env_step"] = latency_json(result.env_step);
   return doc;
 }
 
-EvalResult eval_result_from_json(const JsonValue& document, const std::string& source) {
+EvalResult eval_result_from_json(const Json& document, const std::string& source) {
   const FieldReader top(document, source);
   EvalResult result;
   result.policy = top.string_or("policy", "");
@@ -151,15 +133,15 @@ EvalResult eval_result_from_json(const JsonValue& document, const std::string& s
   result.realism = top.string_or("realism", "");
   result.policy_realism = top.string_or("policy_realism", "");
   result.env = top.string_or("env", "");
-  if (const JsonValue* latency = top.optional("inference"))
+  if (const Json* latency = top.optional("inference"))
     result.inference = latency_from_json(*latency, source + ": inference");
-  if (const JsonValue* latency = top.optional("env_step"))
+  if (const Json* latency = top.optional("env_step"))
     result.env_step = latency_from_json(*latency, source + ": env_step");
-  const JsonValue& runs = top.required("runs");
-  if (!runs.is_array()) top.fail(std::string("\"runs\": expected an array, found ") + runs.type_name());
-  for (std::size_t i = 0; i < runs.as_array().size(); ++i)
-    result.runs.push_back(run_from_json(runs.as_array()[i], source + ": runs[" + std::to_string(i) + "]"));
-  if (const JsonValue* summary = top.optional("summary")) {
+  const Json& runs = top.required("runs");
+  if (!runs.is_array()) top.fail("\"runs\": expected an array, found " + FieldReader::type_of(runs));
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    result.runs.push_back(run_from_json(runs[i], source + ": runs[" + std::to_string(i) + "]"));
+  if (const Json* summary = top.optional("summary")) {
     const FieldReader s(*summary, source + ": summary");
     for (const char* key : {"error_mm", "duration_s"}) FieldReader(s.required(key), s.where() + "." + key);
   }
@@ -169,7 +151,7 @@ EvalResult eval_result_from_json(const JsonValue& document, const std::string& s
 void write_eval_json(const EvalResult& result, const std::string& file) {
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw JsonError(file + ": cannot open for writing");
-  out << to_json(result).dump(2) << '\n';
+  out << dump_json(to_json(result), 2, file) << '\n';
   out.flush();
   if (!out) throw JsonError(file + ": write failed (disk full?)");
 }

@@ -13,13 +13,13 @@
 #include <string>
 
 #include "trainer/report/eval_result.h"
-#include "trainer/report/json_value.h"
+#include "pipeline/json.h"
 
 namespace vpf::report {
 
-JsonValue to_json(const EvalResult& result);
+Json to_json(const EvalResult& result);
 // `source` names the file in errors: "FILE: runs[2]: missing \"completed\"".
-EvalResult eval_result_from_json(const JsonValue& document, const std::string& source);
+EvalResult eval_result_from_json(const Json& document, const std::string& source);
 
 // Throws JsonError naming the file when it cannot be written, read or understood.
 void write_eval_json(const EvalResult& result, const std::string& file);

@@ -80,11 +80,10 @@ std::string p_text(double p) {
   return text;
 }
 
-JsonValue numbers(const std::vector<double>& v) {
-  JsonValue::Array a;
-  for (double x : v) a.emplace_back(x);
-  return JsonValue(std::move(a));
-}
+Json numbers(const std::vector<double>& v) { return Json(v); }
+
+// A figure that compares an arm with the baseline: none (null) for the baseline itself.
+Json against_baseline(const ArmStats& arm, double value) { return arm.baseline ? Json(nullptr) : Json(value); }
 
 // "ARM=A.json,B.json" -> arm name and files; false when malformed.
 bool split_arm(const std::string& entry, SeedArm& arm) {
@@ -170,22 +169,29 @@ std::string format_seed_table_markdown(const std::vector<ArmStats>& stats) {
   return out.str();
 }
 
-JsonValue seed_table_json(const std::vector<ArmStats>& stats, const std::vector<SeedArm>& arms) {
-  JsonValue::Array out;
+Json seed_table_json(const std::vector<ArmStats>& stats, const std::vector<SeedArm>& arms) {
+  Json out = Json::array();
   for (std::size_t i = 0; i < stats.size(); ++i) {
     const ArmStats& s = stats[i];
-    JsonValue::Array files;
-    for (const std::string& f : arms[i].files) files.emplace_back(f);
-    out.emplace_back(JsonValue::Object{
-        {"arm", s.name}, {"baseline", s.baseline}, {"files", JsonValue(std::move(files))},
-        {"seed_error_mm", numbers(s.seed_error_mm)}, {"seed_completion", numbers(s.seed_completion)},
-        {"error_mean_mm", s.error_mm.mean}, {"error_sd_mm", s.error_mm.sd}, {"error_ci95_mm", s.error_ci95_mm},
-        {"completion_mean", s.completion.mean}, {"completion_ci95", s.completion_ci95},
-        {"duration_mean_s", s.duration_mean_s}, {"runs", s.runs}, {"distinct_runs", s.distinct_runs},
-        {"welch_p", s.welch_p}, {"mann_whitney_p", s.mann_whitney_p}, {"paired_t_p", s.paired_p},
-        {"paired_mean_diff_mm", s.paired_mean_diff_mm}});
+    out.push_back(Json{{"arm", s.name},
+                       {"baseline", s.baseline},
+                       {"files", arms[i].files},
+                       {"seed_error_mm", numbers(s.seed_error_mm)},
+                       {"seed_completion", numbers(s.seed_completion)},
+                       {"error_mean_mm", s.error_mm.mean},
+                       {"error_sd_mm", s.error_mm.sd},
+                       {"error_ci95_mm", s.error_ci95_mm},
+                       {"completion_mean", s.completion.mean},
+                       {"completion_ci95", s.completion_ci95},
+                       {"duration_mean_s", s.duration_mean_s},
+                       {"runs", s.runs},
+                       {"distinct_runs", s.distinct_runs},
+                       {"welch_p", against_baseline(s, s.welch_p)},
+                       {"mann_whitney_p", against_baseline(s, s.mann_whitney_p)},
+                       {"paired_t_p", against_baseline(s, s.paired_p)},
+                       {"paired_mean_diff_mm", against_baseline(s, s.paired_mean_diff_mm)}});
   }
-  return JsonValue(JsonValue::Object{{"comparison", "across training seeds"}, {"arms", JsonValue(std::move(out))}});
+  return Json{{"comparison", "across training seeds"}, {"arms", std::move(out)}};
 }
 
 int run_seeds(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -243,7 +249,7 @@ int run_seeds(const std::vector<std::string>& args, std::ostream& out, std::ostr
     return true;
   };
   if (!markdown_file.empty() && !write(markdown_file, table)) return 1;
-  if (!json_file.empty() && !write(json_file, seed_table_json(stats, arms).dump() + "\n")) return 1;
+  if (!json_file.empty() && !write(json_file, dump_json(seed_table_json(stats, arms), 2, json_file) + "\n")) return 1;
   return 0;
 }
 

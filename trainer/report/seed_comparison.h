@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "trainer/report/eval_result.h"
-#include "trainer/report/json_value.h"
+#include "pipeline/json.h"
 #include "trainer/report/summary_stats.h"
 
 namespace vpf::report {
@@ -60,7 +60,7 @@ double paired_t_p(const std::vector<double>& a, const std::vector<double>& b);
 std::vector<ArmStats> compare_seeds(const std::vector<SeedArm>& arms, const std::string& baseline);
 
 std::string format_seed_table_markdown(const std::vector<ArmStats>& stats);
-JsonValue seed_table_json(const std::vector<ArmStats>& stats, const std::vector<SeedArm>& arms);
+Json seed_table_json(const std::vector<ArmStats>& stats, const std::vector<SeedArm>& arms);
 
 int run_seeds(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
