@@ -26,7 +26,9 @@ target_compile_options(vpf_warnings INTERFACE -Wall -Wextra -Wpedantic -Wno-unus
 
 # Includes are rooted at the repository: #include "pipeline/participant.h".
 add_library(vpf_root_includes INTERFACE)
-target_include_directories(vpf_root_includes INTERFACE ${CMAKE_SOURCE_DIR})
+# Installed (the vpf CMake package), the same headers sit under include/vpf.
+target_include_directories(vpf_root_includes INTERFACE $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                                                       $<INSTALL_INTERFACE:include/vpf>)
 
 # Stamped into recordings' metadata.
 execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

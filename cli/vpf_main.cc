@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/version.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -44,7 +46,7 @@ fs::path own_directory() {
 }
 
 void print_help(const fs::path& dir) {
-  std::printf("usage: vpf <command> [options]   (vpf <command> --help for its options)\n\ncommands:\n");
+  std::printf("usage: vpf <command> [options]   (vpf <command> -h for its options; vpf --version)\n\ncommands:\n");
   for (const auto& command : kCommands) {
     bool built = fs::exists(dir / (std::string("vpf-") + command.name));
     std::printf("  %-10s %s%s\n", command.name, command.summary, built ? "" : "  [not built]");
@@ -60,6 +62,10 @@ int main(int argc, char** argv) {
       !std::strcmp(argv[1], "help")) {
     print_help(dir);
     return argc < 2 ? 2 : 0;
+  }
+  if (!std::strcmp(argv[1], "--version")) {
+    std::printf("%s\n", vpf::vpf_version_text().c_str());
+    return 0;
   }
   const std::string name = argv[1];
   const fs::path target = dir / ("vpf-" + name);

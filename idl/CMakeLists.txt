@@ -18,7 +18,9 @@ add_custom_command(
 
 add_library(vpf_idl STATIC ${VPF_IDL_SOURCES})
 # Generated code: included as "idl/vpf_topics.h", compiled without our warnings.
-target_include_directories(vpf_idl SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(vpf_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+                                                $<INSTALL_INTERFACE:include/vpf>)
 target_link_libraries(vpf_idl PUBLIC fastrtps fastcdr)
 # The IDL text itself is the MCAP schema of every channel (recorder issue).
-target_compile_definitions(vpf_idl PUBLIC VPF_IDL_FILE="${VPF_IDL}")
+target_compile_definitions(vpf_idl PUBLIC $<BUILD_INTERFACE:VPF_IDL_FILE="${VPF_IDL}">
+                                          $<INSTALL_INTERFACE:VPF_IDL_FILE="$<INSTALL_PREFIX>/share/vpf/idl/vpf_topics.idl">)

@@ -9,3 +9,10 @@ target_link_libraries(vpf_pipeline PUBLIC vpf_idl vpf_root_includes vpf_data_pat
 find_package(nlohmann_json 3.10 REQUIRED)
 add_library(vpf_json STATIC json.cc)
 target_link_libraries(vpf_json PUBLIC vpf_root_includes nlohmann_json::nlohmann_json PRIVATE vpf_warnings)
+
+# Command lines: CLI11 (header-only); --version prints the version and git revision.
+find_package(CLI11 2.1 REQUIRED)
+add_library(vpf_version STATIC version.cc)
+target_link_libraries(vpf_version PUBLIC vpf_root_includes PRIVATE vpf_warnings)
+target_compile_definitions(vpf_version PRIVATE VPF_VERSION="${PROJECT_VERSION}" VPF_GIT_REVISION="${VPF_GIT_REVISION}")
+target_link_libraries(vpf_pipeline PUBLIC vpf_version PRIVATE CLI11::CLI11)

@@ -34,10 +34,14 @@ void load_profiles_once(const std::string& file) {
 }  // namespace
 
 Participant::Participant(const DdsOptions& options) : options_(options) {
-  // The project's QoS profiles always; a --dds-profiles file adds participants (DDS
-  // Security identities, other transports) or overrides nothing it does not name.
-  load_profiles_once(default_profiles_file());
-  if (options_.profiles_file != default_profiles_file()) load_profiles_once(options_.profiles_file);
+  // The project's QoS profiles; a --dds-profiles file adds participants (DDS Security
+  // identities, other transports) or overrides nothing it does not name. A program
+  // outside the vpf tree (built on the installed package) has no share/vpf beside it and
+  // names vpf's installed profile file itself.
+  const std::string defaults = default_profiles_file();
+  const bool own_file = !options_.profiles_file.empty() && options_.profiles_file != defaults;
+  if (!own_file || std::filesystem::exists(defaults)) load_profiles_once(defaults);
+  if (own_file) load_profiles_once(options_.profiles_file);
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options_.participant_profile, qos) != ReturnCode_t::RETCODE_OK)

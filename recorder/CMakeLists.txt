@@ -11,7 +11,6 @@ add_library(vpf_recorder STATIC
   control.cc observation_batch_cdr.cc raw_topic_reader.cc raw_type.cc record_session.cc replay_session.cc topic_catalog.cc
   recorder_cli.cc ${CMAKE_CURRENT_BINARY_DIR}/idl_schema.cc)
 target_link_libraries(vpf_recorder PUBLIC vpf_pipeline vpf_mcap PRIVATE vpf_warnings)
-target_compile_definitions(vpf_recorder PRIVATE VPF_VERSION="${PROJECT_VERSION}" VPF_GIT_REVISION="${VPF_GIT_REVISION}")
 
 foreach(command record replay bag)
   add_executable(vpf-${command} ${command}_main.cc)

@@ -9,6 +9,7 @@
 #include "pipeline/errors.h"
 #include "pipeline/stop.h"
 #include "recorder/record_session.h"
+#include "pipeline/version.h"
 #include "recorder/recorder_cli.h"
 
 // Every message is a heap buffer (12 KB for an image) allocated in the DDS receive thread
@@ -30,8 +31,7 @@ int main(int argc, char** argv) {
                  "  vpf record -o RUN.mcap [--topics a,b | --all] [--compression none|lz4|zstd]\n"
                  "             [--split-size BYTES | --split-duration S]");
     add_dds_options(args);
-    args.add_option("o", "RUN.mcap", "output file (required)");
-    args.add_option("output", "RUN.mcap", "same as -o");
+    args.add_option("output,o", "RUN.mcap", "output file (required)");
     args.add_option("topics", "a,b", "topics to record (default: every vpf topic)");
     args.add_switch("all", "record every vpf topic (the default)");
     args.add_option("compression", "none|lz4|zstd", "chunk compression", "none");
@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     if (!args.parse(argc, argv)) return kExitOk;
 
     recorder::RecordOptions options;
-    options.output_file = args.has("o") ? args.get("o") : args.get("output");
+    options.output_file = args.get("output");
     if (options.output_file.empty()) throw UsageError("an output file is required: -o RUN.mcap");
     if (args.has("topics") && args.get_switch("all")) throw UsageError("give --topics or --all, not both");
     options.topics = recorder::parse_topic_list(args.get("topics"));
@@ -65,8 +65,8 @@ int main(int argc, char** argv) {
     // A file-size limit (ulimit -f) should end the recording with an error, not a signal.
     std::signal(SIGXFSZ, SIG_IGN);
     Participant participant(dds_options_from(args, "vpf record"));
-    options.metadata = {{"vpf_version", recorder::vpf_version()},
-                        {"git_revision", recorder::vpf_git_revision()},
+    options.metadata = {{"vpf_version", vpf_version()},
+                        {"git_revision", vpf_git_revision()},
                         {"command_line", recorder::joined_command_line(argc, argv)},
                         {"dds_domain", std::to_string(participant.options().domain_id)},
                         {"dds_profile", participant.options().participant_profile},

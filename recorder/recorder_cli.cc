@@ -36,7 +36,5 @@ std::string joined_command_line(int argc, const char* const* argv) {
   return line;
 }
 
-std::string vpf_version() { return VPF_VERSION; }
-std::string vpf_git_revision() { return VPF_GIT_REVISION; }
 
 }  // namespace vpf::recorder

@@ -14,7 +14,5 @@ namespace vpf::recorder {
 std::vector<const TopicInfo*> parse_topic_list(const std::string& text);
 std::vector<std::string> split_list(const std::string& text);
 std::string joined_command_line(int argc, const char* const* argv);
-std::string vpf_version();
-std::string vpf_git_revision();
 
 }  // namespace vpf::recorder

@@ -17,7 +17,7 @@ int main(int argc, char** argv) {
                  "FILE.csv: header x_m,y_m, workbench frame (as `vpf sim` paths).");
     args.allow_positionals("krl", 1, 1);
     args.add_option("trajectory", "FILE.csv", "the trajectory (x_m,y_m per line)");
-    args.add_option("o", "PATH.src", "the KRL program to write");
+    args.add_option("output,o", "PATH.src", "the KRL program to write");
     args.add_option("name", "NAME", "KRL program name (DEF NAME)", "vpf_path");
     args.add_option("speed", "M/S", "$VEL.CP (paper: 2 m/s)", "2.0");
     args.add_option("smooth", "W", "least-squares smoothing weight (0: none)", "1.0");
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
     args.add_option("tool", "N", "TOOL_DATA index of the camera tool", "1");
     if (!args.parse(argc, argv)) return kExitOk;
     if (args.positionals().front() != "krl") throw UsageError("unknown export format '" + args.positionals().front() + "' (krl)");
-    if (!args.has("trajectory") || !args.has("o")) throw UsageError("need --trajectory FILE.csv and -o PATH.src");
+    if (!args.has("trajectory") || !args.has("output")) throw UsageError("need --trajectory FILE.csv and -o PATH.src");
 
     // A followed trajectory may hold tiny or repeated steps and points outside the
     // drawn area: only the format, finite values and at least 2 points are required.
@@ -53,11 +53,11 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(e.what());
     }
-    std::ofstream out(args.get("o"));
+    std::ofstream out(args.get("output"));
     out << program;
     out.close();
-    if (!out) throw InputError("cannot write '" + args.get("o") + "'");
-    std::printf("vpf export: %s written (%zu LIN moves at %.2f m/s)\n", args.get("o").c_str(),
+    if (!out) throw InputError("cannot write '" + args.get("output") + "'");
+    std::printf("vpf export: %s written (%zu LIN moves at %.2f m/s)\n", args.get("output").c_str(),
                 trajectory.waypoints_m.size() - 1, options.speed_m_s);
     return kExitOk;
   });

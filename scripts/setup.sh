@@ -16,6 +16,7 @@ PACKAGES=(
   openssl iproute2 nftables                                 # DDS Security CA; emulated hosts, packet loss
   libyaml-cpp-dev                                           # gateway.yaml
   nlohmann-json3-dev                                        # every JSON file and --json output
+  libcli11-dev                                              # command lines (pipeline/cli_args.h)
 )
 # `scripts/setup.sh bench`: also what the benchmarks compare against (not needed to build).
 if [ "${1:-}" = bench ]; then

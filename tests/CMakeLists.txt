@@ -24,3 +24,11 @@ endforeach()
 if(NOT VPF_SIM_LIBS_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
 endif()
+
+# The installed CMake package: a separate project finds it (find_package(vpf CONFIG)), builds
+# a node on vpf::pipeline and vpf::msgs, and that node receives a `vpf sim` episode.
+if(NOT VPF_SIM_LIBS_ONLY)
+  add_test(NAME Package.AnOutsideProjectBuildsANodeThatReceivesTheSim
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_consumer_test.sh ${CMAKE_BINARY_DIR} 222)
+  set_tests_properties(Package.AnOutsideProjectBuildsANodeThatReceivesTheSim PROPERTIES LABELS integration TIMEOUT 300)
+endif()

@@ -46,6 +46,52 @@ TEST(CliArgs, UnknownOptionMissingValueAndStrayArgumentAreUsageErrors) {
   EXPECT_THROW(d.get_double("rate"), UsageError);
 }
 
+TEST(CliArgs, RepeatedOptionIsAUsageErrorNotASilentOverride) {
+  CliArgs args = make_args();
+  EXPECT_THROW(parse(args, {"--rate", "1", "--rate", "2"}), UsageError);
+}
+
+TEST(CliArgs, UnknownOptionIsNamed) {
+  CliArgs args = make_args();
+  try {
+    parse(args, {"--json", "--bogus=3"});
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown option '--bogus' (see vpf test --help)");
+  }
+}
+
+TEST(CliArgs, DoubleDashEndsOptionsAndAliasesAreOneOption) {
+  CliArgs args("vpf test", "a test command");
+  args.add_option("output,o", "FILE", "output");
+  args.allow_positionals("FILE...", 0, 5);
+  ASSERT_TRUE(parse(args, {"-o", "x.mcap", "--", "--not-an-option", "-o"}));
+  EXPECT_EQ(args.get("output"), "x.mcap");
+  EXPECT_EQ(args.positionals(), (std::vector<std::string>{"--not-an-option", "-o"}));
+  CliArgs twice("vpf test", "a test command");
+  twice.add_option("output,o", "FILE", "output");
+  EXPECT_THROW(parse(twice, {"-o", "a", "--output", "b"}), UsageError) << "-o and --output are one option";
+}
+
+TEST(CliArgs, NegativeNumbersAreValues) {
+  CliArgs args = make_args();
+  ASSERT_TRUE(parse(args, {"--rate", "-2.5"}));
+  EXPECT_DOUBLE_EQ(args.get_double("rate"), -2.5);
+}
+
+TEST(CliArgs, ShortHelpAndVersion) {
+  CliArgs args = make_args();
+  testing::internal::CaptureStdout();
+  EXPECT_FALSE(parse(args, {"-h"}));
+  EXPECT_NE(testing::internal::GetCapturedStdout().find("usage: vpf test"), std::string::npos);
+  CliArgs version = make_args();
+  testing::internal::CaptureStdout();
+  EXPECT_FALSE(parse(version, {"--version"}));
+  const std::string text = testing::internal::GetCapturedStdout();
+  EXPECT_EQ(text.rfind("vpf 0.", 0), 0u) << text;
+  EXPECT_NE(text.find("(git "), std::string::npos) << text;
+}
+
 TEST(CliArgs, HelpStopsParsing) {
   CliArgs args = make_args();
   testing::internal::CaptureStdout();
@@ -71,12 +117,12 @@ namespace {
 
 TEST(CliArgs, PositionalsAndShortOptions) {
   CliArgs args("vpf test", "positional test");
-  args.add_option("o", "FILE", "output");
+  args.add_option("output,o", "FILE", "output");
   args.allow_positionals("IN [OUT]", 1, 2);
   std::vector<const char*> argv{"vpf-test", "in.mcap", "-o", "x.mcap", "out.mcap"};
   ASSERT_TRUE(args.parse(static_cast<int>(argv.size()), argv.data()));
   EXPECT_EQ(args.positionals(), (std::vector<std::string>{"in.mcap", "out.mcap"}));
-  EXPECT_EQ(args.get("o"), "x.mcap");
+  EXPECT_EQ(args.get("output"), "x.mcap");
   CliArgs none("vpf test", "positional test");
   none.allow_positionals("IN", 1, 1);
   std::vector<const char*> empty{"vpf-test"};

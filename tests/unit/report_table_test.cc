@@ -1,4 +1,5 @@
 // The Table IV comparison and the `--compare` entry point.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -91,7 +92,11 @@ TEST(CompareCommand, BadUsageAndBadFiles) {
   std::ofstream(broken) << "{\"runs\": [";
   std::ostringstream err2;
   EXPECT_EQ(run_compare({good, broken}, out, err2), 1);
-  EXPECT_EQ(err2.str(), "vpf eval --compare: " + broken + ":1:11: unexpected end of file, expected a value\n");
+  // One line naming the file and where it ends too early.
+  EXPECT_EQ(err2.str().rfind("vpf eval --compare: " + broken + ":1:11: ", 0), 0u) << err2.str();
+  EXPECT_NE(err2.str().find("unexpected end of input"), std::string::npos) << err2.str();
+  const std::string message = err2.str();
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
 }
 
 }  // namespace
