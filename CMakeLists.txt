@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(vpf VERSION 0.1.0 LANGUAGES CXX)
+# compile_commands.json in the build folder, for clangd, clang-tidy and editors.
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # vpf: camera-guided path following for industrial robots, every byte over DDS.
 # Layout (see DESIGN.md): idl/ -> generated topic types; pipeline/ -> DDS layer;

@@ -1,4 +1,5 @@
 #include "pipeline/cli_args.h"
+#include "pipeline/demand.h"
 
 #include <cerrno>
 #include <cmath>
@@ -51,7 +52,7 @@ CliArgs& CliArgs::operator=(CliArgs&&) noexcept = default;
 void CliArgs::add_option(const std::string& names, const std::string& value_name, const std::string& help,
                          const std::string& default_value) {
   const std::vector<std::string> aliases = split_names(names);
-  if (aliases.empty() || options_.count(aliases.front())) std::abort();  // a mistake in the command's own code
+  VPF_DEMAND(!aliases.empty() && !options_.count(aliases.front()), "each option is declared once, with a name");
   order_.push_back(aliases.front());
   Option& opt = options_[aliases.front()];
   opt = Option{aliases, value_name, help, default_value, "", nullptr};
@@ -98,7 +99,7 @@ bool CliArgs::parse(int argc, const char* const* argv) {
 
 const CliArgs::Option& CliArgs::option(const std::string& name) const {
   auto it = options_.find(name);
-  if (it == options_.end()) std::abort();  // a typo in the command's own code
+  VPF_DEMAND(it != options_.end(), "a command reads only the options it declared");
   return it->second;
 }
 

@@ -1,4 +1,5 @@
 #include "recorder/mcap/compression.h"
+#include "pipeline/demand.h"
 
 #include <lz4frame.h>
 #include <zstd.h>
@@ -39,7 +40,8 @@ std::string_view compression_name(Compression compression) {
     case Compression::lz4: return "lz4";
     case Compression::zstd: return "zstd";
   }
-  std::abort();
+  VPF_DEMAND(false, "every Compression value has a name");
+  return "";
 }
 
 Compression compression_from_name(std::string_view name) {

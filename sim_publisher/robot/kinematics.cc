@@ -1,6 +1,6 @@
 #include "sim_publisher/robot/kinematics.h"
+#include "pipeline/demand.h"
 
-#include <cassert>
 #include <cmath>
 #include <numbers>
 
@@ -37,7 +37,7 @@ JointVector dls_step(Jacobian6 jac, const Vector6& e, double lambda,
 }  // namespace
 
 void compute_chain_frames(const RobotModel& model, const JointVector& q, ChainFrames& out) {
-  assert(model.joints.size() == kRobotDof);
+  VPF_DEMAND(model.joints.size() == kRobotDof, "the kinematics are written for six joints");
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
   for (int i = 0; i < kRobotDof; ++i) {
     const RobotJoint& joint = model.joints[i];
@@ -77,7 +77,7 @@ JointVector clamp_to_limits(const RobotModel& model, const JointVector& q) {
 
 IkResult solve_ik(const RobotModel& model, const Eigen::Isometry3d& target,
                   const JointVector& q_seed, const IkOptions& options) {
-  assert(model.joints.size() == kRobotDof);
+  VPF_DEMAND(model.joints.size() == kRobotDof, "the kinematics are written for six joints");
   const JointVector lower = model.lower_limits_rad();
   const JointVector upper = model.upper_limits_rad();
   IkResult result;

@@ -1,4 +1,5 @@
 #include "trainer/data/rollout_collector.h"
+#include "pipeline/demand.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -161,7 +162,7 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   }
   const std::vector<PolicyStep> steps =
       policy(batch_pixels_.data(), batch_cues_.data(), batch_states_.data(), static_cast<int64_t>(ready.size()));
-  if (steps.size() != ready.size()) std::abort();  // the policy's contract
+  VPF_DEMAND(steps.size() == ready.size(), "the policy answers one step per ready env");
   for (size_t k = 0; k < ready.size(); ++k) {
     Slot& s = slots_[ready[k]];
     const PolicyStep& p = steps[k];

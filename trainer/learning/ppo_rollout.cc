@@ -1,4 +1,5 @@
 #include "trainer/learning/ppo_rollout.h"
+#include "pipeline/demand.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -26,7 +27,7 @@ RolloutBuffer::RolloutBuffer(int64_t capacity, int64_t env_count)
       episode_of_(capacity) {}
 
 void RolloutBuffer::add(const Transition& t, const uint8_t* pixels, float reward, float distance_m, StepEnd end) {
-  if (size_ >= capacity_ || t.env_index >= last_of_env_.size()) std::abort();  // caller's invariant
+  VPF_DEMAND(size_ < capacity_ && t.env_index < last_of_env_.size(), "the collector adds to a buffer with room, for a known env");
   const int64_t i = size_++;
   std::memcpy(pixels_.data() + i * kImageBytes, pixels, kImageBytes);
   actions_[i * kActionDims + 0] = t.action[0];
