@@ -1,7 +1,7 @@
 # The shared DDS layer: participant and QoS from one XML profile file, typed
 # writer/reader helpers, topic names, command-line and error handling.
 add_library(vpf_pipeline STATIC
-  child_processes.cc cli_args.cc command_main.cc dds_options.cc discovery_servers.cc participant.cc reader.cc
+  child_processes.cc command_main.cc dds_options.cc discovery_servers.cc participant.cc reader.cc
   batch_writer.cc conventions.cc message_names.cc sample_identity.cc stop.cc topics.cc writer.cc)
 target_link_libraries(vpf_pipeline PUBLIC vpf_idl vpf_root_includes vpf_data_paths vpf_json Threads::Threads PRIVATE vpf_warnings)
 
@@ -15,4 +15,7 @@ find_package(CLI11 2.1 REQUIRED)
 add_library(vpf_version STATIC version.cc)
 target_link_libraries(vpf_version PUBLIC vpf_root_includes PRIVATE vpf_warnings)
 target_compile_definitions(vpf_version PRIVATE VPF_VERSION="${PROJECT_VERSION}" VPF_GIT_REVISION="${VPF_GIT_REVISION}")
-target_link_libraries(vpf_pipeline PUBLIC vpf_version PRIVATE CLI11::CLI11)
+# vpf_cli: also for the torch-free report tools, which need no DDS.
+add_library(vpf_cli STATIC cli_args.cc)
+target_link_libraries(vpf_cli PUBLIC vpf_root_includes vpf_version PRIVATE CLI11::CLI11 vpf_warnings)
+target_link_libraries(vpf_pipeline PUBLIC vpf_cli)

@@ -153,8 +153,7 @@ std::vector<std::string> CliArgs::given_names() const {
 
 std::string CliArgs::help_text() const {
   std::ostringstream out;
-  out << "usage: " << command_ << (positional_usage_.empty() ? "" : " " + positional_usage_) << " [options]"
-      << (positional_usage_.empty() ? "" : " [--] ") << "\n"
+  out << "usage: " << command_ << " [options]" << (positional_usage_.empty() ? "" : " [--] " + positional_usage_) << "\n"
       << summary_ << "\n\noptions:\n";
   for (const auto& name : order_) {
     const Option& opt = options_.at(name);

@@ -14,7 +14,7 @@
 
 namespace {
 
-// Everything but the flag at `i` itself, in any order.
+// Everything but the subcommand at `i` itself, in any order.
 std::vector<std::string> all_but(int argc, char** argv, int i) {
   std::vector<std::string> rest;
   for (int j = 1; j < argc; ++j)
@@ -24,20 +24,28 @@ std::vector<std::string> all_but(int argc, char** argv, int i) {
 
 }  // namespace
 
+// The report subcommands: `vpf eval compare|table|seeds ...`, or the same as a flag
+// anywhere (`vpf eval --compare A.json B.json`, the older spelling).
+using Report = int (*)(const std::vector<std::string>&, std::ostream&, std::ostream&);
+struct ReportCommand {
+  const char* word;
+  const char* flag;
+  const char* name;
+  Report run;
+};
+constexpr ReportCommand kReports[] = {
+    {"compare", "--compare", "vpf eval compare", vpf::report::run_compare},
+    {"table", "--table", "vpf eval table", vpf::report::run_table},
+    {"seeds", "--seeds", "vpf eval seeds", vpf::report::run_seeds},
+};
+
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--table") {
-      const std::vector<std::string> rest = all_but(argc, argv, i);
-      return vpf::run_command("vpf eval --table", [&] { return vpf::report::run_table(rest, std::cout, std::cerr); });
-    }
-    if (std::string(argv[i]) == "--seeds") {
-      const std::vector<std::string> rest = all_but(argc, argv, i);
-      return vpf::run_command("vpf eval --seeds", [&] { return vpf::report::run_seeds(rest, std::cout, std::cerr); });
-    }
-    if (std::string(argv[i]) != "--compare") continue;
-    const std::vector<std::string> rest = all_but(argc, argv, i);  // A.json B.json [--names A,B]
-    return vpf::run_command("vpf eval --compare", [&] { return vpf::report::run_compare(rest, std::cout, std::cerr); });
-  }
+  for (const ReportCommand& report : kReports)
+    for (int i = 1; i < argc; ++i)
+      if (argv[i] == std::string(report.flag) || (i == 1 && argv[i] == std::string(report.word))) {
+        const std::vector<std::string> rest = all_but(argc, argv, i);
+        return vpf::run_command(report.name, [&] { return report.run(rest, std::cout, std::cerr); });
+      }
   vpf::exit_skipping_teardown(
       vpf::run_command("vpf eval", [&] { return vpf::policy::run_eval_command(argc, argv); }));
 }

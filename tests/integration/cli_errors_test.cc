@@ -67,5 +67,25 @@ TEST(CliErrors, UmbrellaDispatchesAndRefusesUnknownCommands) {
   EXPECT_NE(err.find("0-232"), std::string::npos) << err;
 }
 
+// Every command answers -h and --version; vpf eval's reports are subcommands with their own help.
+TEST(CliErrors, ShortHelpVersionAndEvalSubcommands) {
+  std::string err, out;
+  for (const char* command : {"vpf-sim", "vpf-record", "vpf-monitor", "vpf-gateway", "vpf-eval", "vpf-train"}) {
+    EXPECT_EQ(run_to_end(command, {"-h"}, &err, &out), 0) << command << ": " << err;
+    EXPECT_NE(out.find("usage: "), std::string::npos) << command << ": " << out;
+  }
+  EXPECT_EQ(run_to_end("vpf", {"--version"}, &err, &out), 0);
+  EXPECT_EQ(out.rfind("vpf 0.", 0), 0u) << out;
+  EXPECT_EQ(run_to_end("vpf-replay", {"--version"}, &err, &out), 0);
+  EXPECT_NE(out.find("(git "), std::string::npos) << out;
+  for (const char* report : {"compare", "table", "seeds"}) {
+    EXPECT_EQ(run_to_end("vpf", {"eval", report, "--help"}, &err, &out), 0) << report << ": " << err;
+    EXPECT_NE(out.find(std::string("usage: vpf eval ") + report), std::string::npos) << out;
+  }
+  EXPECT_EQ(run_to_end("vpf", {"eval", "compare", "only_one.json"}, &err), 2);
+  EXPECT_NE(err.find("missing argument"), std::string::npos) << err;
+  EXPECT_EQ(run_to_end("vpf-sim", {"--domain", "3", "--domain", "4"}, &err), 2) << "an option given twice";
+}
+
 }  // namespace
 }  // namespace vpf::testing

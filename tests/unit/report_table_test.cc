@@ -84,7 +84,7 @@ TEST(CompareCommand, ReadsTwoFilesAndPrintsTheTable) {
 TEST(CompareCommand, BadUsageAndBadFiles) {
   std::ostringstream out, err;
   EXPECT_EQ(run_compare({"only_one.json"}, out, err), 2);
-  EXPECT_NE(err.str().find("expects exactly two eval files, got 1"), std::string::npos);
+  EXPECT_NE(err.str().find("missing argument: A.json B.json"), std::string::npos);
   EXPECT_EQ(run_compare({"a.json", "b.json", "--names", "x"}, out, err), 2);
   EXPECT_EQ(run_compare({"a.json", "b.json", "--bogus"}, out, err), 2);
   const std::string good = ::testing::TempDir() + "/good.json", broken = ::testing::TempDir() + "/broken.json";
@@ -93,7 +93,7 @@ TEST(CompareCommand, BadUsageAndBadFiles) {
   std::ostringstream err2;
   EXPECT_EQ(run_compare({good, broken}, out, err2), 1);
   // One line naming the file and where it ends too early.
-  EXPECT_EQ(err2.str().rfind("vpf eval --compare: " + broken + ":1:11: ", 0), 0u) << err2.str();
+  EXPECT_EQ(err2.str().rfind("vpf eval compare: " + broken + ":1:11: ", 0), 0u) << err2.str();
   EXPECT_NE(err2.str().find("unexpected end of input"), std::string::npos) << err2.str();
   const std::string message = err2.str();
   EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;

@@ -252,8 +252,9 @@ int run_eval_command(int argc, const char* const* argv) {
                "  vpf eval --policy out/sl/actor_sl_epoch0500.ckpt --runs 10 --json sl500.json --plots plots/\n"
                "  vpf eval --policy CKPT --drive-env 0 --domain 7 --path test --runs 10 --json robot.json\n"
                "  vpf eval --expert --path FILE.csv --runs 2 --json expert.json      (oracle: ~0 mm)\n"
-               "  vpf eval --compare A.json B.json [--names SL-500,Hybrid]           (Table IV, p-values)\n"
-               "  vpf eval --table [--baseline SL] 'SL|test=a.json' 'Hybrid|test=b.json' ...  (a grid of many)\n"
+               "  vpf eval compare A.json B.json [--names SL-500,Hybrid]            (Table IV, p-values)\n"
+               "  vpf eval table [--baseline SL] 'SL|test=a.json' 'Hybrid|test=b.json' ...  (a grid of many)\n"
+               "  vpf eval seeds [--baseline SL] 'SL=a1.json,a2.json' 'Hybrid=b1.json,b2.json'  (across seeds)\n"
                "Defaults: --path test --direction both (runs alternate +x, -x); the vpf sim options\n"
                "below shape eval's own sim and must match how the policy was trained (--action-frame).");
   add_eval_options(args);

@@ -16,7 +16,8 @@ add_library(vpf_report STATIC
   figures.cc
   csv_plot.cc
   ppo_diagnostics_plot.cc
-  seed_comparison.cc)
+  seed_comparison.cc
+  report_cli.cc)
 target_link_libraries(vpf_report
-  PUBLIC vpf_root_includes vpf_json ${OpenCV_LIBS}
+  PUBLIC vpf_root_includes vpf_json vpf_cli ${OpenCV_LIBS}
   PRIVATE vpf_warnings)

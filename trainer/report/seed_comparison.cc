@@ -11,6 +11,7 @@
 
 #include "trainer/report/eval_json.h"
 #include "trainer/report/mann_whitney.h"
+#include "trainer/report/report_cli.h"
 #include "trainer/report/special_functions.h"
 #include "trainer/report/welch_t_test.h"
 
@@ -19,7 +20,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr const char* kUsage =
-    "usage: vpf eval --seeds [--baseline ARM] [--markdown OUT.md] [--json OUT.json] 'ARM=A.json,B.json,...' ...";
+    "usage: vpf eval seeds [--baseline ARM] [--markdown OUT.md] [--json OUT.json] 'ARM=A.json,B.json,...' ...";
 
 double mean_of(const std::vector<double>& v) {
   if (v.empty()) return kNaN;
@@ -195,46 +196,42 @@ Json seed_table_json(const std::vector<ArmStats>& stats, const std::vector<SeedA
 }
 
 int run_seeds(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string baseline, markdown_file, json_file;
+  CliArgs cli("vpf eval seeds", "Arms compared across training seeds: one outcome per seed, CI and tests.");
+  cli.add_option("baseline", "ARM", "the arm the others are tested against (default: the first)");
+  cli.add_option("markdown", "OUT.md", "also write the table here");
+  cli.add_option("json", "OUT.json", "also write the figures here");
+  cli.allow_positionals("'ARM=A.json,B.json,...' ...", 1, 1000);
+  if (const auto exit_code = parse_subcommand(cli, args, err)) return *exit_code;
+  const std::string baseline = cli.get("baseline"), markdown_file = cli.get("markdown"), json_file = cli.get("json");
   std::vector<SeedArm> arms;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--baseline" || args[i] == "--markdown" || args[i] == "--json") {
-      if (i + 1 >= args.size()) {
-        err << "vpf eval --seeds: option '" << args[i] << "' expects a value\n" << kUsage << "\n";
-        return 2;
-      }
-      const std::string& option = args[i];
-      std::string& target = option == "--baseline" ? baseline : option == "--markdown" ? markdown_file : json_file;
-      target = args[++i];
-      continue;
-    }
+  for (const std::string& entry : cli.positionals()) {
     SeedArm arm;
-    if (args[i].starts_with("--") || !split_arm(args[i], arm)) {
-      err << "vpf eval --seeds: '" << args[i] << "' is not ARM=FILE.json,FILE.json,...\n" << kUsage << "\n";
+    if (!split_arm(entry, arm)) {
+      err << "vpf eval seeds: '" << entry << "' is not ARM=FILE.json,FILE.json,...\n" << kUsage << "\n";
       return 2;
     }
     for (const SeedArm& seen : arms)
       if (seen.name == arm.name) {
-        err << "vpf eval --seeds: arm '" << arm.name << "' given twice\n";
+        err << "vpf eval seeds: arm '" << arm.name << "' given twice\n";
         return 2;
       }
     try {
       for (const std::string& f : arm.files) arm.results.push_back(read_eval_json(f));
     } catch (const JsonError& e) {
-      err << "vpf eval --seeds: " << e.what() << "\n";
+      err << "vpf eval seeds: " << e.what() << "\n";
       return 1;
     }
     arms.push_back(std::move(arm));
   }
   if (arms.empty()) {
-    err << "vpf eval --seeds: no arms\n" << kUsage << "\n";
+    err << "vpf eval seeds: no arms\n" << kUsage << "\n";
     return 2;
   }
   std::vector<ArmStats> stats;
   try {
     stats = compare_seeds(arms, baseline);
   } catch (const std::invalid_argument& e) {
-    err << "vpf eval --seeds: " << e.what() << "\n";
+    err << "vpf eval seeds: " << e.what() << "\n";
     return 2;
   }
   const std::string table = format_seed_table_markdown(stats);
@@ -243,7 +240,7 @@ int run_seeds(const std::vector<std::string>& args, std::ostream& out, std::ostr
     std::ofstream f(file);
     f << text;
     if (!f) {
-      err << "vpf eval --seeds: cannot write '" << file << "'\n";
+      err << "vpf eval seeds: cannot write '" << file << "'\n";
       return false;
     }
     return true;

@@ -10,11 +10,12 @@
 
 #include "trainer/report/eval_json.h"
 #include "trainer/report/mann_whitney.h"
+#include "trainer/report/report_cli.h"
 
 namespace vpf::report {
 namespace {
 
-constexpr const char* kUsage = "usage: vpf eval --table [--baseline ROW] ROW|COLUMN=FILE.json ...";
+constexpr const char* kUsage = "usage: vpf eval table [--baseline ROW] ROW|COLUMN=FILE.json ...";
 constexpr double kSignificance = 0.05;
 
 void add_unique(std::vector<std::string>& order, const std::string& name) {
@@ -87,50 +88,42 @@ std::string format_variants_table(const std::vector<TableCell>& cells, const std
 }
 
 int run_table(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  std::string baseline;
+  CliArgs cli("vpf eval table", "A grid of many eval files: median, mean, completion, Mann-Whitney star.");
+  cli.add_option("baseline", "ROW", "the row every other row is tested against (default: the first)");
+  cli.allow_positionals("'ROW|COLUMN=FILE.json' ...", 1, 100000);
+  if (const auto exit_code = parse_subcommand(cli, args, err)) return *exit_code;
+  const std::string baseline = cli.get("baseline");
   std::vector<TableCell> cells;
   std::vector<std::string> seen;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--baseline") {
-      if (i + 1 >= args.size()) {
-        err << "vpf eval --table: option '--baseline' expects a row name\n" << kUsage << "\n";
-        return 2;
-      }
-      baseline = args[++i];
-      continue;
-    }
-    if (args[i].starts_with("--")) {
-      err << "vpf eval --table: unknown option '" << args[i] << "'\n" << kUsage << "\n";
-      return 2;
-    }
+  for (const std::string& entry : cli.positionals()) {
     TableCell cell;
     std::string file;
-    if (!split_entry(args[i], cell, file)) {
-      err << "vpf eval --table: entry '" << args[i] << "' is not ROW|COLUMN=FILE.json\n" << kUsage << "\n";
+    if (!split_entry(entry, cell, file)) {
+      err << "vpf eval table: entry '" << entry << "' is not ROW|COLUMN=FILE.json\n" << kUsage << "\n";
       return 2;
     }
     const std::string key = cell.row + "|" + cell.column;
     if (std::find(seen.begin(), seen.end(), key) != seen.end()) {
-      err << "vpf eval --table: cell '" << key << "' given twice\n";
+      err << "vpf eval table: cell '" << key << "' given twice\n";
       return 2;
     }
     seen.push_back(key);
     try {
       cell.result = read_eval_json(file);
     } catch (const JsonError& e) {
-      err << "vpf eval --table: " << e.what() << "\n";
+      err << "vpf eval table: " << e.what() << "\n";
       return 1;
     }
     cells.push_back(std::move(cell));
   }
   if (cells.empty()) {
-    err << "vpf eval --table: no entries\n" << kUsage << "\n";
+    err << "vpf eval table: no entries\n" << kUsage << "\n";
     return 2;
   }
   try {
     out << format_variants_table(cells, baseline);
   } catch (const std::invalid_argument& e) {
-    err << "vpf eval --table: " << e.what() << "\n";
+    err << "vpf eval table: " << e.what() << "\n";
     return 2;
   }
   return 0;
