@@ -47,8 +47,10 @@ int main(int argc, char** argv) {
                     "paper with the paper's fixed camera heading, workbench-frame actions and the previous step's "
                     "direction as the actor's cue (README, Which way is forward?)",
                     "auto");
-    args.add_option("precision", "fp32|bf16",
-                    "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (2.5x faster here)", "fp32");
+    args.add_option("precision", "auto|fp32|bf16",
+                    "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (about 2x faster here, "
+                    "same closed-loop error across 5 seeds); auto: bf16 where the CPU has native bfloat16",
+                    "auto");
     args.add_option("realism", "NAME[:KEY=V,..]",
                     "realism profile of every simulation (collection, PPO envs, evaluation); 'help' lists them",
                     "ideal");

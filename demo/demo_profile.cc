@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
 
 namespace vpf::demo {
@@ -105,9 +106,11 @@ void override_budgets(DemoProfile& p, int64_t sl_half_epochs, int64_t ppo_epochs
   }
 }
 
-void set_precision(DemoProfile& p, const std::string& precision) {
-  if (precision != "fp32" && precision != "bf16")
-    throw UsageError("option '--precision' must be fp32 or bf16, got '" + precision + "'");
+void set_precision(DemoProfile& p, const std::string& requested) {
+  if (requested != "auto" && requested != "fp32" && requested != "bf16")
+    throw UsageError("option '--precision' must be auto, fp32 or bf16, got '" + requested + "'");
+  // auto: bf16 where the CPU has it natively (as vpf train decides; trainer/nets/precision.h).
+  const std::string precision = requested != "auto" ? requested : cpu_has_native_bf16() ? "bf16" : "fp32";
   p.precision = precision;
   if (precision == "bf16") {
     // Measured 2026-12-17 on 2 cores, kr6-rsi: an SL epoch of 723 pairs 9.4 s (fp32 ~18 s).

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "demo/demo_profile.h"
+#include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
 
 namespace vpf::demo {
@@ -107,6 +108,10 @@ TEST(DemoProfile, Bf16IsPassedOnAndShortensTheEstimates) {
   EXPECT_LT(p.sl_s, sl_s);
   EXPECT_LT(p.ppo_s, ppo_s);
   EXPECT_THROW(set_precision(p, "fp16"), UsageError);
+  // auto is what this CPU computes natively, resolved before any child starts.
+  DemoProfile automatic = profile_named("quick");
+  set_precision(automatic, "auto");
+  EXPECT_EQ(automatic.precision, cpu_has_native_bf16() ? "bf16" : "fp32");
 }
 
 }  // namespace

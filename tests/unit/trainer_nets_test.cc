@@ -4,6 +4,7 @@
 
 #include <torch/torch.h>
 
+#include "pipeline/cpu_features.h"
 #include "trainer/nets/actor_net.h"
 #include "trainer/nets/critic_net.h"
 #include "trainer/nets/image_input.h"
@@ -114,6 +115,7 @@ TEST(TrainerNets, Bf16AutocastOnlyInsideItsScopeAndCloseToFp32) {
   EXPECT_EQ(parse_precision("bf16", "precision"), Precision::bf16);
   EXPECT_EQ(precision_name(Precision::fp32), "fp32");
   EXPECT_THROW(parse_precision("fp16", "precision"), UsageError);
+  EXPECT_EQ(parse_precision("auto", "precision"), cpu_has_native_bf16() ? Precision::bf16 : Precision::fp32);
 }
 
 TEST(TrainerNets, PixelsBecomeNchwInUnitRange) {

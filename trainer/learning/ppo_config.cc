@@ -1,4 +1,5 @@
 #include "trainer/learning/ppo_config.h"
+#include "trainer/nets/precision.h"
 
 #include <algorithm>
 #include <cmath>
@@ -103,9 +104,10 @@ const std::vector<Field>& fields() {
        &PpoConfig::direction, 0, 0, "+x|-x|both"},
       {"max-steps", "max_steps", "N", "step limit per episode (0: the env's default) [ours]", &PpoConfig::max_steps, 0,
        4e9},
-      {"precision", "precision", "fp32|bf16",
-       "actor and critic updates in fp32, or bf16 by CPU autocast (weights stay fp32; rollouts fp32) [ours]",
-       &PpoConfig::precision, 0, 0, "fp32|bf16", true, "fp32", true},
+      {"precision", "precision", "auto|fp32|bf16",
+       "actor and critic updates in fp32, or bf16 by CPU autocast (weights stay fp32; rollouts fp32); auto: bf16 "
+       "where the CPU has native bfloat16 [ours]",
+       &PpoConfig::precision, 0, 0, "auto|fp32|bf16", true, "fp32", true},
       {"realism", "realism", "NAME[:KEY=V,..]",
        "the --realism of the envs, recorded in the checkpoint ('help' lists the profiles)", &PpoConfig::realism, 0, 0,
        nullptr, true, "ideal", true},
@@ -265,7 +267,9 @@ void add_ppo_options(CliArgs& a) {
   a.add_option("env-ids", "K,K,..", "ids of the running `vpf sim --mode env` processes to drive", "0");
   for (const Field& f : fields()) {
     if (is_switch(f)) a.add_switch(f.flag, f.help);
-    else a.add_option(f.flag, f.meta, f.help, text_of(f, d));
+    // The command's precision default is auto (resolved in ppo_options_from); a config
+    // built in code, and an old checkpoint, stay fp32.
+    else a.add_option(f.flag, f.meta, f.help, std::string(f.key) == "precision" ? "auto" : text_of(f, d));
   }
   a.add_option("checkpoint-every", "N", "checkpoint every N PPO episodes (0: only at the end)", "50");
   a.add_option("wait-timeout", "S", "error when an env does not answer within S seconds", "30");
@@ -289,6 +293,7 @@ PpoRunOptions ppo_options_from(const CliArgs& a) {
     }
   }
   c.realism = checked_realism(c.realism);
+  c.precision = precision_name(parse_precision(c.precision, "precision"));  // auto -> what this CPU does best
   if (c.minibatch_size > c.buffer_size)
     throw UsageError("option '--minibatch-size' (" + a.get("minibatch-size") + ") exceeds '--buffer-size' (" +
                      a.get("buffer-size") + ")");

@@ -45,9 +45,10 @@ void add_sl_options(CliArgs& a) {
   a.add_option("seed", "N", "seed of weights, split, shuffling and augmentation [ours]", std::to_string(d.seed));
   a.add_option("memory-format", "channels-last|nchw", "tensor layout for the convolutions [ours: measured]",
                d.channels_last ? "channels-last" : "nchw");
-  a.add_option("precision", "fp32|bf16",
-               "training passes in fp32, or bf16 by CPU autocast (weights stay fp32) [ours: measured, README]",
-               d.precision);
+  a.add_option("precision", "auto|fp32|bf16",
+               "training passes in fp32, or bf16 by CPU autocast (weights stay fp32); auto: bf16 where the CPU "
+               "has native bfloat16 (AVX-512 BF16, AMX) [ours: measured, README]",
+               "auto");
   a.add_option("threads", "N", "CPU threads for libtorch (default: all cores)",
                std::to_string(std::max(1u, std::thread::hardware_concurrency())));
   a.add_option("out", "DIR", "folder for checkpoints and the loss CSV", "out/sl");

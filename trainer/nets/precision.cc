@@ -2,6 +2,7 @@
 
 #include <ATen/autocast_mode.h>
 
+#include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
 
 namespace vpf::trainer {
@@ -9,7 +10,8 @@ namespace vpf::trainer {
 Precision parse_precision(const std::string& text, const std::string& option) {
   if (text == "fp32") return Precision::fp32;
   if (text == "bf16") return Precision::bf16;
-  throw UsageError("option '--" + option + "' must be fp32 or bf16, got '" + text + "'");
+  if (text == "auto") return cpu_has_native_bf16() ? Precision::bf16 : Precision::fp32;
+  throw UsageError("option '--" + option + "' must be auto, fp32 or bf16, got '" + text + "'");
 }
 
 std::string precision_name(Precision p) { return p == Precision::bf16 ? "bf16" : "fp32"; }
