@@ -1,5 +1,4 @@
 #include "pipeline/cli_args.h"
-#include "pipeline/demand.h"
 
 #include <cerrno>
 #include <cmath>
@@ -9,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "pipeline/demand.h"
 #include "pipeline/errors.h"
 #include "pipeline/version.h"
 

@@ -156,8 +156,6 @@ void for_each_in_batch(msg::ObservationBatch& batch, const eprosima::fastdds::dd
     f(batch.observations()[i], id);
   }
 }
-template <class F>
-void for_each_in_batch(NoBatch&, const eprosima::fastdds::dds::SampleInfo&, F&&) {}
 
 // Takes up to `max_samples` from `reader` on loan and calls f(T&, const SampleInfo&) for
 // each one that carries data; returns how many were taken (0: nothing there). A plain type

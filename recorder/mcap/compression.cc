@@ -1,5 +1,4 @@
 #include "recorder/mcap/compression.h"
-#include "pipeline/demand.h"
 
 #include <lz4frame.h>
 #include <zstd.h>
@@ -7,6 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+
+#include "pipeline/demand.h"
 
 namespace vpf::mcap {
 namespace {

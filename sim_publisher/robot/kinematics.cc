@@ -1,8 +1,9 @@
 #include "sim_publisher/robot/kinematics.h"
-#include "pipeline/demand.h"
 
 #include <cmath>
 #include <numbers>
+
+#include "pipeline/demand.h"
 
 namespace vpf::sim {
 namespace {

@@ -1,10 +1,10 @@
 #include "trainer/data/rollout_collector.h"
-#include "pipeline/demand.h"
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
+#include "pipeline/demand.h"
 #include "pipeline/errors.h"
 #include "trainer/data/expert_samples.h"
 #include "trainer/data/path_state_features.h"

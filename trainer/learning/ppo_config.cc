@@ -1,5 +1,4 @@
 #include "trainer/learning/ppo_config.h"
-#include "trainer/nets/precision.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +11,7 @@
 #include "pipeline/errors.h"
 #include "trainer/learning/ppo_rollout.h"
 #include "trainer/learning/realism_option.h"
+#include "trainer/nets/precision.h"
 
 namespace vpf::trainer {
 namespace {
@@ -37,6 +37,7 @@ struct Field {
   bool when_given = true;          // switches
   const char* legacy = nullptr;    // value before the key existed (older checkpoints)
   bool shared_with_sl = false;     // SL has an option of this name too (hybrid routing)
+  const char* command_default = nullptr;  // the command line's default, where it differs from PpoConfig's
 };
 
 const std::vector<Field>& fields() {
@@ -107,7 +108,8 @@ const std::vector<Field>& fields() {
       {"precision", "precision", "auto|fp32|bf16",
        "actor and critic updates in fp32, or bf16 by CPU autocast (weights stay fp32; rollouts fp32); auto: bf16 "
        "where the CPU has native bfloat16 [ours]",
-       &PpoConfig::precision, 0, 0, "auto|fp32|bf16", true, "fp32", true},
+       &PpoConfig::precision, 0, 0, "auto|fp32|bf16", true, "fp32", true,
+       "auto"},  // resolved in ppo_options_from; a config built in code stays fp32
       {"realism", "realism", "NAME[:KEY=V,..]",
        "the --realism of the envs, recorded in the checkpoint ('help' lists the profiles)", &PpoConfig::realism, 0, 0,
        nullptr, true, "ideal", true},
@@ -267,9 +269,7 @@ void add_ppo_options(CliArgs& a) {
   a.add_option("env-ids", "K,K,..", "ids of the running `vpf sim --mode env` processes to drive", "0");
   for (const Field& f : fields()) {
     if (is_switch(f)) a.add_switch(f.flag, f.help);
-    // The command's precision default is auto (resolved in ppo_options_from); a config
-    // built in code, and an old checkpoint, stay fp32.
-    else a.add_option(f.flag, f.meta, f.help, std::string(f.key) == "precision" ? "auto" : text_of(f, d));
+    else a.add_option(f.flag, f.meta, f.help, f.command_default ? f.command_default : text_of(f, d));
   }
   a.add_option("checkpoint-every", "N", "checkpoint every N PPO episodes (0: only at the end)", "50");
   a.add_option("wait-timeout", "S", "error when an env does not answer within S seconds", "30");

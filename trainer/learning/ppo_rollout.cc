@@ -1,9 +1,9 @@
 #include "trainer/learning/ppo_rollout.h"
-#include "pipeline/demand.h"
 
 #include <cstdlib>
 #include <cstring>
 
+#include "pipeline/demand.h"
 #include "trainer/data/expert_samples.h"
 
 namespace vpf::trainer {

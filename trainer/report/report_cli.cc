@@ -10,7 +10,8 @@ std::optional<int> parse_subcommand(CliArgs& cli, const std::vector<std::string>
   try {
     if (!cli.parse(static_cast<int>(argv.size()), argv.data())) return 0;
   } catch (const UsageError& e) {
-    err << cli.command() << ": " << e.what() << "\n" << cli.help_text().substr(0, cli.help_text().find('\n')) << "\n";
+    const std::string help = cli.help_text();
+    err << cli.command() << ": " << e.what() << "\n" << help.substr(0, help.find('\n')) << "\n";  // the usage line
     return 2;
   }
   return std::nullopt;
