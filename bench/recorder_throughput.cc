@@ -179,11 +179,13 @@ int run_subscriber(uint32_t count, uint32_t domain) {
 }
 
 RecordRun record_run(const std::string& bin, const std::string& file, const std::string& compression, bool batch,
-                     const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
+                     bool foxglove, const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   // vpf/observation: the recorder reads its batch topic too and stores single observations.
-  const pid_t recorder = spawn({bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
-                                compression, "--domain", std::to_string(domain), "--quiet"});
+  std::vector<std::string> command = {bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
+                                      compression, "--domain", std::to_string(domain), "--quiet"};
+  if (!foxglove) command.push_back("--no-foxglove");
+  const pid_t recorder = spawn(command);
   RecordRun run;
   const Published published = publish_frames(participant, batch, frames, count, recorder);
   run.obs_per_s = published.obs_per_s, run.cpu = published.cpu;
@@ -196,6 +198,7 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
   bool in_order = true;
   mcap::McapReader reader(file);
   reader.for_each_message([&](const mcap::Message& m) {
+    if (reader.channels().at(m.channel_id).topic != "vpf/observation") return;  // the Foxglove views
     if (m.sequence != expected && in_order)
       std::fprintf(stderr, "%s: message %u has sequence %u\n", file.c_str(), expected, m.sequence);
     in_order &= m.sequence == expected++;
@@ -265,7 +268,7 @@ int main(int argc, char** argv) {
     std::printf("%u observations of %zu bytes (rendered camera frames), files in %s\n", count,
                 sizeof(msg::Observation), dir.c_str());
     const double raw = raw_write_mb_s(base + "_raw.bin", frames, count);
-    std::printf("%-40s %8.0f obs/s %7.1f MB/s\n", "raw fwrite of the same bytes", raw * 1e6 / sizeof(msg::Observation),
+    std::printf("%-50s %8.0f obs/s %7.1f MB/s\n", "raw fwrite of the same bytes", raw * 1e6 / sizeof(msg::Observation),
                 raw);
     bool all_lossless = true;
     auto verdict = [&](const RecordRun& r) {
@@ -275,20 +278,23 @@ int main(int argc, char** argv) {
     for (const bool batch : {false, true}) {
       const char* stream = batch ? "batches of 8" : "one per sample";
       const RecordRun delivered = delivery_run(self, batch, frames, count, domain);
-      std::printf("%-40s %8.0f obs/s %7.1f MB/s  100%% of delivery  %s  %s\n",
+      std::printf("%-50s %8.0f obs/s %7.1f MB/s  100%% of delivery  %s  %s\n",
                   (std::string("delivery to a CallbackReader, ") + stream).c_str(), delivered.obs_per_s,
                   delivered.mb_per_s, verdict(delivered), cpu_text(delivered.cpu, "reader").c_str());
-      for (const std::string compression : {"none", "lz4", "zstd"}) {
+      // The default (Foxglove views on) in every compression; without the views once, for their cost.
+      for (const auto& [compression, foxglove] : std::vector<std::pair<std::string, bool>>{
+               {"none", false}, {"none", true}, {"lz4", true}, {"zstd", true}}) {
         const std::string file = base + "_" + compression + ".mcap";
-        const RecordRun r = record_run(bin, file, compression, batch, frames, count, domain);
-        std::printf("%-40s %8.0f obs/s %7.1f MB/s  %3.0f%% of delivery  %3.0f%% of raw  ratio %.2f  %s  %s\n",
-                    ("vpf record, " + compression + ", " + stream).c_str(), r.obs_per_s, r.mb_per_s,
+        const RecordRun r = record_run(bin, file, compression, batch, foxglove, frames, count, domain);
+        const std::string views = foxglove ? "" : " --no-foxglove";
+        std::printf("%-50s %8.0f obs/s %7.1f MB/s  %3.0f%% of delivery  %3.0f%% of raw  ratio %.2f  %s  %s\n",
+                    ("vpf record, " + compression + views + ", " + stream).c_str(), r.obs_per_s, r.mb_per_s,
                     100 * r.obs_per_s / delivered.obs_per_s, 100 * r.mb_per_s / raw, r.ratio, verdict(r),
                     cpu_text(r.cpu, "recorder").c_str());
-        if (compression == "none" && !batch) {
+        if (compression == "none" && !foxglove && !batch) {
           for (const std::string replay_batch : {"off", "on"}) {
             const RecordRun p = replay_run(bin, file, replay_batch, count, domain + 1);
-            std::printf("%-40s %8.0f obs/s %7.1f MB/s  %s\n",
+            std::printf("%-50s %8.0f obs/s %7.1f MB/s  %s\n",
                         ("vpf replay --max-speed --batch " + replay_batch).c_str(), p.obs_per_s, p.mb_per_s,
                         verdict(p));
           }

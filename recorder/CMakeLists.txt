@@ -10,7 +10,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DI
 add_library(vpf_recorder STATIC
   control.cc observation_batch_cdr.cc raw_topic_reader.cc raw_type.cc record_session.cc replay_session.cc topic_catalog.cc
   recorder_cli.cc ${CMAKE_CURRENT_BINARY_DIR}/idl_schema.cc)
-target_link_libraries(vpf_recorder PUBLIC vpf_pipeline vpf_mcap PRIVATE vpf_warnings)
+target_link_libraries(vpf_recorder PUBLIC vpf_pipeline vpf_mcap PRIVATE vpf_foxglove vpf_warnings)
 
 foreach(command record replay bag)
   add_executable(vpf-${command} ${command}_main.cc)

@@ -8,8 +8,8 @@
 #include "pipeline/command_main.h"
 #include "pipeline/errors.h"
 #include "pipeline/stop.h"
-#include "recorder/record_session.h"
 #include "pipeline/version.h"
+#include "recorder/record_session.h"
 #include "recorder/recorder_cli.h"
 
 // Every message is a heap buffer (12 KB for an image) allocated in the DDS receive thread
@@ -29,7 +29,9 @@ int main(int argc, char** argv) {
     CliArgs args("vpf record",
                  "Record vpf topics to an MCAP file: raw CDR bytes, log/publish time and sequence per message.\n"
                  "  vpf record -o RUN.mcap [--topics a,b | --all] [--compression none|lz4|zstd]\n"
-                 "             [--split-size BYTES | --split-duration S]");
+                 "             [--split-size BYTES | --split-duration S] [--no-foxglove]\n"
+                 "Each observation is also written as Foxglove's RawImage and FrameTransform (open the file in\n"
+                 "Foxglove to see the camera and the TCP's path).");
     add_dds_options(args);
     args.add_option("output,o", "RUN.mcap", "output file (required)");
     args.add_option("topics", "a,b", "topics to record (default: every vpf topic)");
@@ -40,6 +42,9 @@ int main(int argc, char** argv) {
     args.add_option("flush-interval", "S", "write chunks at least this often: a killed recorder loses at most this",
                     "0.5");
     args.add_option("duration", "S", "stop after S seconds (0: until Ctrl-C or a stop command)", "0");
+    args.add_switch("foxglove", "also write each observation as Foxglove's camera image and TCP transform "
+                                "(foxglove/envN/camera, foxglove/envN/tf; the default)");
+    args.add_switch("no-foxglove", "only the vpf topics, as received");
     args.add_switch("quiet", "no summary line");
     if (!args.parse(argc, argv)) return kExitOk;
 
@@ -59,6 +64,9 @@ int main(int argc, char** argv) {
     options.duration_s = args.get_double("duration");
     if (options.flush_interval_s <= 0 || options.split_duration_s < 0 || options.duration_s < 0)
       throw UsageError("--flush-interval must be > 0; --split-duration and --duration >= 0");
+    if (args.get_switch("foxglove") && args.get_switch("no-foxglove"))
+      throw UsageError("give --foxglove or --no-foxglove, not both");
+    options.foxglove = !args.get_switch("no-foxglove");
     options.quiet = args.get_switch("quiet");
 
     install_stop_signals();
@@ -72,7 +80,8 @@ int main(int argc, char** argv) {
                         {"dds_profile", participant.options().participant_profile},
                         {"compression", args.get("compression")},
                         {"flush_interval_s", args.get("flush-interval")},
-                        {"topics", args.has("topics") ? args.get("topics") : "all"}};
+                        {"topics", args.has("topics") ? args.get("topics") : "all"},
+                        {"foxglove_channels", options.foxglove ? "yes" : "no"}};
     if (!options.quiet)
       std::fprintf(stderr, "vpf record: recording %zu topic(s) on domain %u into %s\n", options.topics.size(),
                    participant.options().domain_id, options.output_file.c_str());

@@ -5,15 +5,52 @@
 #include <set>
 #include <thread>
 
+#include "foxglove/observation_views.h"
 #include "pipeline/clock.h"
 #include "pipeline/reader.h"
 #include "pipeline/stop.h"
 #include "pipeline/writer.h"
 #include "recorder/control.h"
+#include "recorder/observation_decoder.h"
 #include "recorder/raw_topic_reader.h"
 
 namespace vpf::recorder {
 namespace {
+
+// The Foxglove view of each recorded observation (foxglove/observation_views.h): its own
+// channels, declared at an environment's first observation in each file.
+class FoxgloveChannels {
+ public:
+  void write(mcap::McapWriter& writer, const RecordedMessage& m) {
+    const msg::Observation* observation = decoder_.decode(m.cdr.data(), m.cdr.size());
+    if (!observation) return;  // not an Observation: the raw channel keeps it as it came
+    const auto [camera, tf] = channels_of(writer, observation->key().env_id());
+    const auto stamp_ns = static_cast<int64_t>(m.publish_time_ns);
+    const auto sequence = static_cast<uint32_t>(m.sequence);
+    const std::vector<uint8_t> image = foxglove::camera_image_cdr(*observation, stamp_ns);
+    writer.write_message(camera, sequence, m.log_time_ns, m.publish_time_ns, image.data(), image.size());
+    const std::vector<uint8_t> pose = foxglove::tcp_transform_cdr(*observation, stamp_ns);
+    writer.write_message(tf, sequence, m.log_time_ns, m.publish_time_ns, pose.data(), pose.size());
+    const std::vector<uint8_t> mount = foxglove::camera_mount_cdr(observation->key().env_id(), stamp_ns);
+    writer.write_message(tf, sequence, m.log_time_ns, m.publish_time_ns, mount.data(), mount.size());
+  }
+
+ private:
+  std::pair<uint16_t, uint16_t> channels_of(mcap::McapWriter& writer, uint32_t env_id) {
+    auto found = channels_.find(env_id);
+    if (found != channels_.end()) return found->second;
+    const std::string& idl = foxglove::schema_text();
+    const uint16_t image_schema = writer.add_schema(foxglove::kRawImageSchema, foxglove::kSchemaEncoding, idl);
+    const uint16_t tf_schema = writer.add_schema(foxglove::kFrameTransformSchema, foxglove::kSchemaEncoding, idl);
+    const std::pair<uint16_t, uint16_t> ids{
+        writer.add_channel(image_schema, foxglove::camera_topic(env_id), foxglove::kMessageEncoding),
+        writer.add_channel(tf_schema, foxglove::transform_topic(env_id), foxglove::kMessageEncoding)};
+    return channels_.emplace(env_id, ids).first->second;
+  }
+
+  ObservationDecoder decoder_;
+  std::map<uint32_t, std::pair<uint16_t, uint16_t>> channels_;  // env id -> (camera, tf)
+};
 
 // One MCAP file of a (possibly split) recording, with every channel declared up front
 // so a file lists its topics even before their first message.
@@ -27,6 +64,7 @@ class RecordingFile {
     for (const TopicInfo* topic : options.topics) {
       const uint16_t schema = writer_->add_schema(topic->type_name, "omgidl", idl_schema_text());
       channels_.push_back(writer_->add_channel(schema, topic->topic, "cdr", {{"dds_type", topic->type_name}}));
+      is_observation_.push_back(options.foxglove && topic->topic == kObservationTopic);
     }
     start_ns_ = steady_clock_ns();
   }
@@ -34,6 +72,7 @@ class RecordingFile {
   void write(const RecordedMessage& m) {
     writer_->write_message(channels_[m.topic_index], static_cast<uint32_t>(m.sequence), m.log_time_ns,
                            m.publish_time_ns, m.cdr.data(), m.cdr.size());
+    if (is_observation_[m.topic_index]) foxglove_.write(*writer_, m);
   }
   void flush() { writer_->flush(); }
   void close(const std::map<std::string, std::string>& episodes) {
@@ -45,9 +84,12 @@ class RecordingFile {
   const std::string& name() const { return file_; }
 
  private:
+  static constexpr const char* kObservationTopic = "vpf/observation";
   std::string file_;
   std::unique_ptr<mcap::McapWriter> writer_;
   std::vector<uint16_t> channels_;
+  std::vector<bool> is_observation_;  // by topic index: gets Foxglove channels too
+  FoxgloveChannels foxglove_;
   int64_t start_ns_ = 0;
 };
 

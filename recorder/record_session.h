@@ -5,7 +5,8 @@
 // topic, so log-time order is the writer's order), publish time = the DDS source
 // timestamp, sequence = the DDS writer's sequence number). Chunks are flushed at least every flush interval,
 // so a killed recorder loses at most that much. Pause/resume/stop arrive on
-// vpf/recorder_control; progress goes out on vpf/recorder_status.
+// vpf/recorder_control; progress goes out on vpf/recorder_status. With `foxglove`, each
+// observation also gets Foxglove channels (foxglove/envN/camera, foxglove/envN/tf).
 
 #include <cstdint>
 #include <map>
@@ -27,6 +28,9 @@ struct RecordOptions {
   double flush_interval_s = 0.5;            // the most a killed recorder may lose
   double duration_s = 0;                    // 0: until SIGINT / SIGTERM / a stop command
   std::map<std::string, std::string> metadata;  // written as the "vpf" metadata record
+  // Also write each observation as Foxglove's camera image and TCP transform
+  // (foxglove/observation_views.h), so that a recording opens in Foxglove with pictures.
+  bool foxglove = true;
   bool quiet = false;
 };
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <thread>
 
+#include "foxglove/observation_views.h"
 #include "pipeline/batch_writer.h"
 #include "pipeline/clock.h"
 #include "pipeline/errors.h"
@@ -14,6 +15,7 @@
 #include "pipeline/writer.h"
 #include "recorder/control.h"
 #include "recorder/mcap/mcap_reader.h"
+#include "recorder/observation_decoder.h"
 #include "recorder/raw_topic_reader.h"
 #include "recorder/raw_type.h"
 #include "recorder/topic_catalog.h"
@@ -24,24 +26,6 @@ namespace {
 struct StopReplay {};  // thrown out of the reader's callback to end playback
 
 // A channel of the file, and the raw writer that plays it.
-// Turns recorded vpf/observation bytes back into messages, for batching. Built once: a
-// generated PubSubType's constructor registers type objects (~70 us, measured with perf).
-class ObservationDecoder {
- public:
-  ObservationDecoder() : payload_(type_.m_typeSize) {}
-  const msg::Observation* decode(const mcap::Message& m) {
-    if (m.size > payload_.max_size) return nullptr;
-    std::memcpy(payload_.data, m.data, m.size);
-    payload_.length = static_cast<uint32_t>(m.size);
-    return type_.deserialize(&payload_, &observation_) ? &observation_ : nullptr;
-  }
-
- private:
-  TopicTraits<msg::Observation>::PubSubType type_;
-  eprosima::fastrtps::rtps::SerializedPayload_t payload_;
-  msg::Observation observation_;
-};
-
 struct PlayedChannel {
   const TopicInfo* topic = nullptr;
   std::unique_ptr<WriterCore> writer;                // raw bytes, as recorded
@@ -65,6 +49,7 @@ std::map<uint16_t, PlayedChannel> open_channels(const ReplayOptions& options, mc
         std::find(options.topics.begin(), options.topics.end(), channel.topic) == options.topics.end())
       continue;
     const TopicInfo* topic = find_topic(channel.topic);
+    if (!topic && foxglove::is_foxglove_topic(channel.topic)) continue;  // a view of vpf/observation
     if (!topic) {
       std::fprintf(stderr, "vpf replay: skipping channel '%s': not a vpf topic\n", channel.topic.c_str());
       continue;
@@ -103,7 +88,7 @@ void wait_for_subscribers(const ReplayOptions& options, std::map<uint16_t, Playe
 // One recorded message onto its channel: raw, or an observation into its batch.
 bool play(PlayedChannel& channel, const mcap::Message& m, RawSample& sample) {
   if (!channel.batches) return channel.writer->write(&sample);
-  const msg::Observation* observation = channel.decoder->decode(m);
+  const msg::Observation* observation = channel.decoder->decode(m.data, m.size);
   if (!observation)
     throw InputError("vpf/observation message at log time " + std::to_string(m.log_time_ns) +
                      " ns is not a valid Observation (" + std::to_string(m.size) + " bytes)");

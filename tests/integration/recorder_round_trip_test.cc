@@ -77,7 +77,8 @@ TEST(RecorderRoundTrip, RecordReplayRecordIsByteIdentical) {
   // A reader nobody on this project wrote: @mcap/core (indexed reader, CRCs checked).
   const std::string checker = mcap::prepare_checker();
   ASSERT_FALSE(checker.empty());
-  const size_t channels = 10, messages = a.size();  // every data topic of the catalogue, written to or not
+  // Every data topic of the catalogue, written to or not, and the two Foxglove channels of env 0.
+  const size_t channels = 12, messages = a.size();
   const mcap::Shell check = mcap::run("node '" + checker + "' '" + first + "' --expect-messages " +
                                       std::to_string(messages) + " --expect-channels " + std::to_string(channels) +
                                       " --expect-schemas " + std::to_string(channels));

@@ -1,26 +1,37 @@
 // Independent check of an MCAP file with the format's reference TypeScript reader
-// (@mcap/core McapIndexedReader): reads the summary (summary CRC checked), then every
-// message through the chunk and message indexes with chunk CRC validation on.
+// (@mcap/core McapIndexedReader over @mcap/nodejs's file reader): reads the summary
+// (summary CRC checked), then every message through the chunk and message indexes with
+// chunk CRC validation on, and decodes every message of every channel against its schema
+// the way Foxglove does: OMG IDL schemas parsed by @foxglove/omgidl-parser, CDR messages
+// read by @foxglove/omgidl-serialization.
 //
-//   node check_mcap.mjs FILE --expect-messages N --expect-channels C --expect-schemas S
+//   node check_mcap.mjs FILE [--expect-messages N] [--expect-channels C] [--expect-schemas S]
+//                            [--first-json TOPIC]... [--no-decode]
 //
-// Exits 0 only when the file reads cleanly and every given count matches; otherwise
-// prints what differed (or the reader's error) and exits 1. Usage errors exit 2.
+// --no-decode checks the container alone (for files of synthetic payloads).
+// Prints one line per channel (topic, schema, messages decoded). --first-json prints the
+// first decoded message of TOPIC as one line "first TOPIC: JSON" (a byte array as
+// {"length": n, "sum": s}), for tests to compare with what was recorded.
+// Exits 0 only when the file reads cleanly, every message decodes and every given count
+// matches; otherwise prints what differed (or the reader's error) and exits 1. Usage errors exit 2.
 import { open } from "node:fs/promises";
 import { McapIndexedReader } from "@mcap/core";
+import { FileHandleReadable } from "@mcap/nodejs";
+import { parseIDL } from "@foxglove/omgidl-parser";
+import { MessageReader } from "@foxglove/omgidl-serialization";
 import { decompress as zstdDecompress } from "fzstd";
 import lz4 from "lz4js";
 
 function usage(message) {
   console.error(`check_mcap: ${message}`);
   console.error(
-    "usage: node check_mcap.mjs FILE [--expect-messages N] [--expect-channels C] [--expect-schemas S]",
+    "usage: node check_mcap.mjs FILE [--expect-messages N] [--expect-channels C] [--expect-schemas S] [--first-json TOPIC] [--no-decode]",
   );
   process.exit(2);
 }
 
 function parseArgs(argv) {
-  const args = { file: undefined, expect: {} };
+  const args = { file: undefined, expect: {}, firstJson: new Set(), decode: true };
   const flags = {
     "--expect-messages": "messages",
     "--expect-channels": "channels",
@@ -28,7 +39,13 @@ function parseArgs(argv) {
   };
   for (let i = 0; i < argv.length; ++i) {
     const name = flags[argv[i]];
-    if (name !== undefined) {
+    if (argv[i] === "--no-decode") {
+      args.decode = false;
+    } else if (argv[i] === "--first-json") {
+      const topic = argv[++i];
+      if (topic === undefined) usage("--first-json needs a topic");
+      args.firstJson.add(topic);
+    } else if (name !== undefined) {
       const value = argv[++i];
       if (value === undefined || !/^\d+$/.test(value)) usage(`${argv[i - 1]} needs a count`);
       args.expect[name] = Number(value);
@@ -44,19 +61,34 @@ function parseArgs(argv) {
   return args;
 }
 
-// IReadable over a file handle: the reader asks for byte ranges, as it would over HTTP.
-function fileReadable(handle, sizeBytes) {
-  return {
-    size: async () => BigInt(sizeBytes),
-    read: async (offset, length) => {
-      const buffer = new Uint8Array(Number(length));
-      const { bytesRead } = await handle.read(buffer, 0, buffer.length, Number(offset));
-      if (bytesRead !== buffer.length) {
-        throw new Error(`short read at offset ${offset}: ${bytesRead} of ${length} bytes`);
-      }
-      return buffer;
-    },
-  };
+// A decoder per channel, from its schema: "omgidl" schemas (OMG IDL text) with "cdr"
+// messages, as Foxglove reads them. Another encoding is an error: vpf writes no other.
+function channelDecoder(channel, schema) {
+  if (schema === undefined) throw new Error(`channel ${channel.topic} has no schema`);
+  if (schema.encoding !== "omgidl" || channel.messageEncoding !== "cdr") {
+    throw new Error(`channel ${channel.topic}: schema encoding ${schema.encoding}, message encoding ` +
+      `${channel.messageEncoding}; expected omgidl and cdr`);
+  }
+  let definitions;
+  try {
+    definitions = parseIDL(new TextDecoder().decode(schema.data));
+  } catch (error) {
+    throw new Error(`schema ${schema.name} of channel ${channel.topic} is not valid OMG IDL: ${error.message}`);
+  }
+  return new MessageReader(schema.name, definitions);
+}
+
+// JSON of a decoded message; byte arrays shortened to their length and sum.
+function summarised(value) {
+  return JSON.stringify(value, (key, v) => {
+    if (typeof v === "bigint") return v.toString();
+    if (ArrayBuffer.isView(v)) {
+      let sum = 0;
+      for (const x of v) sum += Number(x);
+      return { length: v.length, sum };
+    }
+    return v;
+  });
 }
 
 const decompressHandlers = {
@@ -77,20 +109,40 @@ async function main() {
   const args = parseArgs(process.argv.slice(2));
   const handle = await open(args.file, "r");
   try {
-    const { size } = await handle.stat();
     const reader = await McapIndexedReader.Initialize({
-      readable: fileReadable(handle, size),
+      readable: new FileHandleReadable(handle),
       decompressHandlers,
     });
+    const decoders = new Map();
+    if (args.decode) {
+      for (const [id, channel] of reader.channelsById) {
+        decoders.set(id, channelDecoder(channel, reader.schemasById.get(channel.schemaId)));
+      }
+    }
+    const decodedPerChannel = new Map();
     let messages = 0;
     let previousLogTime = -1n;
     for await (const message of reader.readMessages({ validateCrcs: true })) {
-      if (!reader.channelsById.has(message.channelId)) {
-        throw new Error(`message on unknown channel ${message.channelId}`);
-      }
+      const channel = reader.channelsById.get(message.channelId);
+      if (channel === undefined) throw new Error(`message on unknown channel ${message.channelId}`);
       if (message.logTime < previousLogTime) throw new Error("messages out of log-time order");
       previousLogTime = message.logTime;
+      let decoded;
+      try {
+        if (args.decode) decoded = decoders.get(message.channelId).readMessage(message.data);
+      } catch (error) {
+        throw new Error(`${channel.topic} message ${message.sequence} at log time ${message.logTime} does not ` +
+          `decode as ${reader.schemasById.get(channel.schemaId).name}: ${error.message}`);
+      }
+      const count = decodedPerChannel.get(message.channelId) ?? 0;
+      if (count === 0 && args.firstJson.has(channel.topic)) console.log(`first ${channel.topic}: ${summarised(decoded)}`);
+      decodedPerChannel.set(message.channelId, count + 1);
       ++messages;
+    }
+    for (const [id, channel] of reader.channelsById) {
+      const schema = reader.schemasById.get(channel.schemaId);
+      const verb = args.decode ? "decoded" : "read";
+      console.log(`channel ${channel.topic} schema ${schema?.name ?? "(none)"}: ${decodedPerChannel.get(id) ?? 0} messages ${verb}`);
     }
     const found = {
       messages,

@@ -60,7 +60,7 @@ TEST(McapJsReader, ReferenceTypeScriptReaderReadsEveryCompression) {
     const std::string file = dir.file("run_" + (name.empty() ? std::string("none") : name) + ".mcap");
     write_recording(file, c);
     Shell check = run("node '" + checker + "' '" + file +
-                    "' --expect-messages 606 --expect-channels 3 --expect-schemas 2");
+                    "' --expect-messages 606 --expect-channels 3 --expect-schemas 2 --no-decode");
     EXPECT_EQ(check.exit_code, 0) << check.output;
     std::printf("%s", check.output.c_str());
   }
@@ -72,7 +72,7 @@ TEST(McapJsReader, CheckerRejectsWrongCountsAndCorruptChunks) {
   testing::ScratchDir dir("js_bad");
   const std::string file = dir.file("run.mcap");
   write_recording(file, Compression::none);
-  Shell wrong = run("node '" + checker + "' '" + file + "' --expect-messages 605");
+  Shell wrong = run("node '" + checker + "' '" + file + "' --expect-messages 605 --no-decode");
   EXPECT_EQ(wrong.exit_code, 1) << wrong.output;
 
   // One flipped byte inside the first chunk's records: the chunk CRC must catch it.
@@ -82,7 +82,7 @@ TEST(McapJsReader, CheckerRejectsWrongCountsAndCorruptChunks) {
   bytes[chunk.offset + chunk.length - 100] ^= 0x40;
   const std::string corrupt = dir.file("corrupt.mcap");
   testing::write_bytes(corrupt, bytes);
-  Shell bad = run("node '" + checker + "' '" + corrupt + "'");
+  Shell bad = run("node '" + checker + "' '" + corrupt + "' --no-decode");
   EXPECT_NE(bad.exit_code, 0) << bad.output;
   EXPECT_NE(bad.output.find("CRC"), std::string::npos) << bad.output;
 }
@@ -100,7 +100,7 @@ TEST(McapJsReader, RecoveredFileIsValidForTheReferenceReader) {
   RecoverResult result = recover(cut, fixed);
   ASSERT_GT(result.messages, 100u);
   Shell check = run("node '" + checker + "' '" + fixed + "' --expect-messages " +
-                    std::to_string(result.messages) + " --expect-channels 3 --expect-schemas 2");
+                    std::to_string(result.messages) + " --expect-channels 3 --expect-schemas 2 --no-decode");
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 
