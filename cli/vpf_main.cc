@@ -31,6 +31,7 @@ constexpr KnownCommand kCommands[] = {
     {"record", "record topics to an MCAP file"},
     {"replay", "play an MCAP recording back onto DDS"},
     {"bag", "inspect or recover MCAP recordings"},
+    {"bridge", "serve the live topics to Foxglove (WebSocket, ws://HOST:8765): camera, TCP pose, every topic"},
     {"train", "supervised, PPO and hybrid training from DDS streams"},
     {"eval", "evaluate a policy closed loop (Table IV statistics)"},
     {"demo", "the whole method end to end: collect, SL-only vs hybrid, evaluate, Table IV"},

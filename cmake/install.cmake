@@ -1,14 +1,14 @@
 # `cmake --install` (GNUInstallDirs) and the Debian packages (`cpack -G DEB` in the build folder).
 # Two components:
 #  - gateway: what the robot PC needs, no libtorch: vpf-gateway, the `vpf` umbrella, the RSI
-#    controller emulator (dry runs), the KRL export and the monitor; the DDS profiles, the example gateway.yaml, the robot side
+#    controller emulator (dry runs), the KRL export, the monitor and the Foxglove bridge; the DDS profiles, the example gateway.yaml, the robot side
 #    (robot_gateway/kuka/), the DDS Security script and the systemd unit of docs/gateway.md.
 #  - full: the simulation, recorder, trainer, evaluation and demo (needs the gateway package).
 #  - dev: the CMake package for other projects (below).
 # Data go to share/vpf, where the programs look for them beside their bin/ (pipeline/data_paths.h).
 set(VPF_DATA_DESTINATION ${CMAKE_INSTALL_DATADIR}/vpf)
 
-set(vpf_gateway_programs vpf vpf-gateway vpf-rsi-emulator vpf-export vpf-monitor)
+set(vpf_gateway_programs vpf vpf-gateway vpf-rsi-emulator vpf-export vpf-monitor vpf-bridge)
 set(vpf_full_programs)
 foreach(program vpf-sim vpf-farm vpf-record vpf-replay vpf-bag vpf-train vpf-eval vpf-demo)
   if(TARGET ${program})   # the trainer's are absent in a VPF_WITH_TORCH=OFF build

@@ -23,5 +23,15 @@ file(READ ${VPF_FOXGLOVE_IDL} VPF_FOXGLOVE_IDL_TEXT)
 configure_file(schema_text.cc.in ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cc @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${VPF_FOXGLOVE_IDL})
 
-add_library(vpf_foxglove STATIC observation_views.cc ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cc)
-target_link_libraries(vpf_foxglove PUBLIC vpf_idl vpf_root_includes PRIVATE vpf_foxglove_types vpf_warnings)
+# The views and the WebSocket protocol's messages: pure code, no sockets.
+add_library(vpf_foxglove STATIC observation_views.cc ws_protocol.cc ${CMAKE_CURRENT_BINARY_DIR}/schema_text.cc)
+target_link_libraries(vpf_foxglove PUBLIC vpf_idl vpf_foxglove_types vpf_root_includes PRIVATE vpf_json vpf_warnings)
+
+# The Foxglove WebSocket server (Boost.Beast, header-only) and `vpf bridge`.
+find_package(Boost 1.74 REQUIRED)
+add_library(vpf_foxglove_ws STATIC ws_server.cc)
+target_link_libraries(vpf_foxglove_ws PUBLIC vpf_foxglove PRIVATE Boost::boost vpf_pipeline Threads::Threads vpf_warnings)
+add_library(vpf_bridge STATIC bridge.cc)
+target_link_libraries(vpf_bridge PUBLIC vpf_foxglove_ws vpf_recorder PRIVATE vpf_warnings)
+add_executable(vpf-bridge bridge_main.cc)
+target_link_libraries(vpf-bridge PRIVATE vpf_bridge vpf_cli vpf_warnings)

@@ -17,6 +17,7 @@ PACKAGES=(
   libyaml-cpp-dev                                           # gateway.yaml
   nlohmann-json3-dev                                        # every JSON file and --json output
   libcli11-dev                                              # command lines (pipeline/cli_args.h)
+  libboost-dev                                              # Boost.Beast: the Foxglove WebSocket server (vpf bridge)
 )
 # `scripts/setup.sh bench`: also what the benchmarks compare against (not needed to build).
 if [ "${1:-}" = bench ]; then

@@ -17,6 +17,9 @@ foreach(test_source ${VPF_UNIT_TESTS})
     # the two sides it compares; the trainer's tests render their images with the sim
     target_link_libraries(vpf_${test_name} PRIVATE vpf_sim)
   endif()
+  if(test_lib STREQUAL "foxglove")   # checks the frames' rotations with Eigen
+    target_link_libraries(vpf_${test_name} PRIVATE Eigen3::Eigen)
+  endif()
   target_compile_definitions(vpf_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(vpf_${test_name} DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -23,7 +23,7 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
                              VPF_BUILD_DIR="${CMAKE_BINARY_DIR}" VPF_CMAKE_COMMAND="${CMAKE_COMMAND}"
                              VPF_TEST_ENV_DRIVER="$<TARGET_FILE:vpf_test_env_driver>")
   # The processes under test must be built first.
-  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-farm vpf-monitor vpf-record vpf-replay vpf-bag vpf_test_env_driver)
+  add_dependencies(vpf_it_${test_name} vpf vpf-sim vpf-farm vpf-monitor vpf-record vpf-replay vpf-bag vpf-bridge vpf_test_env_driver)
   if(VPF_BUILD_BENCH)   # defined later (bench/ comes after tests/); some tests run it
     add_dependencies(vpf_it_${test_name} vpf_bench_observation_delivery)
   endif()
