@@ -35,3 +35,15 @@ if(NOT VPF_SIM_LIBS_ONLY)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_consumer_test.sh ${CMAKE_BINARY_DIR} 222)
   set_tests_properties(Package.AnOutsideProjectBuildsANodeThatReceivesTheSim PROPERTIES LABELS integration TIMEOUT 300)
 endif()
+
+# Every option the README's command lines show exists in that command's --help.
+if(NOT VPF_SIM_LIBS_ONLY AND VPF_WITH_TORCH)   # the README runs vpf train and vpf eval
+  add_test(NAME Docs.EveryReadmeOptionIsInHelp
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_options/check_readme_options.sh
+                   $<TARGET_FILE:vpf> ${CMAKE_SOURCE_DIR}/README.md)
+  add_test(NAME Docs.ReadmeOptionCheckCatchesAMadeUpOption
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_options/check_readme_options.sh
+                   --self-test $<TARGET_FILE:vpf>)
+  set_tests_properties(Docs.EveryReadmeOptionIsInHelp Docs.ReadmeOptionCheckCatchesAMadeUpOption
+                       PROPERTIES LABELS unit TIMEOUT 120)
+endif()
