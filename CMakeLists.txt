@@ -4,7 +4,7 @@ project(vpf VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 # vpf: camera-guided path following for industrial robots, every byte over DDS.
-# Layout (see DESIGN.md): idl/ -> generated topic types; pipeline/ -> DDS layer;
+# Layout (docs/reference.md): idl/ -> generated topic types; pipeline/ -> DDS layer;
 # sim_publisher/ -> Bullet world; monitor/ -> live view; cli/ -> the `vpf` umbrella.
 
 set(CMAKE_CXX_STANDARD 20)
@@ -100,6 +100,7 @@ endif()
 
 if(NOT VPF_SIM_LIBS_ONLY)
   include(cmake/install.cmake)
+  include(cmake/man_pages.cmake)
 endif()
 
 if(VPF_BUILD_TESTS)

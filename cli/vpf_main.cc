@@ -52,7 +52,9 @@ void print_help(const fs::path& dir) {
     bool built = fs::exists(dir / (std::string("vpf-") + command.name));
     std::printf("  %-10s %s%s\n", command.name, command.summary, built ? "" : "  [not built]");
   }
-  std::printf("\nDDS: every command takes --domain N (or VPF_DOMAIN) and --dds-profile NAME.\n");
+  std::printf("\noptions:\n  -h, --help     this list\n  --version      the version and git revision\n");
+  std::printf("\nDDS: every command that joins DDS (all but bag, export and rsi-emulator) takes --domain N (or\n"
+              "VPF_DOMAIN) and --dds-profile NAME. Most take --config FILE (options from a file; --print-config).\n");
 }
 
 }  // namespace

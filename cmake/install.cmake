@@ -38,8 +38,9 @@ set_target_properties(vpf_data_paths PROPERTIES EXPORT_NAME data_paths)
 set_target_properties(vpf_root_includes PROPERTIES EXPORT_NAME includes)
 set_target_properties(vpf_version PROPERTIES EXPORT_NAME version)
 set_target_properties(vpf_cli PROPERTIES EXPORT_NAME cli)
+set_target_properties(vpf_log PROPERTIES EXPORT_NAME log)
 set_target_properties(vpf_warnings PROPERTIES EXPORT_NAME build_warnings)  # a static library's private link
-install(TARGETS vpf_idl vpf_pipeline vpf_json vpf_cli vpf_data_paths vpf_version vpf_root_includes vpf_warnings
+install(TARGETS vpf_idl vpf_pipeline vpf_json vpf_cli vpf_log vpf_data_paths vpf_version vpf_root_includes vpf_warnings
         EXPORT vpfTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY pipeline/ DESTINATION include/vpf/pipeline COMPONENT dev FILES_MATCHING PATTERN "*.h")
 install(DIRECTORY ${CMAKE_BINARY_DIR}/idl/generated/idl/ DESTINATION include/vpf/idl COMPONENT dev

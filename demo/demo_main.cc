@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     args.add_option("first-seed", "S",
                     "first training seed: seeds S .. S+K-1, to extend a study without redoing its first seeds", "1");
     args.add_option("domain", "N", "DDS domain of every child (or VPF_DOMAIN)", env_domain ? env_domain : "42");
-    args.add_option("threads", "N", "libtorch threads of the trainers (default: all cores)",
+    args.add_option("threads", "N", "libtorch threads of the trainers (the default is this machine's core count)",
                     std::to_string(std::max(1u, std::thread::hardware_concurrency())));
     args.add_option("sl-half-epochs", "N", "SL-only trains 2N epochs, the hybrid starts PPO at epoch N (0: the profile's)", "0");
     args.add_option("ppo-epochs", "M", "PPO episodes of the hybrid (0: the profile's)", "0");
@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
     args.add_option("recipe", "auto|paper|general|paper-fixed",
                     "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
-                    "generated path per episode, randomised workbenches and corrective samples (README, Variants); auto: "
+                    "generated path per episode, randomised workbenches and corrective samples (docs/variants.md); auto: "
                     "general in the ideal cell, paper under --realism (where general was measured to fail); paper-fixed: "
                     "paper with the paper's fixed camera heading, workbench-frame actions and the previous step's "
                     "direction as the actor's cue (README, Which way is forward?)",

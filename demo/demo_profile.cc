@@ -143,7 +143,7 @@ void set_recipe(DemoProfile& p, const std::string& recipe) {
     p.collect_episodes = 2;
   }
   if (recipe == "general") {
-    // Measured (README, Variants; one seed, ideal cell): randomised + corrective SL-16 completed
+    // Measured (docs/variants.md; one seed, ideal cell): randomised + corrective SL-16 completed
     // 38/40 runs on unseen workbenches against 24/40 for the drawn-bench recipe, and matched
     // SL-48 on the drawn bench. The corrective samples double the pairs (and SL's time).
     p.collect_sim_args = {"--randomise", "--corrective", "1"};

@@ -30,7 +30,7 @@ target_link_libraries(vpf_foxglove PUBLIC vpf_idl vpf_foxglove_types vpf_root_in
 # The Foxglove WebSocket server (Boost.Beast, header-only) and `vpf bridge`.
 find_package(Boost 1.74 REQUIRED)
 add_library(vpf_foxglove_ws STATIC ws_server.cc)
-target_link_libraries(vpf_foxglove_ws PUBLIC vpf_foxglove PRIVATE Boost::boost vpf_pipeline Threads::Threads vpf_warnings)
+target_link_libraries(vpf_foxglove_ws PUBLIC vpf_foxglove PRIVATE Boost::boost vpf_pipeline vpf_log Threads::Threads vpf_warnings)
 add_library(vpf_bridge STATIC bridge.cc)
 target_link_libraries(vpf_bridge PUBLIC vpf_foxglove_ws vpf_recorder PRIVATE vpf_warnings)
 add_executable(vpf-bridge bridge_main.cc)

@@ -1,12 +1,12 @@
 #include "foxglove/bridge.h"
 
-#include <cstdio>
 #include <deque>
 #include <map>
 #include <memory>
 
 #include "foxglove/observation_views.h"
 #include "pipeline/clock.h"
+#include "pipeline/log.h"
 #include "pipeline/stop.h"
 #include "recorder/observation_decoder.h"
 #include "recorder/raw_topic_reader.h"
@@ -54,11 +54,10 @@ class ObservationViews {
   std::map<uint32_t, std::pair<uint32_t, uint32_t>> channels_;  // env id -> (camera, tf)
 };
 
-void print_status(const FoxgloveServer& server, uint64_t received) {
+void log_status(const FoxgloveServer& server, uint64_t received) {
   const ServerStats s = server.stats();
-  std::fprintf(stderr, "vpf bridge: %llu client(s) connected, %llu DDS samples in, %llu messages sent, %llu dropped\n",
-               static_cast<unsigned long long>(s.clients_now), static_cast<unsigned long long>(received),
-               static_cast<unsigned long long>(s.messages_sent), static_cast<unsigned long long>(s.messages_dropped));
+  log_info(std::to_string(s.clients_now) + " client(s) connected, " + std::to_string(received) + " DDS samples in, " +
+           std::to_string(s.messages_sent) + " messages sent, " + std::to_string(s.messages_dropped) + " dropped");
 }
 
 }  // namespace
@@ -98,7 +97,7 @@ BridgeSummary run_bridge(const BridgeOptions& options, Participant& participant,
     batch.clear();
     const int64_t now_ns = steady_clock_ns();
     if (options.status_interval_s > 0 && (now_ns - last_status_ns) * 1e-9 >= options.status_interval_s) {
-      print_status(server, summary.samples_received);
+      log_status(server, summary.samples_received);
       last_status_ns = now_ns;
     }
   }

@@ -27,22 +27,20 @@ int main(int argc, char** argv) {
     args.add_option("duration", "S", "stop after S seconds (0: until Ctrl-C)", "0");
     args.add_option("status-interval", "S", "print a status line this often (0: never)", "10");
     args.add_switch("quiet", "no start, status or summary lines");
+    args.set_range("port", 0, 65535);
+    args.set_range("client-queue", 0.001, 1e6);
+    args.set_range("duration", 0, 1e9);
+    args.set_range("status-interval", 0, 1e9);
     if (!args.parse(argc, argv)) return kExitOk;
 
     foxglove::BridgeOptions options;
-    const uint64_t port = args.get_uint("port");
-    if (port > 65535) throw UsageError("option '--port' must be 0..65535; got " + args.get("port"));
-    options.server.port = static_cast<uint16_t>(port);
+    options.server.port = static_cast<uint16_t>(args.get_uint("port"));
     options.server.address = args.get("address");
-    const double queue_mb = args.get_double("client-queue");
-    if (queue_mb <= 0) throw UsageError("option '--client-queue' must be > 0 MB");
-    options.server.client_queue_bytes = static_cast<size_t>(queue_mb * (1 << 20));
+    options.server.client_queue_bytes = static_cast<size_t>(args.get_double("client-queue") * (1 << 20));
     options.topics = recorder::parse_topic_list(args.get("topics"));
     options.foxglove_views = !args.get_switch("no-foxglove");
     options.duration_s = args.get_double("duration");
     options.status_interval_s = args.get_double("status-interval");
-    if (options.duration_s < 0 || options.status_interval_s < 0)
-      throw UsageError("--duration and --status-interval must be >= 0");
     const bool quiet = args.get_switch("quiet");
     if (quiet) options.status_interval_s = 0;
 

@@ -18,6 +18,7 @@
 
 #include "pipeline/clock.h"
 #include "pipeline/errors.h"
+#include "pipeline/log.h"
 
 namespace vpf::foxglove {
 
@@ -136,13 +137,22 @@ class Session : public std::enable_shared_from_this<Session> {
     }));
     ws_.async_accept(request_, [self = shared_from_this()](beast::error_code error) {
       if (error) return;
+      self->peer_ = self->peer_name();
+      log_info("client " + self->peer_ + " connected");
       self->open_ = true;
       self->server_.session_ready(self);
       self->read_next();
     });
   }
 
+  std::string peer_name() {
+    beast::error_code error;
+    const tcp::endpoint peer = beast::get_lowest_layer(ws_).socket().remote_endpoint(error);
+    return error ? "?" : peer.address().to_string() + ":" + std::to_string(peer.port());
+  }
+
   void reject(http::status status, const std::string& body) {
+    log_debug("refused a client (" + std::to_string(static_cast<int>(status)) + "): " + body.substr(0, body.find('\n')));
     auto response = std::make_shared<http::response<http::string_body>>(status, request_.version());
     response->set(http::field::content_type, "text/plain");
     response->keep_alive(false);
@@ -161,6 +171,7 @@ class Session : public std::enable_shared_from_this<Session> {
 
   void on_read(beast::error_code error) {
     if (error) {  // closed by the client, or the connection broke
+      log_info("client " + peer_ + " disconnected (" + error.message() + ")");
       open_ = false;
       server_.session_closed(this);
       return;
@@ -201,6 +212,7 @@ class Session : public std::enable_shared_from_this<Session> {
       return;
     }
     subscription_by_channel_[s.channel_id] = s.id;
+    log_debug("client " + peer_ + " subscribed to channel " + std::to_string(s.channel_id));
   }
 
   void remove_subscription(uint32_t subscription_id) {
@@ -223,7 +235,8 @@ class Session : public std::enable_shared_from_this<Session> {
   void enqueue(Frame frame, bool droppable) {
     if (!open_) return;
     if (droppable && queued_bytes_ + frame.size() > server_.options().client_queue_bytes) {
-      server_.dropped.fetch_add(1);
+      if (server_.dropped.fetch_add(1) == 0)
+        log_warning("client " + peer_ + " reads more slowly than the data comes: dropping messages (counted)");
       return;
     }
     if (frame.binary) server_.sent.fetch_add(1);
@@ -259,6 +272,7 @@ class Session : public std::enable_shared_from_this<Session> {
   beast::flat_buffer buffer_;
   http::request<http::string_body> request_;
   bool open_ = false;  // I/O thread only, as are the queue and its size
+  std::string peer_ = "?";
   std::deque<Frame> queue_;
   size_t queued_bytes_ = 0;
   mutable std::mutex subscriptions_mutex_;

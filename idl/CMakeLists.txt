@@ -21,6 +21,6 @@ add_library(vpf_idl STATIC ${VPF_IDL_SOURCES})
 target_include_directories(vpf_idl SYSTEM PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
                                                 $<INSTALL_INTERFACE:include/vpf>)
 target_link_libraries(vpf_idl PUBLIC fastrtps fastcdr)
-# The IDL text itself is the MCAP schema of every channel (recorder issue).
+# The IDL text itself is the MCAP schema of every channel (recorder/topic_catalog.h).
 target_compile_definitions(vpf_idl PUBLIC $<BUILD_INTERFACE:VPF_IDL_FILE="${VPF_IDL}">
                                           $<INSTALL_INTERFACE:VPF_IDL_FILE="$<INSTALL_PREFIX>/share/vpf/idl/vpf_topics.idl">)

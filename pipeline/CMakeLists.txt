@@ -15,7 +15,10 @@ find_package(CLI11 2.1 REQUIRED)
 add_library(vpf_version STATIC version.cc)
 target_link_libraries(vpf_version PUBLIC vpf_root_includes PRIVATE vpf_warnings)
 target_compile_definitions(vpf_version PRIVATE VPF_VERSION="${PROJECT_VERSION}" VPF_GIT_REVISION="${VPF_GIT_REVISION}")
+# Log lines with levels and timestamps (--verbose / --quiet of every command).
+add_library(vpf_log STATIC log.cc)
+target_link_libraries(vpf_log PUBLIC vpf_root_includes PRIVATE vpf_warnings)
 # vpf_cli: also for the torch-free report tools, which need no DDS.
 add_library(vpf_cli STATIC cli_args.cc)
-target_link_libraries(vpf_cli PUBLIC vpf_root_includes vpf_version PRIVATE CLI11::CLI11 vpf_warnings)
+target_link_libraries(vpf_cli PUBLIC vpf_root_includes vpf_version vpf_log PRIVATE CLI11::CLI11 vpf_warnings)
 target_link_libraries(vpf_pipeline PUBLIC vpf_cli)

@@ -1,5 +1,5 @@
 #pragma once
-// Two kinds of failure (STYLE.md): bad user input throws one of these with a message
+// Two kinds of failure: bad user input throws one of these with a message
 // that names what and where; a broken internal invariant aborts.
 
 #include <stdexcept>

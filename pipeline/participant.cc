@@ -5,9 +5,11 @@
 #include <set>
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
 #include <fastrtps/types/TypesBase.h>
 
 #include "pipeline/errors.h"
+#include "pipeline/log.h"
 
 namespace vpf {
 
@@ -42,6 +44,8 @@ Participant::Participant(const DdsOptions& options) : options_(options) {
   const bool own_file = !options_.profiles_file.empty() && options_.profiles_file != defaults;
   if (!own_file || std::filesystem::exists(defaults)) load_profiles_once(defaults);
   if (own_file) load_profiles_once(options_.profiles_file);
+  // --verbose: Fast DDS's warnings and notes too (its default is errors only).
+  if (log_enabled(LogLevel::debug)) dds::Log::SetVerbosity(dds::Log::Kind::Info);
   auto* factory = dds::DomainParticipantFactory::get_instance();
   dds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options_.participant_profile, qos) != ReturnCode_t::RETCODE_OK)

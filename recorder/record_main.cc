@@ -46,12 +46,13 @@ int main(int argc, char** argv) {
                                 "(foxglove/envN/camera, foxglove/envN/tf; the default)");
     args.add_switch("no-foxglove", "only the vpf topics, as received");
     args.add_switch("quiet", "no summary line");
+    args.set_exclusive({"topics", "all"});
+    args.set_exclusive({"foxglove", "no-foxglove"});
     if (!args.parse(argc, argv)) return kExitOk;
 
     recorder::RecordOptions options;
     options.output_file = args.get("output");
     if (options.output_file.empty()) throw UsageError("an output file is required: -o RUN.mcap");
-    if (args.has("topics") && args.get_switch("all")) throw UsageError("give --topics or --all, not both");
     options.topics = recorder::parse_topic_list(args.get("topics"));
     try {
       options.compression = mcap::compression_from_name(args.get("compression"));
@@ -64,8 +65,6 @@ int main(int argc, char** argv) {
     options.duration_s = args.get_double("duration");
     if (options.flush_interval_s <= 0 || options.split_duration_s < 0 || options.duration_s < 0)
       throw UsageError("--flush-interval must be > 0; --split-duration and --duration >= 0");
-    if (args.get_switch("foxglove") && args.get_switch("no-foxglove"))
-      throw UsageError("give --foxglove or --no-foxglove, not both");
     options.foxglove = !args.get_switch("no-foxglove");
     options.quiet = args.get_switch("quiet");
 

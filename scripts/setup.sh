@@ -18,6 +18,7 @@ PACKAGES=(
   nlohmann-json3-dev                                        # every JSON file and --json output
   libcli11-dev                                              # command lines (pipeline/cli_args.h)
   libboost-dev                                              # Boost.Beast: the Foxglove WebSocket server (vpf bridge)
+  help2man man-db                                           # man pages from --help, and man to check them
 )
 # `scripts/setup.sh bench`: also what the benchmarks compare against (not needed to build).
 if [ "${1:-}" = bench ]; then

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The variants table of the README ("Variants (beyond the paper)"): the paper's two methods and our
+# The variants table of docs/variants.md: the paper's two methods and our
 # variants, each trained here at one reduced budget and evaluated closed loop on the test
 # path and three paths no policy trained on, on the drawn workbench and on randomised
 # workbenches (seeds no training episode used) with camera noise.

@@ -47,3 +47,21 @@ if(NOT VPF_SIM_LIBS_ONLY AND VPF_WITH_TORCH)   # the README runs vpf train and v
   set_tests_properties(Docs.EveryReadmeOptionIsInHelp Docs.ReadmeOptionCheckCatchesAMadeUpOption
                        PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# bash completion: commands, subcommands and options as each command's --help lists them.
+if(NOT VPF_SIM_LIBS_ONLY AND VPF_WITH_TORCH)   # it completes vpf train and vpf eval too
+  add_test(NAME Completion.BashCompletesCommandsSubcommandsAndOptions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_completion.sh $<TARGET_FILE:vpf>
+                   ${CMAKE_SOURCE_DIR}/cli/completion/vpf.bash)
+  set_tests_properties(Completion.BashCompletesCommandsSubcommandsAndOptions PROPERTIES LABELS unit TIMEOUT 120)
+endif()
+
+# The man pages (cmake/man_pages.cmake), where help2man is installed.
+find_program(VPF_HELP2MAN help2man)
+find_program(VPF_MAN man)
+if(NOT VPF_SIM_LIBS_ONLY AND VPF_HELP2MAN AND VPF_MAN)
+  add_test(NAME Docs.EveryProgramHasAManPageWithItsOptions
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_man_pages.sh ${CMAKE_BINARY_DIR}/share/man/man1
+                   vpf vpf-sim vpf-record vpf-replay vpf-bag vpf-bridge vpf-monitor vpf-gateway)
+  set_tests_properties(Docs.EveryProgramHasAManPageWithItsOptions PROPERTIES LABELS unit TIMEOUT 60)
+endif()

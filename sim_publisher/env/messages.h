@@ -1,5 +1,5 @@
 #pragma once
-// SimWorld state -> vpf topic messages. Pure conversions (STYLE.md: translation
+// SimWorld state -> vpf topic messages. Pure conversions (translation
 // apart from transport), shared by the expert and the env loops.
 
 #include "idl/vpf_topics.h"

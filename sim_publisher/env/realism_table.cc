@@ -60,7 +60,7 @@ RealismPreset kr6_rsi() {
       {"max_speed_m_s", "paper (paper 7): the real KR6 ran LIN moves at 2 m/s"},
       {"max_accel_m_s2", "[ours]: 2 m/s reached in 0.2 s; KUKA gives no Cartesian limit for RSI corrections"},
       {"servo_tau_s", "[ours]: about 3 RSI cycles of following lag of the axis position control"},
-      {"delay_s", "[ours] sum: USB camera transfer ~1 frame at 60 fps (17 ms) + CNN inference ~5 ms (README: actor+critic "
+      {"delay_s", "[ours] sum: USB camera transfer ~1 frame at 60 fps (17 ms) + CNN inference ~5 ms (docs/benchmarks.md: actor+critic "
                   "batch 1, 219-228/s here) + RSI pipeline 2 cycles (8 ms: a correction sent in cycle k is interpolated "
                   "in k+1 and reaches the axes in k+2)"},
       {"exposure_s", "[ours]: a USB camera at a fixed 1/125 s exposure under bench lighting"},

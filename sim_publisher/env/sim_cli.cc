@@ -78,25 +78,32 @@ StartJitter start_jitter_from(const CliArgs& args) {
 
 }  // namespace
 
-void add_sim_options(CliArgs& a) {
+void add_sim_options(CliArgs& a, SimOptionScope scope) {
   const SimConfig d;
-  a.add_option("mode", "expert|env|camera",
-               "expert: publish demonstrations; env: lock-step RL environment; camera: the camera twin of env K "
-               "(renders vpf/robot_state poses into vpf/camera_frame)",
-               "expert");
-  a.add_option("env-id", "K", "id of this environment (several sims can share a domain)", "0");
-  a.add_option("camera-fps", "F", "camera mode: frames per second at most", "60");
+  const bool publishing = scope == SimOptionScope::sim;
+  if (publishing) {
+    a.add_option("mode", "expert|env|camera",
+                 "expert: publish demonstrations; env: lock-step RL environment; camera: the camera twin of env K "
+                 "(renders vpf/robot_state poses into vpf/camera_frame)",
+                 "expert");
+    a.add_option("env-id", "K", "id of this environment (several sims can share a domain)", "0");
+    a.add_option("camera-fps", "F", "camera mode: frames per second at most", "60");
+  }
   a.add_option("robot", "irb4600|kr6r900", "robot model (its URDF ships in sim_publisher/robots)", d.robot);
   a.add_option("urdf", "FILE", "use this URDF instead of the shipped one");
   a.add_option("path", "train|test|NAME|generated[:S]|FILE.csv",
                "path to follow: built-in (train, test, uturn, spiral, sarcs, corners), generated (a new random "
                "path of lines and arcs every episode, from its seed [ours]; generated:S the path of seed S), or a CSV "
-               "file (header x_m,y_m, metres)",
-               d.path);
+               "file (header x_m,y_m, metres)" + std::string(publishing ? "" : " (paper §7: the test path)"),
+               publishing ? d.path : "test");
   a.add_option("resample", "M", "resample the path to this spacing (m)", "0");
   a.add_option("smooth", "W", "smooth the path (least squares via CHOLMOD, weight W)", "0");
-  a.add_option("direction", "+x|-x|both", "travel direction; both alternates per episode (expert)", "+x");
-  a.add_option("episodes", "N", "expert mode: episodes to publish", "1");
+  if (publishing) {
+    a.add_option("direction", "+x|-x|both", "travel direction; both alternates per episode (expert)", "+x");
+    a.add_option("episodes", "N", "expert mode: episodes to publish", "1");
+  } else {
+    a.add_option("direction", "+x|-x|both", "travel direction; both alternates per run (paper §7: +x and -x)", "both");
+  }
   a.add_option("seed", "N", "seed of the first episode (randomisation, noise)", "1");
   a.add_option("control-step", "S", "control step in seconds (paper: 32 ms)", "0.032");
   a.add_option("substeps", "N", "physics sub-steps per control step", std::to_string(d.physics_substeps));
@@ -123,6 +130,8 @@ void add_sim_options(CliArgs& a) {
                "cell realism: ideal | kr6-rsi | harsh, optional overrides e.g. kr6-rsi:delay_s=0.02; sets servo lag, "
                "image delay, blur, camera mount, noise, lighting, not the robot model (--robot); 'help' lists all",
                d.realism.name);
+  a.add_switch("quiet", "no progress lines");
+  if (!publishing) return;
   a.add_option("corrective", "K", "expert mode: K extra off-path samples per step, labelled back to the path", "0");
   a.add_option("corrective-offset", "M", "lateral offset range of corrective samples (+-M)", "0.015");
   a.add_option("corrective-yaw", "DEG", "camera yaw range of corrective samples (+-DEG)", "20");
@@ -133,13 +142,36 @@ void add_sim_options(CliArgs& a) {
   a.add_option("wait-timeout", "S", "how long to wait for them", "30");
   a.add_option("render-to", "DIR", "also write every camera frame as PNG into DIR");
   a.add_switch("autostart", "env mode: start an episode without waiting for a reset");
-  a.add_switch("quiet", "no progress lines");
 }
+
+// The options that shape the world (and the path and episodes), shared with vpf eval.
+void read_world_options(const CliArgs& a, SimConfig& c);
 
 SimConfig sim_config_from(const CliArgs& a) {
   SimConfig c;
+  read_world_options(a, c);
+  if (!a.declared("mode")) return c;  // SimOptionScope::world: SimConfig's defaults for the rest
   c.mode = one_of<SimMode>(a, "mode", {{"expert", SimMode::expert}, {"env", SimMode::env}, {"camera", SimMode::camera}});
   c.env_id = static_cast<uint32_t>(a.get_uint("env-id"));
+  c.episodes = static_cast<uint32_t>(a.get_uint("episodes"));
+  c.corrective_per_step = static_cast<uint32_t>(a.get_uint("corrective"));
+  if (c.corrective_per_step > 64) throw UsageError("option '--corrective' must be at most 64");
+  c.corrective_offset_m = non_negative(a, "corrective-offset");
+  c.corrective_yaw_rad = non_negative(a, "corrective-yaw") * M_PI / 180.0;
+  c.rate_hz = non_negative(a, "rate-hz");
+  c.camera_fps = positive(a, "camera-fps");
+  if (c.camera_fps > 1000) throw UsageError("option '--camera-fps' must be at most 1000");
+  c.wait_subscribers = static_cast<uint32_t>(a.get_uint("wait-subscribers"));
+  c.batch_observations = a.get_switch("batch");
+  if (c.batch_observations && c.mode != SimMode::expert)
+    throw UsageError("option '--batch' is for --mode expert (lock-step envs answer one observation at a time)");
+  c.wait_timeout_s = non_negative(a, "wait-timeout");
+  c.render_to_dir = a.get("render-to");
+  c.autostart = a.get_switch("autostart");
+  return c;
+}
+
+void read_world_options(const CliArgs& a, SimConfig& c) {
   c.robot = one_of<std::string>(a, "robot", {{"irb4600", "irb4600"}, {"kr6r900", "kr6r900"}});
   c.urdf_file = a.get("urdf");
   c.path = a.get("path");
@@ -148,7 +180,6 @@ SimConfig sim_config_from(const CliArgs& a) {
   const std::string direction = a.get("direction");
   c.alternate_directions = direction == "both";
   c.direction = one_of<int>(a, "direction", {{"+x", +1}, {"x", +1}, {"-x", -1}, {"both", +1}});
-  c.episodes = static_cast<uint32_t>(a.get_uint("episodes"));
   c.seed = a.get_uint("seed");
   c.control_step_s = positive(a, "control-step");
   c.physics_substeps = static_cast<int>(a.get_uint("substeps"));
@@ -170,22 +201,7 @@ SimConfig sim_config_from(const CliArgs& a) {
   c.workbench.line_width_m = positive(a, "line-width");
   c.randomisation.enabled = a.get_switch("randomise");
   c.workbench_image = workbench_image_from(a);
-  c.corrective_per_step = static_cast<uint32_t>(a.get_uint("corrective"));
-  if (c.corrective_per_step > 64) throw UsageError("option '--corrective' must be at most 64");
-  c.corrective_offset_m = non_negative(a, "corrective-offset");
-  c.corrective_yaw_rad = non_negative(a, "corrective-yaw") * M_PI / 180.0;
-  c.rate_hz = non_negative(a, "rate-hz");
-  c.camera_fps = positive(a, "camera-fps");
-  if (c.camera_fps > 1000) throw UsageError("option '--camera-fps' must be at most 1000");
-  c.wait_subscribers = static_cast<uint32_t>(a.get_uint("wait-subscribers"));
-  c.batch_observations = a.get_switch("batch");
-  if (c.batch_observations && c.mode != SimMode::expert)
-    throw UsageError("option '--batch' is for --mode expert (lock-step envs answer one observation at a time)");
-  c.wait_timeout_s = non_negative(a, "wait-timeout");
-  c.render_to_dir = a.get("render-to");
-  c.autostart = a.get_switch("autostart");
   c.quiet = a.get_switch("quiet");
-  return c;
 }
 
 }  // namespace vpf::sim

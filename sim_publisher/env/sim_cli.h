@@ -6,7 +6,11 @@
 
 namespace vpf::sim {
 
-void add_sim_options(CliArgs& args);
+// sim: every `vpf sim` option. world: those that shape the simulated world, the path and the
+// episodes (what `vpf eval` gives its own env), with paper §7's test defaults (test path, both
+// directions); publishing, waiting, rendering and the corrective samples are left out.
+enum class SimOptionScope { sim, world };
+void add_sim_options(CliArgs& args, SimOptionScope scope = SimOptionScope::sim);
 SimConfig sim_config_from(const CliArgs& args);  // throws UsageError naming the flag
 
 }  // namespace vpf::sim

@@ -1,5 +1,5 @@
 #pragma once
-// The simulation on DDS. Topics (DESIGN.md):
+// The simulation on DDS. Topics (docs/reference.md, Topics):
 //   writes vpf/observation, vpf/step_result, vpf/robot_state, vpf/episode, and in
 //          expert mode vpf/action (the expert's label, source EXPERT)
 //   reads  vpf/env_command, and in env mode vpf/action (the policy's step)

@@ -27,7 +27,7 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   if(VPF_BUILD_BENCH)   # defined later (bench/ comes after tests/); some tests run it
     add_dependencies(vpf_it_${test_name} vpf_bench_observation_delivery)
   endif()
-  foreach(optional_tool vpf-gateway vpf-rsi-emulator vpf-export vpf-train vpf-eval vpf-demo)   # as their issues land
+  foreach(optional_tool vpf-gateway vpf-rsi-emulator vpf-export vpf-train vpf-eval vpf-demo)   # absent from a VPF_WITH_TORCH=OFF build
     if(TARGET ${optional_tool})
       add_dependencies(vpf_it_${test_name} ${optional_tool})
     endif()

@@ -1,5 +1,5 @@
 // `vpf monitor --json --duration S` in one process sees what `vpf sim --mode expert
-// --path FILE.csv` publishes in another: the user contract of the foundation issue.
+// --path FILE.csv` publishes in another: what a user of the monitor relies on.
 // DDS domains: 115.
 #include <gtest/gtest.h>
 

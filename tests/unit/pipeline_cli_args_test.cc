@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <fstream>
+
 #include "pipeline/dds_options.h"
 #include "pipeline/errors.h"
 
@@ -57,8 +60,91 @@ TEST(CliArgs, UnknownOptionIsNamed) {
     parse(args, {"--json", "--bogus=3"});
     FAIL() << "no error";
   } catch (const UsageError& e) {
-    EXPECT_EQ(std::string(e.what()), "unknown option '--bogus' (see vpf test --help)");
+    EXPECT_EQ(std::string(e.what()), "unknown option '--bogus'");  // run_command adds "(see 'CMD --help')"
   }
+}
+
+std::string write_config(const std::string& name, const std::string& text) {
+  const std::string file = ::testing::TempDir() + "vpf_cli_" + name + ".conf";
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(CliArgs, ConfigFileGivesOptionsAndTheCommandLineWins) {
+  const std::string file = write_config("good", "# a comment\nrate = 3.5\njson = true\n\n--label=from file\nbatch_size = 16\n");
+  CliArgs args = make_args();
+  args.add_option("label", "TEXT", "label");
+  args.add_option("batch-size", "N", "batch", "32");
+  ASSERT_TRUE(parse(args, {"--config", file.c_str(), "--label", "cli"}));
+  EXPECT_DOUBLE_EQ(args.get_double("rate"), 3.5);
+  EXPECT_TRUE(args.get_switch("json"));
+  EXPECT_EQ(args.get("label"), "cli");
+  EXPECT_EQ(args.get_int("batch-size"), 16) << "checkpoint-style underscores name the dashed option";
+  EXPECT_TRUE(args.has("rate"));
+  const std::vector<std::string> given = args.given_names();
+  EXPECT_NE(std::find(given.begin(), given.end(), "rate"), given.end()) << "passed on like a given option";
+  const std::string off = write_config("off", "json = false\n");
+  CliArgs switched_off = make_args();
+  ASSERT_TRUE(parse(switched_off, {"--config", off.c_str()}));
+  EXPECT_FALSE(switched_off.get_switch("json"));
+}
+
+TEST(CliArgs, ABadConfigFileIsOneErrorNamingFileAndLine) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"unknown", "rate = 1\nspeed = 2\n"}, {"twice", "rate = 1\nrate = 2\n"}, {"novalue", "rate =\n"},
+      {"noequals", "rate 1\n"},          {"switch", "json = maybe\n"},         {"nested", "config = other.conf\n"}};
+  for (const auto& [name, text] : bad) {
+    const std::string file = write_config(name, text);
+    CliArgs args = make_args();
+    try {
+      parse(args, {"--config", file.c_str()});
+      ADD_FAILURE() << name << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(file + ":"), std::string::npos) << e.what();
+    }
+  }
+  CliArgs missing = make_args();
+  EXPECT_THROW(parse(missing, {"--config", "/nonexistent/x.conf"}), InputError);
+}
+
+TEST(CliArgs, PrintConfigWritesWhatConfigReadsBack) {
+  CliArgs args = make_args();
+  testing::internal::CaptureStdout();
+  EXPECT_FALSE(parse(args, {"--rate", "4", "--print-config"}));
+  const std::string text = testing::internal::GetCapturedStdout();
+  EXPECT_NE(text.find("rate = 4\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("json = false\n"), std::string::npos) << text;
+  const std::string file = write_config("printed", text);
+  CliArgs again = make_args();
+  ASSERT_TRUE(parse(again, {"--config", file.c_str()}));
+  EXPECT_DOUBLE_EQ(again.get_double("rate"), 4.0);
+}
+
+TEST(CliArgs, RangesAndExclusiveOptionsAreCheckedWhereverTheValueCameFrom) {
+  CliArgs args = make_args();
+  args.add_switch("all", "all");
+  args.add_option("topics", "LIST", "topics");
+  args.set_range("rate", 0, 100);
+  args.set_exclusive({"all", "topics"});
+  EXPECT_THROW(parse(args, {"--rate", "101"}), UsageError);
+  CliArgs ok = make_args();
+  ok.set_range("rate", 0, 100);
+  EXPECT_TRUE(parse(ok, {"--rate", "100"}));
+  CliArgs both = make_args();
+  both.add_switch("all", "all");
+  both.add_option("topics", "LIST", "topics");
+  both.set_exclusive({"all", "topics"});
+  const std::string file = write_config("exclusive", "all = true\n");
+  try {
+    parse(both, {"--config", file.c_str(), "--topics", "a"});
+    FAIL() << "no error";
+  } catch (const UsageError& e) {
+    EXPECT_EQ(std::string(e.what()), "give --all or --topics, not both");
+  }
+  CliArgs ranged_file = make_args();
+  ranged_file.set_range("rate", 0, 100);
+  const std::string high = write_config("high", "rate = 1000\n");
+  EXPECT_THROW(parse(ranged_file, {"--config", high.c_str()}), UsageError);
 }
 
 TEST(CliArgs, DoubleDashEndsOptionsAndAliasesAreOneOption) {

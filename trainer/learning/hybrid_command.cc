@@ -44,7 +44,8 @@ void print_help() {
             "(vpf train ppo --help) to PPO; --domain, --threads, --seed, --realism, --precision, --wait-timeout,\n"
             "--quiet, --no-status to both; the rest (collection and SL training: vpf train sl --help) to SL.\n"
             "Leaves DIR/sl/actor_sl_epochNNNN.ckpt, DIR/sl/sl_losses.csv, and in DIR/ppo the PPO outputs\n"
-            "(actor_hybrid_final.ckpt, ppo_log.csv, ppo_episodes.csv, ppo_rewards.png).");
+            "(actor_hybrid_final.ckpt, ppo_log.csv, ppo_episodes.csv, ppo_rewards.png).\n"
+            "The options passed on are listed by `vpf train sl --help` and `vpf train ppo --help`.");
   a.add_option("out", "DIR", "run folder (sl/ and ppo/ inside)", "out/hybrid");
   a.add_option("sl-epochs", "N", "supervised epochs before PPO (paper §6: 250)", "250");
   a.add_option("ppo-epochs", "N", "PPO episodes after them (paper §6: 250)", "250");

@@ -274,7 +274,7 @@ void add_ppo_options(CliArgs& a) {
   a.add_option("checkpoint-every", "N", "checkpoint every N PPO episodes (0: only at the end)", "50");
   a.add_option("wait-timeout", "S", "error when an env does not answer within S seconds", "30");
   a.add_switch("close-envs", "send COMMAND_CLOSE to the envs at the end (default: leave them running)");
-  a.add_option("threads", "N", "CPU threads for libtorch (default: all cores)",
+  a.add_option("threads", "N", "CPU threads for libtorch (the default is this machine's core count)",
                std::to_string(std::max(1u, std::thread::hardware_concurrency())));
   a.add_switch("no-status", "do not publish vpf/trainer_status");
   a.add_switch("quiet", "no progress lines");

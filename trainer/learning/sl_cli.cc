@@ -47,9 +47,9 @@ void add_sl_options(CliArgs& a) {
                d.channels_last ? "channels-last" : "nchw");
   a.add_option("precision", "auto|fp32|bf16",
                "training passes in fp32, or bf16 by CPU autocast (weights stay fp32); auto: bf16 where the CPU "
-               "has native bfloat16 (AVX-512 BF16, AMX) [ours: measured, README]",
+               "has native bfloat16 (AVX-512 BF16, AMX) [ours: measured, docs/benchmarks.md]",
                "auto");
-  a.add_option("threads", "N", "CPU threads for libtorch (default: all cores)",
+  a.add_option("threads", "N", "CPU threads for libtorch (the default is this machine's core count)",
                std::to_string(std::max(1u, std::thread::hardware_concurrency())));
   a.add_option("out", "DIR", "folder for checkpoints and the loss CSV", "out/sl");
   a.add_option("realism", "NAME[:KEY=V,..]",

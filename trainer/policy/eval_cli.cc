@@ -13,8 +13,7 @@ namespace {
 constexpr const char* kWorldOptions[] = {
     "robot", "urdf", "resample", "smooth", "control-step", "substeps", "max-speed", "max-turn", "heading",
     "action-frame", "off-track", "start-jitter", "camera-footprint", "brightness", "noise", "line-width", "randomise",
-    "workbench-image", "workbench-scale", "workbench-origin", "realism", "corrective", "corrective-offset",
-    "corrective-yaw"};
+    "workbench-image", "workbench-scale", "workbench-origin", "realism"};
 
 // The command line of vpf eval's own `vpf sim --mode env`: the world options as given, the
 // DDS options as given (the environment's VPF_* variables it inherits), and the path, so a
@@ -38,7 +37,7 @@ void add_eval_options(CliArgs& a) {
   a.add_option("policy", "CHECKPOINT", "the checkpoint to evaluate (actor, Eq. 1-2 scaling, action frame)");
   a.add_switch("expert", "evaluate the path's expert instead (oracle: ~0 mm, checks the pipeline; also with --drive-env)");
   a.add_option("runs", "N", "closed-loop runs (paper §7: 10), alternating +x / -x with --direction both", "10");
-  a.add_option("json", "OUT.json", "write the runs and their summary here (vpf eval --compare reads it)");
+  a.add_option("json", "OUT.json", "write the runs and their summary here (vpf eval compare reads it)");
   a.add_option("plots", "DIR", "write Fig. 8 (trajectories, error along the path) and Fig. 9 (axis power) PNGs");
   a.add_option("plots-prefix", "NAME", "file name prefix of the figures (default: the --json stem, or 'eval')");
   a.add_option("threads", "N", "libtorch inference threads", "1");
@@ -48,26 +47,24 @@ void add_eval_options(CliArgs& a) {
   a.add_option("env-wait", "S", "with --drive-env: give up when the env stays silent S seconds", "30");
   a.add_switch("close-env", "with --drive-env: tell the env to exit after the runs");
   add_dds_options(a);
-  // Everything else is `vpf sim`'s; its --path and --direction defaults change to paper §7's below.
-  sim::add_sim_options(a);
+  // The world's options are `vpf sim`'s, with paper §7's test path and both directions.
+  sim::add_sim_options(a, sim::SimOptionScope::world);
+  a.hint_unknown("episodes", "vpf eval counts runs (give --runs N)");
+  for (const char* publishing : {"mode", "env-id", "rate-hz", "wait-subscribers", "wait-timeout", "render-to",
+                                 "autostart", "batch", "camera-fps", "corrective"})
+    a.hint_unknown(publishing, "a vpf sim option that vpf eval does not take: eval runs its own env (or drives "
+                               "one with --drive-env K)");
 }
 
 EvalRequest eval_request_from(const CliArgs& a) {
-  // Flags of `vpf sim` that drive DDS publishing or episodes: eval has its own loop.
-  for (const char* ignored : {"mode", "env-id", "episodes", "rate-hz", "wait-subscribers", "wait-timeout",
-                              "render-to", "autostart"})
-    if (a.has(ignored))
-      throw UsageError(std::string("option '--") + ignored + "' is a vpf sim option that vpf eval does not use" +
-                       (std::string(ignored) == "episodes" ? " (give --runs N)" : ""));
   EvalRequest r;
   r.eval.sim = sim::sim_config_from(a);  // first: `--realism help` answers without a policy
   r.policy_file = a.get("policy");
   r.expert = a.get_switch("expert");
   if (r.expert == !r.policy_file.empty())
     throw UsageError("give exactly one of '--policy CHECKPOINT' and '--expert'");
-  r.eval.path = a.has("path") ? a.get("path") : "test";  // paper §7: the test path
-  const std::string direction = a.has("direction") ? a.get("direction") : "both";  // paper §7: +x and -x
-  r.eval.direction = direction == "both" ? 0 : r.eval.sim.direction;
+  r.eval.path = a.get("path");
+  r.eval.direction = a.get("direction") == "both" ? 0 : r.eval.sim.direction;
   r.eval.seed = r.eval.sim.seed;
   r.eval.max_steps = r.eval.sim.max_steps;
   const int64_t runs = a.get_int("runs");

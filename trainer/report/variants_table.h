@@ -1,7 +1,7 @@
 #pragma once
 // `vpf eval --table [--baseline ROW] ROW|COLUMN=FILE.json ...`: many eval files in one
 // grid, a policy per row and a condition (path, workbench) per column — the variants
-// table of the README ("Variants"). Each cell gives the median of the runs' mean errors, the mean, and
+// table of docs/variants.md. Each cell gives the median of the runs' mean errors, the mean, and
 // how many runs completed; a star marks a cell whose errors differ from the baseline
 // row's in the same column (two-sided Mann-Whitney U, p < 0.05). Rows and columns keep
 // the order they first appear in. Exit status: 0 ok, 1 a file missing or malformed
