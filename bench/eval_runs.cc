@@ -101,10 +101,12 @@ int main(int argc, char** argv) {
     const double local_s = in_process_s(policy_file, path, runs);
     const std::string bin = std::string(VPF_BIN_DIR);
     const std::string json = "/tmp/vpf_bench_eval_runs_" + std::to_string(getpid()) + ".json";
-    std::vector<std::string> cmd = {bin + "/vpf-eval", "--runs", std::to_string(runs), "--path", path, "--quiet",
-                                    "--domain", args.get("domain"), "--json", json};
-    if (policy_file.empty()) cmd.push_back("--expert");
-    else cmd.insert(cmd.end(), {"--policy", policy_file});
+    std::vector<std::string> cmd = {bin + "/vpf-eval", "--runs",   std::to_string(runs), "--path", path,
+                                    "--quiet",         "--domain", args.get("domain"),   "--json", json};
+    if (policy_file.empty())
+      cmd.push_back("--expert");
+    else
+      cmd.insert(cmd.end(), {"--policy", policy_file});
     const auto start = Clock::now();
     const int code = exit_code_of(cmd);  // its summary goes to our stdout, after ours
     const double dds_s = since(start);

@@ -97,14 +97,16 @@ void print_row(const char* name, const EmulatorStats& s, const EmulatorStats& ec
 }
 
 std::string gateway_config(int port, bool busy_poll) {
-  const std::string file = std::filesystem::temp_directory_path() / ("vpf_bench_gateway_" + std::to_string(getpid()) + ".yaml");
+  const std::string file =
+      std::filesystem::temp_directory_path() / ("vpf_bench_gateway_" + std::to_string(getpid()) + ".yaml");
   std::ofstream(file) << "rsi:\n  listen_address: 127.0.0.1\n  port: " << port << "\n  realtime_priority: 60\n"
                       << "  busy_poll_us: " << (busy_poll ? 1000 : 0) << "\n";
   return file;
 }
 
 EmulatorStats measure_gateway(int port, double seconds, const std::string& domain, bool busy_poll = false) {
-  vpf::testing::ChildProcess gateway("vpf-gateway", {"--config", gateway_config(port, busy_poll), "--domain", domain, "--quiet"});
+  vpf::testing::ChildProcess gateway("vpf-gateway",
+                                     {"--config", gateway_config(port, busy_poll), "--domain", domain, "--quiet"});
   for (int i = 0; i < 400 && gateway.stderr_text().find("RSI on udp") == std::string::npos; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));  // socket bound, DDS up
   EmulatorStats s = measure(port, seconds);
@@ -119,7 +121,8 @@ EmulatorStats measure_gateway(int port, double seconds, const std::string& domai
 
 int main(int argc, char** argv) {
   return vpf::run_command("vpf_bench_gateway_latency", [&] {
-    vpf::CliArgs args("vpf_bench_gateway_latency", "RSI reply latency: bare UDP echo vs vpf-gateway, with/without DDS load");
+    vpf::CliArgs args("vpf_bench_gateway_latency",
+                      "RSI reply latency: bare UDP echo vs vpf-gateway, with/without DDS load");
     args.add_option("seconds", "S", "length of each measurement", "60");
     args.add_option("domain", "N", "DDS domain of the gateway and the load", "210");
     args.add_option("port", "PORT", "first UDP port to use", "49710");
@@ -137,8 +140,8 @@ int main(int argc, char** argv) {
     }
     print_row("bare UDP echo", echo, echo);
     print_row("vpf-gateway", measure_gateway(port + 1, seconds, domain), echo);
-    vpf::testing::ChildProcess flood("vpf_bench_observation_delivery",
-                                     {"--role", "pair", "--profile", "stream", "--count", "100000000", "--domain", domain});
+    vpf::testing::ChildProcess flood("vpf_bench_observation_delivery", {"--role", "pair", "--profile", "stream",
+                                                                        "--count", "100000000", "--domain", domain});
     std::this_thread::sleep_for(std::chrono::seconds(1));
     print_row("vpf-gateway + DDS flood", measure_gateway(port + 2, seconds, domain), echo);
     flood.signal(SIGKILL);

@@ -27,7 +27,7 @@ namespace {
 using namespace vpf;
 
 constexpr size_t kPixelBytes = 64 * 64 * 3;
-constexpr size_t kObservationBytes = 12344;  // one CDR vpf::msg::Observation sample
+constexpr size_t kObservationBytes = 12344;                       // one CDR vpf::msg::Observation sample
 constexpr size_t kHeaderBytes = kObservationBytes - kPixelBytes;  // key, stamp, tcp (+ encapsulation)
 constexpr size_t kStepOffsetBytes = 12;  // key.step, after the CDR encapsulation, env_id and episode
 // ~12.6 MB: three full 4 MB chunks and a partial one. Every message is its own render along
@@ -133,9 +133,8 @@ uint64_t write_observation_file(const std::string& file, mcap::Compression compr
   mcap::WriterOptions options;
   options.compression = compression;
   mcap::McapWriter writer(file, options);
-  const uint16_t channel =
-      writer.add_channel(writer.add_schema("vpf::msg::Observation", "omgidl", "struct Observation {};"),
-                         "vpf/observation", "cdr");
+  const uint16_t channel = writer.add_channel(
+      writer.add_schema("vpf::msg::Observation", "omgidl", "struct Observation {};"), "vpf/observation", "cdr");
   for (uint32_t i = 0; i < kMessagesPerFile; ++i) {
     const std::vector<uint8_t>& message = messages[i];
     const uint64_t time_ns = 32'000'000ull * i;  // one per 32 ms control step

@@ -56,9 +56,7 @@ const std::vector<std::array<uint8_t, 12288>>& patterns() {
 
 void draw_pattern(msg::Observation& obs, uint32_t index) { obs.pixels() = patterns()[index % kPatterns]; }
 
-bool pattern_ok(const msg::Observation& obs, uint32_t index) {
-  return obs.pixels() == patterns()[index % kPatterns];
-}
+bool pattern_ok(const msg::Observation& obs, uint32_t index) { return obs.pixels() == patterns()[index % kPatterns]; }
 
 DdsOptions bench_dds(uint32_t domain) {
   DdsOptions options;
@@ -108,8 +106,8 @@ int run_writer(uint32_t domain, const std::string& profile, bool batch, uint32_t
 
 struct ReadResult {
   uint32_t received = 0;
-  uint32_t bad = 0;       // payload not what the writer drew for its step, or a duplicate / reordering
-  uint32_t lost = 0;      // sequence numbers never received
+  uint32_t bad = 0;   // payload not what the writer drew for its step, or a duplicate / reordering
+  uint32_t lost = 0;  // sequence numbers never received
   double seconds = 0;
   std::vector<double> latency_us;  // writer's source stamp -> in the application's hands
 };
@@ -198,11 +196,11 @@ struct PairRun {
   std::string profile = "stream";  // QoS profile pair (vpf_dds_profiles.xml)
   bool batch = false;              // the writer sends vpf/observation_batch
   ReaderKind reader = ReaderKind::pull;
-  uint32_t readers = 1;            // 2: a second reader process checks the same stream
+  uint32_t readers = 1;  // 2: a second reader process checks the same stream
   uint32_t count = 0;
-  double rate_hz = 0;              // 0: unthrottled
-  int batch_us = 0;                // pull reader's wait after a wake-up
-  int pause_ms = 0;                // pull reader takes nothing this long at first (back-pressure)
+  double rate_hz = 0;  // 0: unthrottled
+  int batch_us = 0;    // pull reader's wait after a wake-up
+  int pause_ms = 0;    // pull reader takes nothing this long at first (back-pressure)
 };
 
 // This executable as a child: the writer, or a second reader.
@@ -254,7 +252,8 @@ ReadResult run_pair(const std::string& self, uint32_t domain, const PairRun& run
   }
   if (run.reader == ReaderKind::callback) {
     CallbackReader<msg::Observation> reader(
-        participant, [&](msg::Observation& data, const SampleIdentity& id) { checker.check(id, data); }, reader_profile);
+        participant, [&](msg::Observation& data, const SampleIdentity& id) { checker.check(id, data); },
+        reader_profile);
     return read_with_writer([&] { checker.wait_until_done(); });
   }
   Reader<msg::Observation> reader(participant, reader_profile);
@@ -267,7 +266,8 @@ int run_second_reader(uint32_t domain, const std::string& profile, uint32_t coun
   Participant participant(bench_dds(domain));
   SampleChecker checker(count);
   CallbackReader<msg::Observation> reader(
-      participant, [&](msg::Observation& data, const SampleIdentity& id) { checker.check(id, data); }, reader_profile_for(profile));
+      participant, [&](msg::Observation& data, const SampleIdentity& id) { checker.check(id, data); },
+      reader_profile_for(profile));
   checker.wait_until_done();
   const ReadResult r = checker.result();
   std::fprintf(stderr, "second reader: %.0f obs/s, received %u/%u lost %u bad %u\n",
@@ -313,7 +313,7 @@ int main(int argc, char** argv) {
     one.batch_us = static_cast<int>(args.get_uint("batch-us"));
     one.pause_ms = static_cast<int>(args.get_uint("pause-ms"));
     const std::string reader = args.get("reader");
-    one.reader = reader == "minimal" ? ReaderKind::minimal_listener
+    one.reader = reader == "minimal"    ? ReaderKind::minimal_listener
                  : reader == "callback" ? ReaderKind::callback
                                         : ReaderKind::pull;
     const uint32_t domain = static_cast<uint32_t>(args.get_uint("domain"));
@@ -336,11 +336,13 @@ int main(int argc, char** argv) {
     }
 
     const uint32_t count = one.count;
-    std::printf("Observation (%zu bytes) between two processes, %u samples per run; latency = writer's\n"
-                "source stamp to the sample in the application's hands\n",
-                sizeof(msg::Observation), count);
+    std::printf(
+        "Observation (%zu bytes) between two processes, %u samples per run; latency = writer's\n"
+        "source stamp to the sample in the application's hands\n",
+        sizeof(msg::Observation), count);
     const double copy = memcpy_rate(count * 10);
-    std::printf("%-44s %7.0f obs/s %6.1f MB/s\n", "memcpy of the same bytes", copy, copy * sizeof(msg::Observation) / 1e6);
+    std::printf("%-44s %7.0f obs/s %6.1f MB/s\n", "memcpy of the same bytes", copy,
+                copy * sizeof(msg::Observation) / 1e6);
     struct Row {
       const char* name;
       PairRun run;
@@ -349,7 +351,10 @@ int main(int argc, char** argv) {
     };
     const uint32_t paced = std::min<uint32_t>(count, 10000);
     std::vector<Row> rows = {
-        {"Fast DDS listener, stream QoS (baseline)", {"stream", false, ReaderKind::minimal_listener, 1, count}, true, {}},
+        {"Fast DDS listener, stream QoS (baseline)",
+         {"stream", false, ReaderKind::minimal_listener, 1, count},
+         true,
+         {}},
         {"out-of-the-box reliable QoS", {"baseline", false, ReaderKind::pull, 1, count}, false, {}},
         {"vpf CallbackReader", {"stream", false, ReaderKind::callback, 1, count}, true, {}},
         {"vpf Reader (pull)", {"stream", false, ReaderKind::pull, 1, count}, true, {}},
@@ -357,7 +362,10 @@ int main(int argc, char** argv) {
         {"vpf batches of 8, CallbackReader", {"stream", true, ReaderKind::callback, 1, count * 4}, true, {}},
         {"vpf batches of 8, Reader (pull)", {"stream", true, ReaderKind::pull, 1, count * 4}, true, {}},
         {"opt-in image_stream (data-sharing), pull", {"image_stream", false, ReaderKind::pull, 1, count}, false, {}},
-        {"Fast DDS listener, paced 1 kHz (baseline)", {"stream", false, ReaderKind::minimal_listener, 1, paced, 1000}, true, {}},
+        {"Fast DDS listener, paced 1 kHz (baseline)",
+         {"stream", false, ReaderKind::minimal_listener, 1, paced, 1000},
+         true,
+         {}},
         {"vpf CallbackReader, paced 1 kHz", {"stream", false, ReaderKind::callback, 1, paced, 1000}, true, {}},
         {"vpf Reader (pull), paced 1 kHz", {"stream", false, ReaderKind::pull, 1, paced, 1000}, true, {}},
     };
@@ -368,10 +376,11 @@ int main(int argc, char** argv) {
       if (row.must_be_lossless) all_lossless &= lossless(row.result, row.run.count);
     }
     const double baseline = std::max(rate(rows[0].result), 1.0);
-    std::printf("of the Fast DDS listener: CallbackReader %.2fx, pull Reader %.2fx, two readers %.2fx, "
-                "batches %.2fx (callback) / %.2fx (pull)\n",
-                rate(rows[2].result) / baseline, rate(rows[3].result) / baseline, rate(rows[4].result) / baseline,
-                rate(rows[5].result) / baseline, rate(rows[6].result) / baseline);
+    std::printf(
+        "of the Fast DDS listener: CallbackReader %.2fx, pull Reader %.2fx, two readers %.2fx, "
+        "batches %.2fx (callback) / %.2fx (pull)\n",
+        rate(rows[2].result) / baseline, rate(rows[3].result) / baseline, rate(rows[4].result) / baseline,
+        rate(rows[5].result) / baseline, rate(rows[6].result) / baseline);
     // The out-of-the-box and data-sharing rows are references: their losses are reported, not failed on.
     return all_lossless ? kExitOk : kExitError;
   });

@@ -149,8 +149,8 @@ Published publish_frames(Participant& participant, bool batch, const std::vector
 
 // The delivery baseline: the same stream into a bare vpf CallbackReader process that
 // checks every sequence number (--role subscriber).
-RecordRun delivery_run(const std::string& self, bool batch, const std::vector<msg::Observation>& frames,
-                       uint32_t count, uint32_t domain) {
+RecordRun delivery_run(const std::string& self, bool batch, const std::vector<msg::Observation>& frames, uint32_t count,
+                       uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   const pid_t subscriber =
       spawn({self, "--role", "subscriber", "--count", std::to_string(count), "--domain", std::to_string(domain)});
@@ -182,8 +182,9 @@ RecordRun record_run(const std::string& bin, const std::string& file, const std:
                      bool foxglove, const std::vector<msg::Observation>& frames, uint32_t count, uint32_t domain) {
   Participant participant(DdsOptions{domain, "vpf_local", default_profiles_file(), "vpf bench", {}});
   // vpf/observation: the recorder reads its batch topic too and stores single observations.
-  std::vector<std::string> command = {bin + "/vpf-record", "-o", file, "--topics", "vpf/observation", "--compression",
-                                      compression, "--domain", std::to_string(domain), "--quiet"};
+  std::vector<std::string> command = {
+      bin + "/vpf-record",    "-o",     file, "--topics", "vpf/observation", "--compression", compression, "--domain",
+      std::to_string(domain), "--quiet"};
   if (!foxglove) command.push_back("--no-foxglove");
   const pid_t recorder = spawn(command);
   RecordRun run;
@@ -231,7 +232,8 @@ RecordRun replay_run(const std::string& bin, const std::string& file, const std:
         std::chrono::milliseconds(100));
   }
   wait_exit(player);
-  if (received != count || !in_order) std::fprintf(stderr, "replay: received %u of %u, in order %d\n", received, count, in_order);
+  if (received != count || !in_order)
+    std::fprintf(stderr, "replay: received %u of %u, in order %d\n", received, count, in_order);
   RecordRun run;
   run.obs_per_s = (received - 1) / ((last_ns - first_ns) * 1e-9);
   run.mb_per_s = run.obs_per_s * sizeof(msg::Observation) / 1e6;
@@ -265,8 +267,8 @@ int main(int argc, char** argv) {
     const auto frames = render_frames(600);
     const std::string base = dir + "/vpf_bench_" + std::to_string(getpid());
 
-    std::printf("%u observations of %zu bytes (rendered camera frames), files in %s\n", count,
-                sizeof(msg::Observation), dir.c_str());
+    std::printf("%u observations of %zu bytes (rendered camera frames), files in %s\n", count, sizeof(msg::Observation),
+                dir.c_str());
     const double raw = raw_write_mb_s(base + "_raw.bin", frames, count);
     std::printf("%-50s %8.0f obs/s %7.1f MB/s\n", "raw fwrite of the same bytes", raw * 1e6 / sizeof(msg::Observation),
                 raw);
@@ -282,8 +284,8 @@ int main(int argc, char** argv) {
                   (std::string("delivery to a CallbackReader, ") + stream).c_str(), delivered.obs_per_s,
                   delivered.mb_per_s, verdict(delivered), cpu_text(delivered.cpu, "reader").c_str());
       // The default (Foxglove views on) in every compression; without the views once, for their cost.
-      for (const auto& [compression, foxglove] : std::vector<std::pair<std::string, bool>>{
-               {"none", false}, {"none", true}, {"lz4", true}, {"zstd", true}}) {
+      for (const auto& [compression, foxglove] :
+           std::vector<std::pair<std::string, bool>>{{"none", false}, {"none", true}, {"lz4", true}, {"zstd", true}}) {
         const std::string file = base + "_" + compression + ".mcap";
         const RecordRun r = record_run(bin, file, compression, batch, foxglove, frames, count, domain);
         const std::string views = foxglove ? "" : " --no-foxglove";

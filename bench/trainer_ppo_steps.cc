@@ -110,7 +110,8 @@ int main(int argc, char** argv) {
     vpf::CliArgs args("vpf_bench_trainer_ppo_steps", "PPO env steps/s incl. inference against N env sims over DDS.");
     args.add_option("steps", "N", "measured env steps per case", "300");
     args.add_option("envs", "N,...", "env counts to measure", "1,2,4,8");
-    args.add_option("threads", "N", "libtorch threads", std::to_string(std::max(1u, std::thread::hardware_concurrency())));
+    args.add_option("threads", "N", "libtorch threads",
+                    std::to_string(std::max(1u, std::thread::hardware_concurrency())));
     args.add_option("domain", "N", "DDS domain of the env sims", "169");
     if (!args.parse(argc, argv)) return vpf::kExitOk;
     std::vector<int> env_counts;
@@ -126,7 +127,8 @@ int main(int argc, char** argv) {
     const uint32_t domain = static_cast<uint32_t>(args.get_uint("domain"));
     at::set_num_threads(threads);
     const std::string bin = std::filesystem::read_symlink("/proc/self/exe").parent_path().string();
-    const std::string ckpt = (std::filesystem::temp_directory_path() / ("vpf_bench_ppo_" + std::to_string(getpid()) + ".ckpt")).string();
+    const std::string ckpt =
+        (std::filesystem::temp_directory_path() / ("vpf_bench_ppo_" + std::to_string(getpid()) + ".ckpt")).string();
     {  // an untrained actor: the speed does not depend on the weights
       Actor actor;
       torch::optim::Adam adam(actor->parameters());
@@ -138,8 +140,9 @@ int main(int argc, char** argv) {
     PpoAgent agent(ckpt, false, PpoConfig{});
     std::filesystem::remove(ckpt);
     std::vector<uint8_t> pixels(64 * kImageBytes, 128);
-    std::printf("vpf_bench_trainer_ppo_steps: %d libtorch thread(s), %u hardware thread(s), %lld measured steps per case\n",
-                threads, std::thread::hardware_concurrency(), static_cast<long long>(steps));
+    std::printf(
+        "vpf_bench_trainer_ppo_steps: %d libtorch thread(s), %u hardware thread(s), %lld measured steps per case\n",
+        threads, std::thread::hardware_concurrency(), static_cast<long long>(steps));
     std::printf("  %4s  %12s  %12s  %14s  %9s  %12s\n", "envs", "inference", "envs alone", "PPO rollout", "of model",
                 "model");
     double one_env_alone = 0, best_inference = 0;
@@ -155,10 +158,12 @@ int main(int argc, char** argv) {
       std::printf("  %4d  %8.1f st/s  %8.1f st/s  %10.1f st/s  %8.0f%%  %8.1f st/s\n", envs, inference, alone, rollout,
                   100.0 * rollout / model, model);
     }
-    std::printf("  inference: actor + critic + noise at batch N (images/s); envs alone: the rollout loop with a\n"
-                "  policy that costs nothing; model: min(N x one env alone, best inference at batch <= N), what N hosts with a\n"
-                "  spare core per env would give. On this machine the envs and the trainer share %u threads.\n",
-                std::thread::hardware_concurrency());
+    std::printf(
+        "  inference: actor + critic + noise at batch N (images/s); envs alone: the rollout loop with a\n"
+        "  policy that costs nothing; model: min(N x one env alone, best inference at batch <= N), what N hosts with "
+        "a\n"
+        "  spare core per env would give. On this machine the envs and the trainer share %u threads.\n",
+        std::thread::hardware_concurrency());
     return vpf::kExitOk;
   });
 }

@@ -65,9 +65,9 @@ double gemm_gflops(int repeats) {
 std::map<std::string, double> pytorch_samples_per_s(int threads, int64_t images, int64_t epochs) {
   std::map<std::string, double> out;
   // Debian's interpreter: python3-torch is installed for it, not for another python3 on PATH.
-  const std::string command = "/usr/bin/python3 " + std::string(VPF_SOURCE_DIR) + "/bench/pytorch_actor_sl.py --threads " +
-                              std::to_string(threads) + " --images " + std::to_string(images) + " --epochs " +
-                              std::to_string(epochs) + " 2>&1";
+  const std::string command = "/usr/bin/python3 " + std::string(VPF_SOURCE_DIR) +
+                              "/bench/pytorch_actor_sl.py --threads " + std::to_string(threads) + " --images " +
+                              std::to_string(images) + " --epochs " + std::to_string(epochs) + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return out;
   char line[512];
@@ -93,8 +93,8 @@ void dds_fed_vs_memory(uint32_t domain, int64_t epochs) {
   options.quiet = true;
   vpf::trainer::ExpertCollector collector(participant, options);
   const auto start = std::chrono::steady_clock::now();
-  vpf::testing::ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", "train", "--quiet", "--domain",
-                                             std::to_string(domain)});
+  vpf::testing::ChildProcess sim(
+      "vpf-sim", {"--mode", "expert", "--path", "train", "--quiet", "--domain", std::to_string(domain)});
   const vpf::trainer::ExpertSamples samples = collector.collect();
   const double collect_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.wait(std::chrono::seconds(30));
@@ -161,20 +161,23 @@ int main(int argc, char** argv) {
       const std::string& layout = v.name;
       vpf_rate[layout] = samples_s;
       std::printf("%-18s batch 32: %6.1f samples/s (epoch incl. test pass), %5.1f GFLOP/s = %4.1f %% of peak\n",
-                  layout.c_str(), samples_s, samples_s * train_flop / 1e9, 100.0 * samples_s * train_flop / 1e9 / peak_gflops);
+                  layout.c_str(), samples_s, samples_s * train_flop / 1e9,
+                  100.0 * samples_s * train_flop / 1e9 / peak_gflops);
       const auto py = pytorch.find(layout);
       if (py != pytorch.end() && py->second > 0)
-        std::printf("%-18s PyTorch:  %6.1f samples/s  -> vpf / PyTorch = %.2fx\n", "", py->second, samples_s / py->second);
+        std::printf("%-18s PyTorch:  %6.1f samples/s  -> vpf / PyTorch = %.2fx\n", "", py->second,
+                    samples_s / py->second);
     }
-    std::printf("bf16 / fp32 (vpf, channels-last): %.2fx\n", vpf_rate["channels-last-bf16"] / vpf_rate["channels-last"]);
+    std::printf("bf16 / fp32 (vpf, channels-last): %.2fx\n",
+                vpf_rate["channels-last-bf16"] / vpf_rate["channels-last"]);
     if (!pytorch.empty()) {
       double best_py = 0;
       for (const auto& [layout, rate] : pytorch)
         if (layout.find("bf16") == std::string::npos) best_py = std::max(best_py, rate);
       double best_vpf = 0;
       for (const auto& [layout, rate] : vpf_rate) best_vpf = std::max(best_vpf, rate);
-      std::printf("PyTorch's fastest fp32 layout: %.1f samples/s; vpf's fastest: %.1f = %.2fx (goal >= 1.5x)\n", best_py,
-                  best_vpf, best_py > 0 ? best_vpf / best_py : 0.0);
+      std::printf("PyTorch's fastest fp32 layout: %.1f samples/s; vpf's fastest: %.1f = %.2fx (goal >= 1.5x)\n",
+                  best_py, best_vpf, best_py > 0 ? best_vpf / best_py : 0.0);
     }
     dds_fed_vs_memory(static_cast<uint32_t>(args.get_uint("domain")), epochs);
     return vpf::kExitOk;

@@ -53,16 +53,16 @@ void print_help(const fs::path& dir) {
     std::printf("  %-10s %s%s\n", command.name, command.summary, built ? "" : "  [not built]");
   }
   std::printf("\noptions:\n  -h, --help     this list\n  --version      the version and git revision\n");
-  std::printf("\nDDS: every command that joins DDS (all but bag, export and rsi-emulator) takes --domain N (or\n"
-              "VPF_DOMAIN) and --dds-profile NAME. Most take --config FILE (options from a file; --print-config).\n");
+  std::printf(
+      "\nDDS: every command that joins DDS (all but bag, export and rsi-emulator) takes --domain N (or\n"
+      "VPF_DOMAIN) and --dds-profile NAME. Most take --config FILE (options from a file; --print-config).\n");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const fs::path dir = own_directory();
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") ||
-      !std::strcmp(argv[1], "help")) {
+  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     print_help(dir);
     return argc < 2 ? 2 : 0;
   }
@@ -73,8 +73,8 @@ int main(int argc, char** argv) {
   const std::string name = argv[1];
   const fs::path target = dir / ("vpf-" + name);
   if (name.empty() || name[0] == '-' || name.find('/') != std::string::npos || !fs::exists(target)) {
-    const bool known = std::any_of(std::begin(kCommands), std::end(kCommands),
-                                   [&](const KnownCommand& c) { return name == c.name; });
+    const bool known =
+        std::any_of(std::begin(kCommands), std::end(kCommands), [&](const KnownCommand& c) { return name == c.name; });
     std::fprintf(stderr, "vpf: %s '%s' (see 'vpf --help')\n",
                  known ? "command not built in this tree:" : "unknown command", name.c_str());
     return 2;

@@ -13,7 +13,6 @@
 #include "pipeline/stop.h"
 #include "sim_publisher/env/realism.h"
 
-
 int main(int argc, char** argv) {
   return vpf::run_command("vpf demo", [&] {
     vpf::CliArgs args("vpf demo",
@@ -26,8 +25,10 @@ int main(int argc, char** argv) {
     args.add_option("out", "DIR", "run folder: recordings/, checkpoints/, metrics/, plots/, logs/, report.md",
                     "out/demo");
     args.add_option("profile", "quick|study|paper",
-                    "budgets: quick (~15 min, 1 seed), study (quick's budgets, 5 seeds per arm, also on unseen paths and workbenches; ~75 min) or the "
-                    "paper's (500 / 250 + 250)", "quick");
+                    "budgets: quick (~15 min, 1 seed), study (quick's budgets, 5 seeds per arm, also on unseen paths "
+                    "and workbenches; ~75 min) or the "
+                    "paper's (500 / 250 + 250)",
+                    "quick");
     args.add_option("seeds", "K", "training seeds per arm (0: the profile's); 2 or more add metrics/seeds_table.md",
                     "0");
     args.add_option("first-seed", "S",
@@ -35,18 +36,20 @@ int main(int argc, char** argv) {
     args.add_option("domain", "N", "DDS domain of every child (or VPF_DOMAIN)", env_domain ? env_domain : "42");
     args.add_option("threads", "N", "libtorch threads of the trainers (the default is this machine's core count)",
                     std::to_string(std::max(1u, std::thread::hardware_concurrency())));
-    args.add_option("sl-half-epochs", "N", "SL-only trains 2N epochs, the hybrid starts PPO at epoch N (0: the profile's)", "0");
+    args.add_option("sl-half-epochs", "N",
+                    "SL-only trains 2N epochs, the hybrid starts PPO at epoch N (0: the profile's)", "0");
     args.add_option("ppo-epochs", "M", "PPO episodes of the hybrid (0: the profile's)", "0");
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
-    args.add_option("recipe", "auto|paper|general|paper-fixed",
-                    "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
-                    "generated path per episode, randomised workbenches and corrective samples (docs/variants.md); auto: "
-                    "general in the ideal cell, paper under --realism (where general was measured to fail); paper-fixed: "
-                    "paper with the paper's fixed camera heading, workbench-frame actions and the previous step's "
-                    "direction as the actor's cue (README, Which way is forward?)",
-                    "auto");
+    args.add_option(
+        "recipe", "auto|paper|general|paper-fixed",
+        "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
+        "generated path per episode, randomised workbenches and corrective samples (docs/variants.md); auto: "
+        "general in the ideal cell, paper under --realism (where general was measured to fail); paper-fixed: "
+        "paper with the paper's fixed camera heading, workbench-frame actions and the previous step's "
+        "direction as the actor's cue (README, Which way is forward?)",
+        "auto");
     args.add_option("precision", "auto|fp32|bf16",
                     "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (about 2x faster here, "
                     "same closed-loop error across 5 seeds); auto: bf16 where the CPU has native bfloat16",

@@ -74,8 +74,8 @@ DemoProfile profile_named(const std::string& name) {
 void add_ppo_args(DemoProfile& p, const std::string& text) {
   std::istringstream in(text);
   for (std::string arg; in >> arg;) {
-    for (const char* own : {"--init", "--resume", "--out", "--env-ids", "--epochs", "--domain", "--seed", "--realism",
-                            "--path"})
+    for (const char* own :
+         {"--init", "--resume", "--out", "--env-ids", "--epochs", "--domain", "--seed", "--realism", "--path"})
       if (arg == own || arg.rfind(std::string(own) + "=", 0) == 0)
         throw UsageError("option '--ppo-args': " + arg + " is set by the demo itself");
     p.ppo_extra_args.push_back(arg);
@@ -149,9 +149,9 @@ void set_recipe(DemoProfile& p, const std::string& recipe) {
     p.collect_sim_args = {"--randomise", "--corrective", "1"};
     p.env_sim_args = {"--randomise"};
     // A new generated path per episode (lines, arcs of 5-30 cm, corners) instead of the one
-    // training path (PPO keeps the training path: ppo_path): 8 episodes gave 514 on-path pairs (+ as many corrective) against the
-    // training path's 722, and SL epochs of 14 s against 9.4 s (bf16, measured 2026-12-17).
-    // The smoke profile keeps its short path (its pairs simply double).
+    // training path (PPO keeps the training path: ppo_path): 8 episodes gave 514 on-path pairs (+ as many corrective)
+    // against the training path's 722, and SL epochs of 14 s against 9.4 s (bf16, measured 2026-12-17). The smoke
+    // profile keeps its short path (its pairs simply double).
     if (p.train_path == "train") {
       p.train_path = "generated";
       p.collect_episodes = 8;

@@ -22,7 +22,7 @@ struct DemoProfile {
   // steps: one buffer, all critic warm-up, the actor never moved).
   std::string ppo_path = "train";
   uint32_t collect_episodes = 2;
-  uint64_t max_samples = 0;          // 0: every pair of those episodes
+  uint64_t max_samples = 0;  // 0: every pair of those episodes
   // The training recipe (set_recipe): "paper" collects on the drawn workbench alone
   // (docs/paper.md §4);
   // "general" [ours] collects on generated paths, randomises the workbench per episode and adds
@@ -35,8 +35,8 @@ struct DemoProfile {
   std::vector<std::string> sl_extra_args;  // `vpf train sl`
   // SL-only trains 2 N epochs; its epoch-N checkpoint is where PPO starts (paper §6).
   int64_t sl_half_epochs = 250;
-  int64_t ppo_epochs = 250;          // `vpf train ppo --epochs`
-  int env_count = 2;                 // `vpf sim --mode env` processes feeding PPO
+  int64_t ppo_epochs = 250;  // `vpf train ppo --epochs`
+  int env_count = 2;         // `vpf sim --mode env` processes feeding PPO
   // Training seeds per arm [ours]: each seed collects, trains SL (and PPO from its own SL
   // start) and is evaluated; with 2 or more, metrics/seeds_table.md compares the arms on
   // one outcome per seed (mean ± 95 % CI, tests across seeds: vpf eval --seeds).
@@ -48,7 +48,7 @@ struct DemoProfile {
   std::string precision = "fp32";
   std::vector<std::string> ppo_extra_args;  // e.g. a tiny buffer for the smoke run
   // Evaluation (paper §7): the test path, both directions.
-  std::string eval_path = "test";    // or "smoke"
+  std::string eval_path = "test";  // or "smoke"
   int eval_runs = 10;
   // Further evaluation cells [ours]: paths and workbenches no training episode used (study:
   // uturn, sarcs, corners x the drawn workbench and randomised ones with camera noise SD 8).

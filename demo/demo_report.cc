@@ -34,8 +34,8 @@ std::string budgets_text(const DemoProfile& p) {
       << (p.max_samples ? ", capped at " + std::to_string(p.max_samples) + " (image, action) pairs" : "") << "\n"
       << "- SL-only (" << sl_only_label(p) << "): " << 2 * p.sl_half_epochs << " epochs of `vpf train sl`"
       << " (paper §4 defaults otherwise: batch 32, MAE, Adam, ±10 % brightness, 90/10 split)\n"
-      << "- hybrid (" << hybrid_label(p) << "): the same SL run's epoch-" << p.sl_half_epochs
-      << " checkpoint + " << p.ppo_epochs << " epoch(s) of `vpf train ppo` on " << p.env_count
+      << "- hybrid (" << hybrid_label(p) << "): the same SL run's epoch-" << p.sl_half_epochs << " checkpoint + "
+      << p.ppo_epochs << " epoch(s) of `vpf train ppo` on " << p.env_count
       << " `vpf sim --mode env` process(es) on path `" << p.ppo_path << "`";
   for (const std::string& arg : p.ppo_extra_args) out << (arg == p.ppo_extra_args.front() ? " (extra: " : " ") << arg;
   if (!p.ppo_extra_args.empty()) out << ")";
@@ -57,7 +57,8 @@ std::string format_report_md(const DemoReport& r, const DemoProfile& p) {
   out << "# vpf demo: SL-only against hybrid learning\n\n";
   if (!r.failure.empty()) out << "**FAILED:** " << r.failure << "\n\n";
   out << "Command: `" << r.command_line << "` (DDS domain " << r.domain << ", total wall time "
-      << duration_text(r.total_s) << ")\n\n## Budgets\n" << budgets_text(p) << "\n## Stages\n\n"
+      << duration_text(r.total_s) << ")\n\n## Budgets\n"
+      << budgets_text(p) << "\n## Stages\n\n"
       << "| stage | status | wall time | expected | detail |\n|---|---|---|---|---|\n";
   for (const StageTime& s : r.stages)
     out << "| " << s.name << " | " << s.status << " | " << duration_text(s.wall_s) << " | ~"

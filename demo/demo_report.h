@@ -28,7 +28,7 @@ struct DemoReport {
   std::string seeds_table;            // vpf eval --seeds' Markdown (2 or more seeds)
   std::vector<std::string> eval_summaries;
   std::vector<std::pair<std::string, std::string>> files;  // path relative to DIR, what it is
-  std::string failure;                // empty when every stage passed
+  std::string failure;                                     // empty when every stage passed
   double total_s = 0;
 };
 

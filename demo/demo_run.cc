@@ -15,9 +15,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 }  // namespace
 
@@ -52,8 +50,7 @@ void DemoRun::run() {
     preflight();
     // Each training seed runs the whole protocol; the arms are then compared across seeds.
     for (seed_ = p.first_seed; seed_ < p.first_seed + p.seeds; ++seed_) {
-      if (p.seeds > 1)
-        std::printf("vpf demo: training seed %d (%d of %d)\n", seed_, seed_ - p.first_seed + 1, p.seeds);
+      if (p.seeds > 1) std::printf("vpf demo: training seed %d (%d of %d)\n", seed_, seed_ - p.first_seed + 1, p.seeds);
       collect_and_train_sl();
       if (options_.skip_ppo) {
         report_.stages.push_back({"ppo", p.ppo_s, 0, "skipped", "--skip-ppo: no hybrid policy"});
@@ -88,25 +85,26 @@ void DemoRun::begin_stage(const std::string& name, double expected_s) {
   stage_start_s_ = now_s();
   last_progress_text_.clear();
   const DemoProfile& p = options_.profile;
-  report_.stages.push_back({p.seeds > 1 ? name + " (seed " + std::to_string(seed_) + ")" : name, expected_s, 0,
-                            "running", ""});
+  report_.stages.push_back(
+      {p.seeds > 1 ? name + " (seed " + std::to_string(seed_) + ")" : name, expected_s, 0, "running", ""});
   double remaining = 0;  // this stage and the ones after it, as planned
   expected_after_s_ = 0;
   bool after = false;
   const double ppo_s = options_.skip_ppo ? 0 : p.ppo_s;
   const double cells_s = p.eval_s * static_cast<double>(p.extra_cells.size());
   for (const auto& [stage, s] : std::vector<std::pair<std::string, double>>{{"preflight", 2.0},
-                                                                             {"collect", p.collect_s},
-                                                                             {"sl", p.sl_s},
-                                                                             {"ppo", ppo_s},
-                                                                             {"eval", p.eval_s},
-                                                                             {"eval-cells", cells_s}}) {
+                                                                            {"collect", p.collect_s},
+                                                                            {"sl", p.sl_s},
+                                                                            {"ppo", ppo_s},
+                                                                            {"eval", p.eval_s},
+                                                                            {"eval-cells", cells_s}}) {
     if (after) expected_after_s_ += s;
     after = after || stage == name;
     if (after) remaining += s;
   }
   // The seeds still to come after this one.
-  const double later_seeds_s = std::max(0, p.first_seed + p.seeds - 1 - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s + cells_s);
+  const double later_seeds_s =
+      std::max(0, p.first_seed + p.seeds - 1 - seed_) * (p.collect_s + p.sl_s + ppo_s + p.eval_s + cells_s);
   expected_after_s_ += later_seeds_s;
   remaining += later_seeds_s;
   std::printf("vpf demo [%s] stage %s (expected ~%s, demo ETA ~%s)\n", duration_text(elapsed_s()).c_str(), name.c_str(),
@@ -136,11 +134,10 @@ void DemoRun::progress(const std::string& text) {
   const double in_stage = now_s() - stage_start_s_;
   // The child's own ETA where it prints one (vpf train, vpf eval), else the plan.
   const double child_eta = eta_in_line_s(line);
-  const double eta = (child_eta >= 0 ? child_eta : std::max(0.0, report_.stages.back().expected_s - in_stage)) +
-                     expected_after_s_;
-  std::printf("vpf demo [%s] %s (%s in stage, demo ETA ~%s): %s\n", duration_text(elapsed_s()).c_str(),
-              stage_.c_str(), duration_text(in_stage).c_str(), duration_text(eta).c_str(),
-              line.empty() ? "running" : line.c_str());
+  const double eta =
+      (child_eta >= 0 ? child_eta : std::max(0.0, report_.stages.back().expected_s - in_stage)) + expected_after_s_;
+  std::printf("vpf demo [%s] %s (%s in stage, demo ETA ~%s): %s\n", duration_text(elapsed_s()).c_str(), stage_.c_str(),
+              duration_text(in_stage).c_str(), duration_text(eta).c_str(), line.empty() ? "running" : line.c_str());
   std::fflush(stdout);
 }
 

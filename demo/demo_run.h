@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/child_processes.h"
 #include "demo/demo_profile.h"
 #include "demo/demo_report.h"
+#include "pipeline/child_processes.h"
 #include "pipeline/errors.h"
 
 namespace vpf::demo {
@@ -25,11 +25,11 @@ struct DemoOptions {
   std::string out_dir = "out/demo";
   DemoProfile profile;
   uint32_t domain = 42;
-  int threads = 2;          // libtorch threads of vpf train (SL, PPO)
-  bool skip_ppo = false;    // the SL half only (no hybrid, no Table IV)
+  int threads = 2;                // libtorch threads of vpf train (SL, PPO)
+  bool skip_ppo = false;          // the SL half only (no hybrid, no Table IV)
   std::string realism = "ideal";  // --realism of every sim and eval child (vpf sim --realism help)
-  std::string bin_dir;      // where the vpf-* executables are
-  std::string command_line; // for the report
+  std::string bin_dir;            // where the vpf-* executables are
+  std::string command_line;       // for the report
 };
 
 class StageError : public InputError {
@@ -52,7 +52,7 @@ class DemoRun {
   void evaluate();
   void compare();
   void evaluate_extra_cells();  // every policy on profile.extra_cells
-  void compare_seeds();  // after every seed: vpf eval --seeds (2 or more seeds)
+  void compare_seeds();         // after every seed: vpf eval --seeds (2 or more seeds)
   // vpf eval --seeds over the arms' files of `cell` ("" = the main one); returns its Markdown.
   std::string seeds_table(const std::string& cell);
   // "" with one seed, else "_seedK": every file of seed K carries it.
@@ -81,7 +81,7 @@ class DemoRun {
   std::string last_progress_text_;
   std::string sl_only_ckpt_, hybrid_start_ckpt_, hybrid_ckpt_;
   std::string sl_only_json_, hybrid_json_;
-  int seed_ = 1;                                      // the training seed being run
+  int seed_ = 1;  // the training seed being run
   // One eval file per seed and arm, by cell: "" is the main cell, then profile.extra_cells.
   struct ArmFiles {
     std::vector<std::string> sl_only, hybrid, start;

@@ -105,18 +105,48 @@ void DemoRun::collect_and_train_sl() {
   // Recorder and trainer subscribe first; the expert waits for both observation readers
   // (--wait-subscribers 2), so neither misses the first frames.
   const auto recorder = start("record" + tag, "vpf-record", {"-o", dir(recording), "--domain", d});
-  std::vector<std::string> train_args = {"sl", "--domain", d, "--episodes", std::to_string(p.collect_episodes),
-                                         "--epochs", std::to_string(2 * p.sl_half_epochs), "--checkpoint-at",
-                                         std::to_string(p.sl_half_epochs), "--threads", std::to_string(options_.threads),
-                                         "--out", sl_dir, "--wait-timeout", "120", "--realism", options_.realism,
-                                         "--seed", seed, "--precision", p.precision};
+  std::vector<std::string> train_args = {"sl",
+                                         "--domain",
+                                         d,
+                                         "--episodes",
+                                         std::to_string(p.collect_episodes),
+                                         "--epochs",
+                                         std::to_string(2 * p.sl_half_epochs),
+                                         "--checkpoint-at",
+                                         std::to_string(p.sl_half_epochs),
+                                         "--threads",
+                                         std::to_string(options_.threads),
+                                         "--out",
+                                         sl_dir,
+                                         "--wait-timeout",
+                                         "120",
+                                         "--realism",
+                                         options_.realism,
+                                         "--seed",
+                                         seed,
+                                         "--precision",
+                                         p.precision};
   if (p.max_samples) train_args.insert(train_args.end(), {"--samples", std::to_string(p.max_samples)});
   train_args.insert(train_args.end(), p.sl_extra_args.begin(), p.sl_extra_args.end());
   const auto trainer = start("train_sl" + tag, "vpf-train", train_args);
-  std::vector<std::string> expert_args = {"--mode", "expert", "--path", path_arg(p.train_path), "--episodes",
-                                          std::to_string(p.collect_episodes), "--direction", "both", "--domain", d,
-                                          "--wait-subscribers", "2", "--wait-timeout", "120", "--realism",
-                                          options_.realism, "--seed", seed};
+  std::vector<std::string> expert_args = {"--mode",
+                                          "expert",
+                                          "--path",
+                                          path_arg(p.train_path),
+                                          "--episodes",
+                                          std::to_string(p.collect_episodes),
+                                          "--direction",
+                                          "both",
+                                          "--domain",
+                                          d,
+                                          "--wait-subscribers",
+                                          "2",
+                                          "--wait-timeout",
+                                          "120",
+                                          "--realism",
+                                          options_.realism,
+                                          "--seed",
+                                          seed};
   expert_args.insert(expert_args.end(), p.collect_sim_args.begin(), p.collect_sim_args.end());
   expert_args.insert(expert_args.end(), p.camera_args.begin(), p.camera_args.end());
   const auto sim = start("sim_expert" + tag, "vpf-sim", expert_args);
@@ -152,8 +182,8 @@ void DemoRun::collect_and_train_sl() {
   report::plot_loss_curves(losses.column("train_loss", losses_csv), losses.column("test_loss", losses_csv),
                            dir("plots/fig6a_sl_loss" + tag + ".png"));
   report_.files.push_back({recording, "every vpf topic during collection (vpf bag info, vpf replay)"});
-  report_.files.push_back({"checkpoints/" + fs::path(sl_only_ckpt_).filename().string(),
-                           "SL-only policy (" + sl_only_label(p) + ")"});
+  report_.files.push_back(
+      {"checkpoints/" + fs::path(sl_only_ckpt_).filename().string(), "SL-only policy (" + sl_only_label(p) + ")"});
   report_.files.push_back({"checkpoints/" + fs::path(hybrid_start_ckpt_).filename().string(),
                            "the same SL run at epoch " + std::to_string(p.sl_half_epochs) + ": where PPO starts"});
   report_.files.push_back({losses_csv, "SL train/test loss per epoch"});
@@ -171,18 +201,45 @@ void DemoRun::train_ppo() {
   std::vector<ChildProcesses::Handle> sims;
   std::string env_ids;
   for (int k = 0; k < p.env_count; ++k) {
-    std::vector<std::string> env_args = {"--mode", "env", "--env-id", std::to_string(k), "--path",
-                                         path_arg(p.ppo_path), "--domain", d, "--quiet", "--realism",
-                                         options_.realism, "--seed", std::to_string(1000 * seed_ + k)};
+    std::vector<std::string> env_args = {"--mode",
+                                         "env",
+                                         "--env-id",
+                                         std::to_string(k),
+                                         "--path",
+                                         path_arg(p.ppo_path),
+                                         "--domain",
+                                         d,
+                                         "--quiet",
+                                         "--realism",
+                                         options_.realism,
+                                         "--seed",
+                                         std::to_string(1000 * seed_ + k)};
     env_args.insert(env_args.end(), p.env_sim_args.begin(), p.env_sim_args.end());
     env_args.insert(env_args.end(), p.camera_args.begin(), p.camera_args.end());
     sims.push_back(start("sim_env" + std::to_string(k) + seed_tag(), "vpf-sim", env_args));
     env_ids += (k ? "," : "") + std::to_string(k);
   }
-  std::vector<std::string> args = {"ppo", "--init", hybrid_start_ckpt_, "--out", ppo_dir, "--env-ids", env_ids,
-                                   "--epochs", std::to_string(p.ppo_epochs), "--path", path_arg(p.ppo_path),
-                                   "--domain", d, "--realism", options_.realism, "--seed", std::to_string(seed_),
-                                   "--threads", std::to_string(options_.threads), "--precision", p.precision};
+  std::vector<std::string> args = {"ppo",
+                                   "--init",
+                                   hybrid_start_ckpt_,
+                                   "--out",
+                                   ppo_dir,
+                                   "--env-ids",
+                                   env_ids,
+                                   "--epochs",
+                                   std::to_string(p.ppo_epochs),
+                                   "--path",
+                                   path_arg(p.ppo_path),
+                                   "--domain",
+                                   d,
+                                   "--realism",
+                                   options_.realism,
+                                   "--seed",
+                                   std::to_string(seed_),
+                                   "--threads",
+                                   std::to_string(options_.threads),
+                                   "--precision",
+                                   p.precision};
   args.insert(args.end(), p.ppo_extra_args.begin(), p.ppo_extra_args.end());
   const auto trainer = start("train_ppo" + seed_tag(), "vpf-train", args);
   wait_for(trainer, "", 3600 + 6 * p.ppo_s);
@@ -212,8 +269,8 @@ void DemoRun::train_ppo() {
                                              : "PPO diagnostics per update (README: reading PPO's diagnostics)"});
     }
   report_.files.push_back({"work/ppo/", "vpf train ppo's intermediate checkpoints"});
-  report_.files.push_back({"checkpoints/" + fs::path(hybrid_ckpt_).filename().string(),
-                           "hybrid policy (" + hybrid_label(p) + ")"});
+  report_.files.push_back(
+      {"checkpoints/" + fs::path(hybrid_ckpt_).filename().string(), "hybrid policy (" + hybrid_label(p) + ")"});
   end_stage(summary_before(last_line_of(children_->log_file(trainer), "summary:"), ", log "));
 }
 
@@ -233,11 +290,16 @@ void DemoRun::evaluate() {
   // Both at once, one inference thread each: two cores, two independent simulations.
   for (Job& job : jobs) {
     job.json = dir("metrics/eval_" + job.name + ".json");
-    std::vector<std::string> args = {"--policy", job.checkpoint, "--path", path_arg(p.eval_path), "--runs",
-                                     std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
-                                     "--plots", dir("plots"), "--plots-prefix", "fig8_9_" + job.name,
-                                     "--threads", "1", "--realism", options_.realism,
-                                     "--domain", std::to_string(options_.domain)};  // its own sim's
+    std::vector<std::string> args = {"--policy",       job.checkpoint,
+                                     "--path",         path_arg(p.eval_path),
+                                     "--runs",         std::to_string(p.eval_runs),
+                                     "--direction",    "both",
+                                     "--json",         job.json,
+                                     "--plots",        dir("plots"),
+                                     "--plots-prefix", "fig8_9_" + job.name,
+                                     "--threads",      "1",
+                                     "--realism",      options_.realism,
+                                     "--domain",       std::to_string(options_.domain)};  // its own sim's
     args.insert(args.end(), p.camera_args.begin(), p.camera_args.end());
     job.h = start("eval_" + job.name, "vpf-eval", args, dir("metrics/eval_" + job.name + "_summary.txt"));
   }
@@ -248,7 +310,8 @@ void DemoRun::evaluate() {
     std::fputs(report_.eval_summaries.back().c_str(), stdout);
     report_.files.push_back({"metrics/eval_" + job.name + ".json", job.label + ": per-run errors, durations, energy"});
     report_.files.push_back({"plots/fig8_9_" + job.name + "_trajectory.png", "Fig. 8a: " + job.label + " TCP vs path"});
-    report_.files.push_back({"plots/fig8_9_" + job.name + "_error.png", "Fig. 8b: " + job.label + " error along the path"});
+    report_.files.push_back(
+        {"plots/fig8_9_" + job.name + "_error.png", "Fig. 8b: " + job.label + " error along the path"});
     report_.files.push_back({"plots/fig8_9_" + job.name + "_power_+x.png / _power_-x.png",
                              "Fig. 9: " + job.label + " axis power over time"});
   }
@@ -260,8 +323,7 @@ void DemoRun::evaluate() {
     hybrid_json_ = jobs[1].json;
     files.hybrid.push_back(hybrid_json_);
   }
-  end_stage(std::to_string(jobs.size()) + " policies x " +
-            std::to_string(p.eval_runs) + " runs on " + p.eval_path);
+  end_stage(std::to_string(jobs.size()) + " policies x " + std::to_string(p.eval_runs) + " runs on " + p.eval_path);
   if (!p.extra_cells.empty()) evaluate_extra_cells();
 }
 
@@ -278,10 +340,14 @@ void DemoRun::evaluate_extra_cells() {
   for (const DemoProfile::EvalCell& cell : p.extra_cells) {
     const auto add = [&](const std::string& name, const std::string& checkpoint, std::vector<std::string>& files) {
       Job job{cell.name, dir("metrics/eval_" + name + "__" + cell.name + ".json"), &files};
-      std::vector<std::string> args = {"--policy", checkpoint, "--path", path_arg(cell.path), "--runs",
-                                       std::to_string(p.eval_runs), "--direction", "both", "--json", job.json,
-                                       "--threads", "1", "--realism", options_.realism,
-                                       "--domain", std::to_string(options_.domain)};
+      std::vector<std::string> args = {"--policy",    checkpoint,
+                                       "--path",      path_arg(cell.path),
+                                       "--runs",      std::to_string(p.eval_runs),
+                                       "--direction", "both",
+                                       "--json",      job.json,
+                                       "--threads",   "1",
+                                       "--realism",   options_.realism,
+                                       "--domain",    std::to_string(options_.domain)};
       args.insert(args.end(), cell.sim_args.begin(), cell.sim_args.end());
       args.insert(args.end(), p.camera_args.begin(), p.camera_args.end());
       job.h = start("eval_" + name + "__" + cell.name, "vpf-eval", args);
@@ -300,8 +366,9 @@ void DemoRun::evaluate_extra_cells() {
     }
     jobs.clear();
   }
-  report_.files.push_back({"metrics/eval_*__CELL.json", "every policy on the extra evaluation cells (paths and "
-                                                        "workbenches no training used)"});
+  report_.files.push_back({"metrics/eval_*__CELL.json",
+                           "every policy on the extra evaluation cells (paths and "
+                           "workbenches no training used)"});
   end_stage(std::to_string(p.extra_cells.size()) + " more cells x " + std::to_string(p.eval_runs) + " runs");
 }
 
@@ -338,8 +405,9 @@ std::string DemoRun::seeds_table(const std::string& cell) {
     return list;
   };
   const std::string stem = cell.empty() ? "metrics/seeds_table" : "metrics/seeds_table__" + cell;
-  std::vector<std::string> args = {"--seeds", "--baseline", sl_only_label(p), "--markdown", dir(stem + ".md"),
-                                   "--json", dir(stem + ".json"), sl_only_label(p) + "=" + files(arms.sl_only)};
+  std::vector<std::string> args = {
+      "--seeds",         "--baseline", sl_only_label(p),    "--markdown",
+      dir(stem + ".md"), "--json",     dir(stem + ".json"), sl_only_label(p) + "=" + files(arms.sl_only)};
   if (!options_.skip_ppo) args.push_back(hybrid_label(p) + "=" + files(arms.hybrid));
   // The hybrid's own SL start as a third arm: what PPO added, beside what SL's second half added.
   args.push_back("SL-" + std::to_string(p.sl_half_epochs) + " (start)=" + files(arms.start));

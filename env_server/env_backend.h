@@ -22,22 +22,22 @@ namespace vpf::env {
 
 // A reset on vpf/env_command, as a backend needs it.
 struct EpisodeRequest {
-  std::string path;        // "" : the backend's current path
-  int direction = +1;      // +1 or -1
+  std::string path;    // "" : the backend's current path
+  int direction = +1;  // +1 or -1
   std::uint64_t seed = 0;
   std::uint32_t max_steps = 0;  // 0: the backend's rule for the path
 };
 
 struct EpisodeStart {
-  std::string path_name;   // as vpf/episode names it
+  std::string path_name;  // as vpf/episode names it
   int direction = +1;
 };
 
 // One finished step: its score (task/episode_tracker.h) and where the TCP ended.
 struct StepReport {
-  task::StepOutcome outcome;   // distance NaN when the env scores no path
+  task::StepOutcome outcome;  // distance NaN when the env scores no path
   msg::TcpPose tcp;
-  std::int64_t stamp_ns = 0;   // time since the episode began (sim time in the sim)
+  std::int64_t stamp_ns = 0;  // time since the episode began (sim time in the sim)
 };
 
 // What only the backend can measure of a whole episode.
@@ -52,9 +52,9 @@ class EnvBackend {
  public:
   virtual ~EnvBackend() = default;
 
-  virtual const char* kind() const = 0;            // vpf/env_info's kind: "sim", "gateway"
-  virtual std::string log_prefix() const = 0;      // "vpf sim [env 3]", "vpf gateway"
-  virtual Conventions conventions() const = 0;     // advertised on vpf/env_info
+  virtual const char* kind() const = 0;         // vpf/env_info's kind: "sim", "gateway"
+  virtual std::string log_prefix() const = 0;   // "vpf sim [env 3]", "vpf gateway"
+  virtual Conventions conventions() const = 0;  // advertised on vpf/env_info
   // Who holds the conventions, for a refusal: "this sim", "this gateway (gateway.yaml)".
   virtual std::string conventions_owner() const = 0;
 

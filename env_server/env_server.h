@@ -29,7 +29,7 @@ struct EnvServerOptions {
   // How long poll() waits for an action, and for a command while idle.
   std::chrono::nanoseconds action_wait = std::chrono::milliseconds(5);
   std::chrono::nanoseconds idle_wait = std::chrono::milliseconds(50);
-  bool log_episodes = true;   // one stderr line per finished episode
+  bool log_episodes = true;  // one stderr line per finished episode
 };
 
 class EnvServer {
@@ -41,11 +41,11 @@ class EnvServer {
   void poll();
   // Begins an episode as a reset would (vpf sim --autostart). False if refused.
   bool begin(const EpisodeRequest& request, msg::EpisodeMode mode);
-  void stop_episode();   // a running episode ends as STOPPED (shutdown)
+  void stop_episode();  // a running episode ends as STOPPED (shutdown)
   // Every reliable reader has every sample, or the timeout passed (false).
   bool flush(std::chrono::milliseconds timeout);
 
-  bool closed() const { return closed_; }       // a COMMAND_CLOSE arrived
+  bool closed() const { return closed_; }  // a COMMAND_CLOSE arrived
   bool running() const { return phase_ != Phase::kIdle; }
   const EnvServerCounters& counters() const { return counters_; }
   const std::string& refusal() const { return refused_; }
@@ -59,7 +59,7 @@ class EnvServer {
   void check_policy_conventions(const std::string& text) const;
   void refuse(const std::string& why);
   void publish_env_info();
-  void advance();          // as far as the backend allows without waiting
+  void advance();  // as far as the backend allows without waiting
   bool try_observe();
   bool try_finish_step();
   void end_episode(msg::EndReason reason);

@@ -43,7 +43,8 @@ class ObservationViews {
     const auto found = channels_.find(env_id);
     if (found != channels_.end()) return found->second;
     const std::pair<uint32_t, uint32_t> ids{
-        server_.add_channel({0, camera_topic(env_id), kMessageEncoding, kRawImageSchema, schema_text(), kSchemaEncoding}),
+        server_.add_channel(
+            {0, camera_topic(env_id), kMessageEncoding, kRawImageSchema, schema_text(), kSchemaEncoding}),
         server_.add_channel(
             {0, transform_topic(env_id), kMessageEncoding, kFrameTransformSchema, schema_text(), kSchemaEncoding})};
     return channels_.emplace(env_id, ids).first->second;
@@ -67,8 +68,8 @@ BridgeSummary run_bridge(const BridgeOptions& options, Participant& participant,
   FoxgloveServer server(options.server);
   std::vector<uint32_t> raw_channel;  // by topic index
   for (const recorder::TopicInfo* topic : options.topics)
-    raw_channel.push_back(
-        server.add_channel({0, topic->topic, kMessageEncoding, topic->type_name, recorder::idl_schema_text(), kSchemaEncoding}));
+    raw_channel.push_back(server.add_channel(
+        {0, topic->topic, kMessageEncoding, topic->type_name, recorder::idl_schema_text(), kSchemaEncoding}));
   ObservationViews views(server);
 
   // Sized for bursts; the loop below only hands bytes to the server, which never blocks.
@@ -86,7 +87,8 @@ BridgeSummary run_bridge(const BridgeOptions& options, Participant& participant,
   const int64_t start_ns = steady_clock_ns();
   int64_t last_status_ns = start_ns;
   std::deque<recorder::RecordedMessage> batch;
-  while (!stop_requested() && !(options.duration_s > 0 && (steady_clock_ns() - start_ns) * 1e-9 >= options.duration_s)) {
+  while (!stop_requested() &&
+         !(options.duration_s > 0 && (steady_clock_ns() - start_ns) * 1e-9 >= options.duration_s)) {
     queue.pop_all(batch, std::chrono::milliseconds(20));
     for (const recorder::RecordedMessage& m : batch) {
       ++summary.samples_received;

@@ -11,12 +11,13 @@
 int main(int argc, char** argv) {
   using namespace vpf;
   return run_command("vpf bridge", [&] {
-    CliArgs args("vpf bridge",
-                 "Serve the live vpf topics to Foxglove (Foxglove WebSocket protocol, foxglove.websocket.v1).\n"
-                 "  vpf bridge [--port 8765] [--address 0.0.0.0] [--topics a,b] [--domain D]\n"
-                 "Then open Foxglove, \"Open connection\", Foxglove WebSocket, ws://ROBOT-PC:8765.\n"
-                 "Channels: every vpf topic (vpf IDL schemas, CDR) and, per environment N, foxglove/envN/camera\n"
-                 "(foxglove::RawImage) and foxglove/envN/tf (foxglove::FrameTransform: workbench -> envN/tcp -> envN/camera).");
+    CliArgs args(
+        "vpf bridge",
+        "Serve the live vpf topics to Foxglove (Foxglove WebSocket protocol, foxglove.websocket.v1).\n"
+        "  vpf bridge [--port 8765] [--address 0.0.0.0] [--topics a,b] [--domain D]\n"
+        "Then open Foxglove, \"Open connection\", Foxglove WebSocket, ws://ROBOT-PC:8765.\n"
+        "Channels: every vpf topic (vpf IDL schemas, CDR) and, per environment N, foxglove/envN/camera\n"
+        "(foxglove::RawImage) and foxglove/envN/tf (foxglove::FrameTransform: workbench -> envN/tcp -> envN/camera).");
     add_dds_options(args);
     args.add_option("port", "P", "TCP port to listen on (0: any free port, printed at start)", "8765");
     args.add_option("address", "IP", "address to listen on (0.0.0.0: every interface; 127.0.0.1: this host only)",

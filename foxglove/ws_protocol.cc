@@ -65,7 +65,8 @@ ClientRequest parse_client_request(const std::string& text) {
     SubscribeRequest request;
     for (const Json& s : array_field(message, "subscriptions", "subscribe")) {
       if (!s.is_object()) throw std::invalid_argument("subscribe: each subscription must be an object");
-      request.subscriptions.push_back({unsigned_field(s, "id", "subscribe"), unsigned_field(s, "channelId", "subscribe")});
+      request.subscriptions.push_back(
+          {unsigned_field(s, "id", "subscribe"), unsigned_field(s, "channelId", "subscribe")});
     }
     return request;
   }

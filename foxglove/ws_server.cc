@@ -121,8 +121,9 @@ class Session : public std::enable_shared_from_this<Session> {
   void on_request(beast::error_code error) {
     if (error) return;
     if (!websocket::is_upgrade(request_)) {
-      reject(http::status::upgrade_required, "vpf bridge serves the Foxglove WebSocket protocol: open Foxglove and "
-                                             "connect to ws://HOST:PORT\n");
+      reject(http::status::upgrade_required,
+             "vpf bridge serves the Foxglove WebSocket protocol: open Foxglove and "
+             "connect to ws://HOST:PORT\n");
       return;
     }
     if (!offers_subprotocol(std::string(request_[http::field::sec_websocket_protocol]), kSubprotocol)) {
@@ -152,17 +153,17 @@ class Session : public std::enable_shared_from_this<Session> {
   }
 
   void reject(http::status status, const std::string& body) {
-    log_debug("refused a client (" + std::to_string(static_cast<int>(status)) + "): " + body.substr(0, body.find('\n')));
+    log_debug("refused a client (" + std::to_string(static_cast<int>(status)) +
+              "): " + body.substr(0, body.find('\n')));
     auto response = std::make_shared<http::response<http::string_body>>(status, request_.version());
     response->set(http::field::content_type, "text/plain");
     response->keep_alive(false);
     response->body() = body;
     response->prepare_payload();
-    http::async_write(ws_.next_layer(), *response,
-                      [self = shared_from_this(), response](beast::error_code, size_t) {
-                        beast::error_code ignored;
-                        beast::get_lowest_layer(self->ws_).socket().shutdown(tcp::socket::shutdown_send, ignored);
-                      });
+    http::async_write(ws_.next_layer(), *response, [self = shared_from_this(), response](beast::error_code, size_t) {
+      beast::error_code ignored;
+      beast::get_lowest_layer(self->ws_).socket().shutdown(tcp::socket::shutdown_send, ignored);
+    });
   }
 
   void read_next() {

@@ -27,8 +27,8 @@ struct ServerOptions {
 struct ServerStats {
   uint64_t clients_connected = 0;  // since start
   uint64_t clients_now = 0;
-  uint64_t messages_sent = 0;      // queued to a client's socket
-  uint64_t messages_dropped = 0;   // a client's queue was full
+  uint64_t messages_sent = 0;     // queued to a client's socket
+  uint64_t messages_dropped = 0;  // a client's queue was full
 };
 
 class FoxgloveServer {

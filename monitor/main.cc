@@ -46,7 +46,8 @@ int main(int argc, char** argv) {
       }
       if (json || elapsed_s() < next_refresh_s) continue;
       next_refresh_s += interval_s;
-      auto table = vpf::monitor::render_table(monitor.snapshot(vpf::steady_clock_ns()), monitor.episodes(), elapsed_s());
+      auto table =
+          vpf::monitor::render_table(monitor.snapshot(vpf::steady_clock_ns()), monitor.episodes(), elapsed_s());
       std::fputs(live_tty ? ("\033[H\033[2J" + table).c_str() : (table + "\n").c_str(), stdout);
       std::fflush(stdout);
     }

@@ -6,16 +6,12 @@ namespace vpf::monitor {
 namespace {
 
 // What each message type says about its episode and step.
-StepInfo step_info(const msg::Observation& m) {
-  return {m.key().env_id(), m.key().episode(), m.key().step(), {}, {}};
-}
+StepInfo step_info(const msg::Observation& m) { return {m.key().env_id(), m.key().episode(), m.key().step(), {}, {}}; }
 StepInfo step_info(const msg::Action& m) { return {m.key().env_id(), m.key().episode(), m.key().step(), {}, {}}; }
 StepInfo step_info(const msg::StepResult& m) {
   return {m.key().env_id(), m.key().episode(), m.key().step(), m.reward(), m.distance_m()};
 }
-StepInfo step_info(const msg::RobotState& m) {
-  return {m.key().env_id(), m.key().episode(), m.key().step(), {}, {}};
-}
+StepInfo step_info(const msg::RobotState& m) { return {m.key().env_id(), m.key().episode(), m.key().step(), {}, {}}; }
 StepInfo step_info(const msg::Episode& m) { return {m.env_id(), m.episode(), m.steps(), {}, {}}; }
 StepInfo step_info(const msg::EnvCommand& m) { return {m.env_id(), {}, {}, {}, {}}; }
 StepInfo step_info(const msg::TrainerStatus& m) { return {{}, {}, m.epoch(), {}, {}}; }

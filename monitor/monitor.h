@@ -53,7 +53,7 @@ class Monitor {
 
 std::string render_table(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes,
                          double elapsed_s);
-std::string render_json(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes,
-                        double elapsed_s, uint32_t domain_id);
+std::string render_json(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes, double elapsed_s,
+                        uint32_t domain_id);
 
 }  // namespace vpf::monitor

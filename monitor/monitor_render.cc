@@ -9,9 +9,7 @@
 namespace vpf::monitor {
 namespace {
 
-std::string optional_uint(const std::optional<uint32_t>& value) {
-  return value ? std::to_string(*value) : "-";
-}
+std::string optional_uint(const std::optional<uint32_t>& value) { return value ? std::to_string(*value) : "-"; }
 
 std::string fixed(double value, int decimals) {
   char text[64];
@@ -31,8 +29,8 @@ std::string render_table(const std::vector<Monitor::TopicView>& topics, const Ep
                          double elapsed_s) {
   std::ostringstream out;
   char line[256];
-  std::snprintf(line, sizeof line, "vpf monitor  %.1f s\n%-20s %9s %9s %9s %8s %4s %5s %8s %7s %8s %11s\n",
-                elapsed_s, "topic", "rate_hz", "mean_hz", "count", "lost", "wr", "env", "episode", "step", "reward",
+  std::snprintf(line, sizeof line, "vpf monitor  %.1f s\n%-20s %9s %9s %9s %8s %4s %5s %8s %7s %8s %11s\n", elapsed_s,
+                "topic", "rate_hz", "mean_hz", "count", "lost", "wr", "env", "episode", "step", "reward",
                 "distance_mm");
   out << line;
   for (const auto& topic : topics) {
@@ -49,16 +47,16 @@ std::string render_table(const std::vector<Monitor::TopicView>& topics, const Ep
   out << "episodes: " << episodes.begun << " begun, " << episodes.ended << " ended";
   if (episodes.last_end) {
     const auto& e = *episodes.last_end;
-    out << "; last: env " << e.env_id() << " episode " << e.episode() << " '" << e.path_name() << "' "
-        << e.steps() << " steps, reward " << fixed(e.total_reward(), 1) << ", mean distance "
+    out << "; last: env " << e.env_id() << " episode " << e.episode() << " '" << e.path_name() << "' " << e.steps()
+        << " steps, reward " << fixed(e.total_reward(), 1) << ", mean distance "
         << fixed(e.mean_distance_m() * 1000.0, 2) << " mm, " << end_reason_name(e.reason());
   }
   out << "\n";
   return out.str();
 }
 
-std::string render_json(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes,
-                        double elapsed_s, uint32_t domain_id) {
+std::string render_json(const std::vector<Monitor::TopicView>& topics, const EpisodeSummary& episodes, double elapsed_s,
+                        uint32_t domain_id) {
   Json by_topic = Json::object();
   for (const auto& topic : topics) {
     const auto& s = topic.stats;
@@ -90,10 +88,11 @@ std::string render_json(const std::vector<Monitor::TopicView>& topics, const Epi
                     {"duration_s", e.duration_s()},
                     {"reason", end_reason_name(e.reason())}};
   }
-  const Json doc{{"domain", domain_id},
-                 {"duration_s", elapsed_s},
-                 {"topics", std::move(by_topic)},
-                 {"episodes", {{"begun", episodes.begun}, {"ended", episodes.ended}, {"last_end", std::move(last_end)}}}};
+  const Json doc{
+      {"domain", domain_id},
+      {"duration_s", elapsed_s},
+      {"topics", std::move(by_topic)},
+      {"episodes", {{"begun", episodes.begun}, {"ended", episodes.ended}, {"last_end", std::move(last_end)}}}};
   return dump_json(doc, -1, "vpf monitor --json") + "\n";
 }
 

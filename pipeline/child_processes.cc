@@ -57,7 +57,8 @@ ChildProcesses::Handle ChildProcesses::start(const std::string& name, const std:
   for (std::string& arg : argv_text) argv.push_back(arg.data());
   argv.push_back(nullptr);
   const int log_fd = open(child.log_file.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
-  const int out_fd = stdout_file.empty() ? -1 : open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int out_fd =
+      stdout_file.empty() ? -1 : open(stdout_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (log_fd < 0 || (!stdout_file.empty() && out_fd < 0))
     throw InputError("cannot write the log of " + name + " ('" + (log_fd < 0 ? child.log_file : stdout_file) + "')");
   const pid_t parent = getpid();

@@ -32,12 +32,12 @@ class ChildProcesses {
   Handle start(const std::string& name, const std::string& program, const std::vector<std::string>& args,
                const std::string& stdout_file = "");
 
-  bool running(Handle h);              // reaps it when it has ended
-  int exit_code(Handle h) const;       // valid once !running(h); 128 + signal when signalled
-  void interrupt(Handle h);            // SIGINT: every vpf command stops cleanly on it
+  bool running(Handle h);         // reaps it when it has ended
+  int exit_code(Handle h) const;  // valid once !running(h); 128 + signal when signalled
+  void interrupt(Handle h);       // SIGINT: every vpf command stops cleanly on it
   // SIGINT, up to grace_s to end, then SIGKILL. Returns the exit code.
   int stop(Handle h, double grace_s);
-  void stop_all(double grace_s);       // every running child, newest first
+  void stop_all(double grace_s);  // every running child, newest first
 
   const std::string& name(Handle h) const { return children_.at(h).name; }
   const std::string& log_file(Handle h) const { return children_.at(h).log_file; }

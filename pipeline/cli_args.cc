@@ -60,7 +60,8 @@ CliArgs::CliArgs(std::string command, std::string summary)
   app_->allow_extras();  // undeclared arguments are named by parse(), in vpf's words
   order_ = {"help", "version"};
   options_["help"] = Option{{"help", "h"}, "", "show this help and exit", "", "", nullptr, {}, {}};
-  options_["version"] = Option{{"version"}, "", "print the version and git revision, and exit", "", "", nullptr, {}, {}};
+  options_["version"] =
+      Option{{"version"}, "", "print the version and git revision, and exit", "", "", nullptr, {}, {}};
   add_option("config", "FILE", kConfigHelp);
   add_switch("print-config", "print every option's value in --config's format, and exit");
   add_switch("verbose", "debug log lines, and Fast DDS's own warnings and notes");
@@ -138,8 +139,10 @@ bool CliArgs::parse(int argc, const char* const* argv) {
     read_config_file(get("config"));
   check_ranges_and_exclusions();
   set_log_command(command_);
-  if (declared("verbose") && get_switch("verbose")) set_log_level(LogLevel::debug);
-  else if (declared("quiet") && get_switch("quiet")) set_log_level(LogLevel::warning);
+  if (declared("verbose") && get_switch("verbose"))
+    set_log_level(LogLevel::debug);
+  else if (declared("quiet") && get_switch("quiet"))
+    set_log_level(LogLevel::warning);
   if (options_.count("print-config") && get_switch("print-config")) {
     std::fputs(config_text().c_str(), stdout);
     return false;
@@ -207,7 +210,8 @@ std::string CliArgs::config_text() const {
   std::ostringstream out;
   out << "# " << command_ << " options (" << vpf_version_text() << "); read back with --config FILE\n";
   for (const auto& name : order_) {
-    if (name == "help" || name == "version" || name == "config" || name == "print-config" || name == "verbose") continue;
+    if (name == "help" || name == "version" || name == "config" || name == "print-config" || name == "verbose")
+      continue;
     const Option& opt = options_.at(name);
     if (opt.value_name.empty())
       out << name << " = " << (get_switch(name) ? "true" : "false") << "\n";
@@ -278,7 +282,8 @@ std::vector<std::string> CliArgs::given_names() const {
 
 std::string CliArgs::help_text() const {
   std::ostringstream out;
-  out << "usage: " << command_ << " [options]" << (positional_usage_.empty() ? "" : " [--] " + positional_usage_) << "\n"
+  out << "usage: " << command_ << " [options]" << (positional_usage_.empty() ? "" : " [--] " + positional_usage_)
+      << "\n"
       << summary_ << "\n\noptions:\n";
   for (const auto& name : order_) {
     const Option& opt = options_.at(name);

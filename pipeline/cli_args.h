@@ -37,8 +37,8 @@ class CliArgs {
 
   // Declaration. `name` is the long name, optionally followed by aliases: "output,o".
   // `value_name` empty: a switch without a value.
-  void add_option(const std::string& name, const std::string& value_name,
-                  const std::string& help, const std::string& default_value = "");
+  void add_option(const std::string& name, const std::string& value_name, const std::string& help,
+                  const std::string& default_value = "");
   void add_switch(const std::string& name, const std::string& help);
   // Checked by parse(): a numeric option's inclusive range, and options that exclude each other.
   void set_range(const std::string& name, double lo, double hi);
@@ -55,7 +55,7 @@ class CliArgs {
   bool parse(int argc, const char* const* argv);
 
   bool declared(const std::string& name) const { return options_.count(name) > 0; }
-  bool has(const std::string& name) const;  // given on the command line or in --config
+  bool has(const std::string& name) const;         // given on the command line or in --config
   std::string get(const std::string& name) const;  // given value or default
   double get_double(const std::string& name) const;
   int64_t get_int(const std::string& name) const;

@@ -9,8 +9,8 @@
 namespace vpf {
 namespace {
 
-constexpr double kFootprintTolerance = 0.02;   // 2 %: the same camera, measured twice
-constexpr double kControlStepTolerance = 1e-6; // s
+constexpr double kFootprintTolerance = 0.02;    // 2 %: the same camera, measured twice
+constexpr double kControlStepTolerance = 1e-6;  // s
 constexpr double kTurnTolerance_rad = 1e-3;
 
 std::string number(double v) {
@@ -115,7 +115,8 @@ std::string convention_mismatch(const Conventions& p, const Conventions& e) {
     add_difference(out, "image size", std::to_string(p.image_width_px) + "x" + std::to_string(p.image_height_px),
                    std::to_string(e.image_width_px) + "x" + std::to_string(e.image_height_px));
   // A gateway's step lasts until the TCP settles (0): only two fixed steps can differ.
-  if (p.control_step_s > 0 && e.control_step_s > 0 && std::fabs(p.control_step_s - e.control_step_s) > kControlStepTolerance)
+  if (p.control_step_s > 0 && e.control_step_s > 0 &&
+      std::fabs(p.control_step_s - e.control_step_s) > kControlStepTolerance)
     add_difference(out, "control step", number(p.control_step_s * 1e3) + " ms", number(e.control_step_s * 1e3) + " ms");
   // The largest turn per step shapes what a follow / action policy sees after a bend.
   if (p.heading != "fixed" && p.max_turn_per_step_rad > 0 && e.max_turn_per_step_rad > 0 &&

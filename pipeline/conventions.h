@@ -15,12 +15,12 @@
 namespace vpf {
 
 struct Conventions {
-  std::string heading;             // "fixed", "follow" or "action"; empty: unknown
-  double camera_footprint_m = 0;   // 0: unknown
+  std::string heading;                                    // "fixed", "follow" or "action"; empty: unknown
+  double camera_footprint_m = 0;                          // 0: unknown
   std::uint32_t image_width_px = 0, image_height_px = 0;  // 0: unknown
-  double control_step_s = 0;       // 0: unknown, or a step that lasts until the TCP settles
-  double max_turn_per_step_rad = 0;  // 0: unknown
-  std::string robot;               // empty: unknown
+  double control_step_s = 0;                              // 0: unknown, or a step that lasts until the TCP settles
+  double max_turn_per_step_rad = 0;                       // 0: unknown
+  std::string robot;                                      // empty: unknown
   bool known() const { return !heading.empty() || camera_footprint_m > 0 || image_width_px > 0; }
 };
 

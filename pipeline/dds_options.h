@@ -21,7 +21,7 @@ class CliArgs;
 struct DdsOptions {
   uint32_t domain_id = 0;
   std::string participant_profile = "vpf_local";
-  std::string profiles_file;   // resolved path
+  std::string profiles_file;  // resolved path
   std::string participant_name = "vpf";
   std::vector<DiscoveryServer> discovery_servers;  // empty: the profile's own discovery
 };

@@ -9,11 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define VPF_DEMAND(condition, why)                                                                      \
-  do {                                                                                                  \
-    if (!(condition)) {                                                                                 \
-      std::fprintf(stderr, "vpf: internal error: %s failed at %s:%d: %s\n", #condition, __FILE__, __LINE__, \
-                   why);                                                                                \
-      std::abort();                                                                                     \
-    }                                                                                                   \
+#define VPF_DEMAND(condition, why)                                                                                \
+  do {                                                                                                            \
+    if (!(condition)) {                                                                                           \
+      std::fprintf(stderr, "vpf: internal error: %s failed at %s:%d: %s\n", #condition, __FILE__, __LINE__, why); \
+      std::abort();                                                                                               \
+    }                                                                                                             \
   } while (false)

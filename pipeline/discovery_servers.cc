@@ -2,10 +2,10 @@
 
 #include <arpa/inet.h>
 
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include "pipeline/errors.h"
 
@@ -17,7 +17,8 @@ namespace {
 
 DiscoveryServer parse_one(const std::string& entry, const std::string& where) {
   const auto bad = [&](const std::string& why) {
-    return UsageError(where + ": discovery server '" + entry + "' " + why + " (expected IPV4[:PORT], e.g. 10.0.0.5:11811)");
+    return UsageError(where + ": discovery server '" + entry + "' " + why +
+                      " (expected IPV4[:PORT], e.g. 10.0.0.5:11811)");
   };
   DiscoveryServer server;
   const size_t colon = entry.find(':');
@@ -55,13 +56,15 @@ std::string discovery_servers_text(const std::vector<DiscoveryServer>& servers) 
   return text;
 }
 
-void use_discovery_servers(const std::vector<DiscoveryServer>& servers, eprosima::fastdds::dds::DomainParticipantQos& qos) {
+void use_discovery_servers(const std::vector<DiscoveryServer>& servers,
+                           eprosima::fastdds::dds::DomainParticipantQos& qos) {
   bool has_udp = false;
   for (const auto& transport : qos.transport().user_transports)
     has_udp |= std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport) != nullptr;
   if (!has_udp && !qos.transport().use_builtin_transports)
-    throw UsageError("discovery servers are reached over UDP, and this participant profile has no UDPv4 transport "
-                     "(use --dds-profile vpf_network)");
+    throw UsageError(
+        "discovery servers are reached over UDP, and this participant profile has no UDPv4 transport "
+        "(use --dds-profile vpf_network)");
   auto& discovery = qos.wire_protocol().builtin.discovery_config;
   discovery.discoveryProtocol = rtps::DiscoveryProtocol_t::CLIENT;
   discovery.m_DiscoveryServers.clear();

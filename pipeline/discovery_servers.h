@@ -16,7 +16,7 @@ class DomainParticipantQos;
 namespace vpf {
 
 struct DiscoveryServer {
-  std::string ipv4;  // dotted quad
+  std::string ipv4;       // dotted quad
   uint16_t port = 11811;  // Fast DDS's default server port
 };
 
@@ -26,6 +26,7 @@ std::vector<DiscoveryServer> parse_discovery_servers(const std::string& text, co
 std::string discovery_servers_text(const std::vector<DiscoveryServer>& servers);
 
 // Makes `qos` a discovery client of `servers` (server id = position).
-void use_discovery_servers(const std::vector<DiscoveryServer>& servers, eprosima::fastdds::dds::DomainParticipantQos& qos);
+void use_discovery_servers(const std::vector<DiscoveryServer>& servers,
+                           eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace vpf

@@ -41,8 +41,8 @@ std::string field_path(const std::string& parent, const std::string& key) {
 
 void warn_non_finite(const Json& value, const std::string& where, std::string_view what) {
   if (value.is_number_float() && !std::isfinite(value.get<double>())) {
-    std::fprintf(stderr, "vpf: warning: %.*s: %s is %s, written as null\n", static_cast<int>(what.size()),
-                 what.data(), where.empty() ? "(the document)" : where.c_str(),
+    std::fprintf(stderr, "vpf: warning: %.*s: %s is %s, written as null\n", static_cast<int>(what.size()), what.data(),
+                 where.empty() ? "(the document)" : where.c_str(),
                  std::isnan(value.get<double>()) ? "NaN" : "infinite");
   } else if (value.is_object()) {
     for (const auto& [key, member] : value.items()) warn_non_finite(member, field_path(where, key), what);

@@ -4,9 +4,9 @@
 #include <mutex>
 #include <set>
 
+#include <fastrtps/types/TypesBase.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/log/Log.hpp>
-#include <fastrtps/types/TypesBase.h>
 
 #include "pipeline/errors.h"
 #include "pipeline/log.h"
@@ -26,7 +26,8 @@ void load_profiles_once(const std::string& file) {
   std::lock_guard lock(mutex);
   if (loaded.count(file)) return;
   if (!std::filesystem::exists(file))
-    throw InputError("DDS profile file '" + file + "' does not exist (vpf's data folder: VPF_DATA_DIR, or share/vpf "
+    throw InputError("DDS profile file '" + file +
+                     "' does not exist (vpf's data folder: VPF_DATA_DIR, or share/vpf "
                      "beside the executables' bin/; see pipeline/data_paths.h)");
   if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(file) != ReturnCode_t::RETCODE_OK)
     throw InputError("DDS profile file '" + file + "' could not be parsed");

@@ -57,8 +57,7 @@ class Participant {
  private:
   template <class MakeType>
   eprosima::fastdds::dds::Topic* topic_for(const std::string& name, MakeType make_type);
-  eprosima::fastdds::dds::Topic* create_topic(const std::string& name,
-                                              eprosima::fastdds::dds::TypeSupport type);
+  eprosima::fastdds::dds::Topic* create_topic(const std::string& name, eprosima::fastdds::dds::TypeSupport type);
   [[noreturn]] static void throw_type_support_clash(const std::string& name);
 
   DdsOptions options_;

@@ -40,7 +40,9 @@ class ReaderCore::Listener : public dds::DataReaderListener {
 };
 
 ReaderCore::ReaderCore(Participant& participant, std::vector<Subscription> subscriptions, SampleSink& sink)
-    : participant_(participant), sink_(sink), listener_(std::make_unique<Listener>(*this)),
+    : participant_(participant),
+      sink_(sink),
+      listener_(std::make_unique<Listener>(*this)),
       topic_name_(subscriptions.front().topic->get_name()) {
   for (size_t which = 0; which < subscriptions.size(); ++which) {
     const Subscription& s = subscriptions[which];

@@ -23,10 +23,10 @@
 #include <type_traits>
 #include <vector>
 
+#include <fastrtps/types/TypesBase.h>
 #include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
-#include <fastrtps/types/TypesBase.h>
 
 #include "pipeline/participant.h"
 #include "pipeline/sample_identity.h"
@@ -241,8 +241,7 @@ template <class T>
 class Reader : private SampleSink {
  public:
   // Reads T's topic and, if T has one, its batch topic (BatchTopic<T>).
-  explicit Reader(Participant& participant,
-                  std::string_view profile = reader_profile(TopicTraits<T>::traffic))
+  explicit Reader(Participant& participant, std::string_view profile = reader_profile(TopicTraits<T>::traffic))
       : ring_(kReaderRingSlots), core_(participant, subscriptions_of<T>(participant, profile), *this) {}
   // A topic whose type support is the caller's (the recorder's raw bytes); no batch topic.
   Reader(Participant& participant, eprosima::fastdds::dds::Topic* topic, std::string_view profile)
@@ -255,7 +254,8 @@ class Reader : private SampleSink {
   size_t take_each(OnSample&& on_sample, std::chrono::nanoseconds timeout,
                    size_t max_samples = static_cast<size_t>(-1)) {
     size_t delivered = take_ready(on_sample, max_samples);
-    if (delivered == 0 && max_samples > 0 && core_.wait_for_data(timeout)) delivered = take_ready(on_sample, max_samples);
+    if (delivered == 0 && max_samples > 0 && core_.wait_for_data(timeout))
+      delivered = take_ready(on_sample, max_samples);
     return delivered;
   }
 
@@ -367,8 +367,9 @@ class CallbackReader : private SampleSink {
       }
     }
     if (reader.type()->is_plain()) {
-      while (take_on_loan<T>(reader, kLoansPerTake,
-                             [&](T& data, const eprosima::fastdds::dds::SampleInfo& info) { deliver(data, identity_of(info)); })) {
+      while (take_on_loan<T>(reader, kLoansPerTake, [&](T& data, const eprosima::fastdds::dds::SampleInfo& info) {
+        deliver(data, identity_of(info));
+      })) {
       }
       return 0;
     }

@@ -9,9 +9,9 @@ namespace vpf {
 
 constexpr std::chrono::milliseconds kStopPollInterval{50};
 
-void install_stop_signals();   // SIGINT, SIGTERM -> request_stop()
+void install_stop_signals();  // SIGINT, SIGTERM -> request_stop()
 void request_stop();
 bool stop_requested();
-void clear_stop_request();     // for tests that stop and restart loops in one process
+void clear_stop_request();  // for tests that stop and restart loops in one process
 
 }  // namespace vpf

@@ -11,22 +11,22 @@ namespace vpf {
 
 enum class TrafficClass {
   image_stream,  // opt-in: stream over data-sharing (faster; lost wake-ups, see the profile file)
-  stream,   // training data: reliable, lossless
+  stream,        // training data: reliable, lossless
   batch_stream,  // stream of batches (vpf/observation_batch): lossless, fewer and larger samples
-  event,    // episode markers, status: reliable, transient-local
-  command,  // env commands: reliable
+  event,         // episode markers, status: reliable, transient-local
+  command,       // env commands: reliable
 };
 
 template <class T>
 struct TopicTraits;  // specialised below, one per topic
 
-#define VPF_TOPIC(Type, topic_name, traffic_class)               \
-  template <>                                                    \
-  struct TopicTraits<msg::Type> {                                \
-    using PubSubType = msg::Type##PubSubType;                    \
-    static constexpr std::string_view name = topic_name;         \
+#define VPF_TOPIC(Type, topic_name, traffic_class)                    \
+  template <>                                                         \
+  struct TopicTraits<msg::Type> {                                     \
+    using PubSubType = msg::Type##PubSubType;                         \
+    static constexpr std::string_view name = topic_name;              \
     static constexpr std::string_view type_name = "vpf::msg::" #Type; \
-    static constexpr TrafficClass traffic = traffic_class;       \
+    static constexpr TrafficClass traffic = traffic_class;            \
   };
 
 VPF_TOPIC(Observation, "vpf/observation", TrafficClass::stream)

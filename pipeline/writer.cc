@@ -2,8 +2,8 @@
 
 #include <thread>
 
-#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 #include <fastrtps/types/TypesBase.h>
+#include <fastdds/dds/core/status/PublicationMatchedStatus.hpp>
 
 #include "pipeline/errors.h"
 #include "pipeline/stop.h"
@@ -17,8 +17,8 @@ WriterCore::WriterCore(Participant& participant, dds::Topic* topic, std::string_
     : participant_(participant), topic_name_(topic->get_name()) {
   writer_ = participant_.publisher()->create_datawriter_with_profile(topic, std::string(profile));
   if (!writer_)
-    throw InputError("could not create a DDS writer for " + topic_name_ + " with profile '" +
-                     std::string(profile) + "'");
+    throw InputError("could not create a DDS writer for " + topic_name_ + " with profile '" + std::string(profile) +
+                     "'");
 }
 
 WriterCore::~WriterCore() {
@@ -32,8 +32,8 @@ bool WriterCore::write(void* sample) {
     ++blocked_writes_;
     if (stop_requested()) return false;
     if (std::chrono::steady_clock::now() > give_up)
-      throw InputError("DDS write on " + topic_name_ + " blocked for " +
-                       std::to_string(kWriteGiveUp.count()) + " s: a reliable reader stopped taking samples");
+      throw InputError("DDS write on " + topic_name_ + " blocked for " + std::to_string(kWriteGiveUp.count()) +
+                       " s: a reliable reader stopped taking samples");
   }
   return true;
 }

@@ -44,8 +44,7 @@ constexpr std::chrono::seconds kWriteGiveUp{30};
 template <class T>
 class Writer {
  public:
-  explicit Writer(Participant& participant,
-                  std::string_view profile = writer_profile(TopicTraits<T>::traffic))
+  explicit Writer(Participant& participant, std::string_view profile = writer_profile(TopicTraits<T>::traffic))
       : core_(participant, participant.topic<T>(), profile) {}
 
   // True when written; false only when a stop was requested while blocked.

@@ -53,7 +53,8 @@ void print_info_text(const vpf::mcap::McapInfo& info, const std::vector<EpisodeL
   std::printf("messages:    %llu over %.3f s\n", static_cast<unsigned long long>(info.message_count),
               info.duration_ns * 1e-9);
   std::printf("chunks:      %u (%s), %.2f MB compressed of %.2f MB\n", info.chunk_count,
-              compression_summary(info).c_str(), info.chunk_compressed_bytes / 1e6, info.chunk_uncompressed_bytes / 1e6);
+              compression_summary(info).c_str(), info.chunk_compressed_bytes / 1e6,
+              info.chunk_uncompressed_bytes / 1e6);
   std::printf("topics:\n");
   for (const auto& t : info.topics)
     std::printf("  %-24s %-26s %8llu msgs  (%s)\n", t.topic.c_str(), t.schema_name.c_str(),

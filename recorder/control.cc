@@ -42,8 +42,11 @@ DdsOptions control_dds(DdsOptions dds, const std::string& source) {
 }  // namespace
 
 ControlChannel::ControlChannel(const DdsOptions& dds, std::string source, std::string file)
-    : source_(std::move(source)), file_(std::move(file)), participant_(control_dds(dds, source_)),
-      commands_(participant_), status_(participant_),
+    : source_(std::move(source)),
+      file_(std::move(file)),
+      participant_(control_dds(dds, source_)),
+      commands_(participant_),
+      status_(participant_),
       terminal_(std::make_unique<Terminal>()) {
   if (terminal_->active) std::fprintf(stderr, "vpf %s: space pauses / resumes, q stops\n", source_.c_str());
 }

@@ -25,8 +25,8 @@ class ControlChannel {
   // Rate-limited to 2 Hz, except the `final` status, which also waits (up to 2 s) until
   // every reader has it: the process ends next, and a sample still being repaired (a reader
   // that fell behind under load) would otherwise die with its writer.
-  void publish_status(const std::string& state, uint64_t messages, uint64_t bytes, double position_s,
-                      double duration_s, bool final = false);
+  void publish_status(const std::string& state, uint64_t messages, uint64_t bytes, double position_s, double duration_s,
+                      bool final = false);
 
  private:
   void poll();

@@ -32,8 +32,8 @@ std::optional<ObservationBatchView> view_observation_batch(const std::vector<uin
   }
   // 0x00 0x01: plain CDR, little-endian (what Fast DDS writes on this platform).
   if (cdr[0] != 0x00 || cdr[1] != 0x01) {
-    error = "a batch not in little-endian CDR (encapsulation " + std::to_string(cdr[0]) + "," +
-            std::to_string(cdr[1]) + ")";
+    error = "a batch not in little-endian CDR (encapsulation " + std::to_string(cdr[0]) + "," + std::to_string(cdr[1]) +
+            ")";
     return std::nullopt;
   }
   ObservationBatchView view;

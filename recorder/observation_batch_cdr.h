@@ -25,7 +25,7 @@ struct ObservationBatchView {
 };
 
 constexpr size_t kCdrEncapsulationBytes = 4;
-constexpr size_t kBatchFieldsBytes = 16;          // first_sequence, count, reserved
+constexpr size_t kBatchFieldsBytes = 16;  // first_sequence, count, reserved
 constexpr size_t kObservationCdrBodyBytes = 12344;
 
 // The batch's observations, or nullopt with `error` set (too short, not little-endian

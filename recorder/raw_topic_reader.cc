@@ -10,8 +10,8 @@
 namespace vpf::recorder {
 
 eprosima::fastdds::dds::Topic* raw_topic(Participant& participant, const TopicInfo& topic) {
-  return participant.topic(topic.topic, eprosima::fastdds::dds::TypeSupport(
-                                            new RawPubSubType(topic.type_name, topic.max_serialized_bytes)));
+  return participant.topic(
+      topic.topic, eprosima::fastdds::dds::TypeSupport(new RawPubSubType(topic.type_name, topic.max_serialized_bytes)));
 }
 
 RawTopicReader::RawTopicReader(Participant& participant, const TopicInfo& topic, size_t topic_index,
@@ -19,14 +19,16 @@ RawTopicReader::RawTopicReader(Participant& participant, const TopicInfo& topic,
     : topic_index_(topic_index),
       queue_(queue),
       topic_name_(topic.topic),
-      reader_(participant, raw_topic(participant, topic), [this](RawSample& data, const SampleIdentity& id) { queue_sample(data, id); },
-              topic.reader_profile) {
+      reader_(
+          participant, raw_topic(participant, topic),
+          [this](RawSample& data, const SampleIdentity& id) { queue_sample(data, id); }, topic.reader_profile) {
   if (!topic.batch) return;
   const TopicInfo::BatchSource& batch = *topic.batch;
   eprosima::fastdds::dds::Topic* batch_topic = participant.topic(
       batch.topic, eprosima::fastdds::dds::TypeSupport(new RawPubSubType(batch.type_name, batch.max_serialized_bytes)));
   batch_reader_ = std::make_unique<CallbackReader<RawSample>>(
-      participant, batch_topic, [this](RawSample& data, const SampleIdentity& id) { queue_batch(data, id); }, batch.reader_profile);
+      participant, batch_topic, [this](RawSample& data, const SampleIdentity& id) { queue_batch(data, id); },
+      batch.reader_profile);
 }
 
 // Announce, then check: finished() reads the two in the other order, so either it sees a

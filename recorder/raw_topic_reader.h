@@ -41,7 +41,7 @@ class RawTopicReader {
   std::atomic<bool> stopping_{false};
   std::atomic<int> queuing_{0};  // callbacks between their stop check and their push
   std::atomic<uint64_t> received_{0};
-  std::mutex log_time_mutex_;       // the two readers may call back from two threads
+  std::mutex log_time_mutex_;  // the two readers may call back from two threads
   uint64_t last_log_time_ns_ = 0;
   uint64_t bad_batches_ = 0;
   std::string topic_name_;

@@ -42,8 +42,9 @@ int main(int argc, char** argv) {
     args.add_option("flush-interval", "S", "write chunks at least this often: a killed recorder loses at most this",
                     "0.5");
     args.add_option("duration", "S", "stop after S seconds (0: until Ctrl-C or a stop command)", "0");
-    args.add_switch("foxglove", "also write each observation as Foxglove's camera image and TCP transform "
-                                "(foxglove/envN/camera, foxglove/envN/tf; the default)");
+    args.add_switch("foxglove",
+                    "also write each observation as Foxglove's camera image and TCP transform "
+                    "(foxglove/envN/camera, foxglove/envN/tf; the default)");
     args.add_switch("no-foxglove", "only the vpf topics, as received");
     args.add_switch("quiet", "no summary line");
     args.set_exclusive({"topics", "all"});

@@ -183,8 +183,8 @@ RecordSummary record(const RecordOptions& options, Participant& participant) {
       file->close(episodes);
       file = open_next();
     }
-    control.publish_status(paused ? "paused" : "running", summary.messages,
-                           summary.bytes + file->bytes(), (now_ns - start_ns) * 1e-9, 0.0);
+    control.publish_status(paused ? "paused" : "running", summary.messages, summary.bytes + file->bytes(),
+                           (now_ns - start_ns) * 1e-9, 0.0);
     if (last_round) break;
   }
   for (auto& reader : readers) reader->stop();
@@ -192,7 +192,8 @@ RecordSummary record(const RecordOptions& options, Participant& participant) {
   summary.bytes += file->bytes();
   file->close(episodes);
   control.publish_status("finished", summary.messages, summary.bytes, (steady_clock_ns() - start_ns) * 1e-9, 0.0, true);
-  for (size_t i = 0; i < options.topics.size(); ++i) summary.messages_per_topic[options.topics[i]->topic] = per_topic[i];
+  for (size_t i = 0; i < options.topics.size(); ++i)
+    summary.messages_per_topic[options.topics[i]->topic] = per_topic[i];
   return summary;
 }
 

@@ -20,13 +20,13 @@
 namespace vpf::recorder {
 
 struct RecordOptions {
-  std::string output_file;                  // RUN.mcap; with splits RUN_000.mcap, RUN_001.mcap, ...
-  std::vector<const TopicInfo*> topics;     // what to record
+  std::string output_file;               // RUN.mcap; with splits RUN_000.mcap, RUN_001.mcap, ...
+  std::vector<const TopicInfo*> topics;  // what to record
   mcap::Compression compression = mcap::Compression::none;
-  uint64_t split_size_bytes = 0;            // 0: no size split
-  double split_duration_s = 0;              // 0: no time split
-  double flush_interval_s = 0.5;            // the most a killed recorder may lose
-  double duration_s = 0;                    // 0: until SIGINT / SIGTERM / a stop command
+  uint64_t split_size_bytes = 0;                // 0: no size split
+  double split_duration_s = 0;                  // 0: no time split
+  double flush_interval_s = 0.5;                // the most a killed recorder may lose
+  double duration_s = 0;                        // 0: until SIGINT / SIGTERM / a stop command
   std::map<std::string, std::string> metadata;  // written as the "vpf" metadata record
   // Also write each observation as Foxglove's camera image and TCP transform
   // (foxglove/observation_views.h), so that a recording opens in Foxglove with pictures.

@@ -11,10 +11,10 @@
 namespace vpf::recorder {
 
 struct RecordedMessage {
-  size_t topic_index = 0;         // into the recorder's topic list
-  uint64_t sequence = 0;          // the DDS writer's sequence number
-  uint64_t log_time_ns = 0;       // reception (system clock)
-  uint64_t publish_time_ns = 0;   // the writer's source timestamp
+  size_t topic_index = 0;        // into the recorder's topic list
+  uint64_t sequence = 0;         // the DDS writer's sequence number
+  uint64_t log_time_ns = 0;      // reception (system clock)
+  uint64_t publish_time_ns = 0;  // the writer's source timestamp
   std::vector<uint8_t> cdr;
 };
 

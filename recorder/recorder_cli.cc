@@ -36,5 +36,4 @@ std::string joined_command_line(int argc, const char* const* argv) {
   return line;
 }
 
-
 }  // namespace vpf::recorder

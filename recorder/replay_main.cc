@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
     args.add_switch("max-speed", "as fast as reliable readers take them (lossless)");
     args.add_option("batch", "auto|on|off",
                     "send observations 8 to a sample on vpf/observation_batch (vpf's readers take both); "
-                    "auto: on with --max-speed", "auto");
+                    "auto: on with --max-speed",
+                    "auto");
     args.add_switch("loop", "start again at the end");
     args.add_option("topics", "a,b", "only these topics (default: all in the file)");
     args.add_option("episode", "N", "only messages of episode N");

@@ -1,10 +1,10 @@
 #include "recorder/replay_session.h"
 
 #include <algorithm>
-#include <cstring>
-#include <optional>
 #include <cstdio>
+#include <cstring>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "foxglove/observation_views.h"
@@ -28,9 +28,9 @@ struct StopReplay {};  // thrown out of the reader's callback to end playback
 // A channel of the file, and the raw writer that plays it.
 struct PlayedChannel {
   const TopicInfo* topic = nullptr;
-  std::unique_ptr<WriterCore> writer;                // raw bytes, as recorded
-  std::unique_ptr<ObservationBatchWriter> batches;   // or, for vpf/observation, batched
-  std::unique_ptr<ObservationDecoder> decoder;       // with `batches`
+  std::unique_ptr<WriterCore> writer;               // raw bytes, as recorded
+  std::unique_ptr<ObservationBatchWriter> batches;  // or, for vpf/observation, batched
+  std::unique_ptr<ObservationDecoder> decoder;      // with `batches`
   uint64_t messages = 0;
 };
 
@@ -81,7 +81,8 @@ void wait_for_subscribers(const ReplayOptions& options, std::map<uint16_t, Playe
   const bool matched = gate->batches ? gate->batches->wait_for_readers(options.wait_subscribers, timeout)
                                      : gate->writer->wait_for_readers(options.wait_subscribers, timeout);
   if (!matched && !stop_requested())
-    std::fprintf(stderr, "vpf replay: warning: no subscriber after %.0f s, publishing anyway\n", options.wait_timeout_s);
+    std::fprintf(stderr, "vpf replay: warning: no subscriber after %.0f s, publishing anyway\n",
+                 options.wait_timeout_s);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the other topics' readers match too
 }
 

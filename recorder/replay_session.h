@@ -17,16 +17,16 @@ namespace vpf::recorder {
 
 struct ReplayOptions {
   std::string file;
-  std::vector<std::string> topics;   // empty: every channel of the file
-  double rate = 1.0;                 // 2.0 plays twice as fast
+  std::vector<std::string> topics;  // empty: every channel of the file
+  double rate = 1.0;                // 2.0 plays twice as fast
   bool max_speed = false;
   bool loop = false;
   // vpf/observation goes out 8 to a sample on vpf/observation_batch (pipeline/batch_writer.h).
   bool batch_observations = false;
-  std::optional<uint32_t> episode;   // only messages of this episode
-  double start_s = 0;                // selection, relative to the recording's first message
-  double end_s = -1;                 // < 0: to the end
-  uint32_t wait_subscribers = 1;     // before the first message
+  std::optional<uint32_t> episode;  // only messages of this episode
+  double start_s = 0;               // selection, relative to the recording's first message
+  double end_s = -1;                // < 0: to the end
+  uint32_t wait_subscribers = 1;    // before the first message
   double wait_timeout_s = 30;
   bool quiet = false;
 };

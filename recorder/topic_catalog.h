@@ -12,8 +12,8 @@
 namespace vpf::recorder {
 
 struct TopicInfo {
-  std::string topic;            // "vpf/observation"
-  std::string type_name;        // "vpf::msg::Observation"
+  std::string topic;      // "vpf/observation"
+  std::string type_name;  // "vpf::msg::Observation"
   uint32_t max_serialized_bytes;
   std::string writer_profile, reader_profile;
   // The step key's episode field, for `vpf replay --episode N` (nullopt: no episode).
@@ -29,8 +29,8 @@ struct TopicInfo {
 
 const std::vector<TopicInfo>& vpf_topics();
 const TopicInfo* find_topic(const std::string& topic);  // nullptr if not a vpf topic
-std::string known_topic_names();                         // "vpf/observation, vpf/action, ..."
-const std::string& idl_schema_text();                    // idl/vpf_topics.idl, embedded at build time
+std::string known_topic_names();                        // "vpf/observation, vpf/action, ..."
+const std::string& idl_schema_text();                   // idl/vpf_topics.idl, embedded at build time
 std::optional<msg::Episode> decode_episode(const std::vector<uint8_t>& cdr);
 
 }  // namespace vpf::recorder

@@ -26,7 +26,8 @@ int main(int argc, char** argv) {
     args.add_option("base", "N", "BASE_DATA index taught as the workbench frame", "1");
     args.add_option("tool", "N", "TOOL_DATA index of the camera tool", "1");
     if (!args.parse(argc, argv)) return kExitOk;
-    if (args.positionals().front() != "krl") throw UsageError("unknown export format '" + args.positionals().front() + "' (krl)");
+    if (args.positionals().front() != "krl")
+      throw UsageError("unknown export format '" + args.positionals().front() + "' (krl)");
     if (!args.has("trajectory") || !args.has("output")) throw UsageError("need --trajectory FILE.csv and -o PATH.src");
 
     // A followed trajectory may hold tiny or repeated steps and points outside the

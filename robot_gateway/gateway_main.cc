@@ -45,7 +45,8 @@ void print_status(const GatewayConfig& config, const RsiServer& rsi, const Gatew
                  heard ? (" for " + std::to_string(static_cast<int>(silent_s)) + " s").c_str() : " yet");
     return;
   }
-  std::fprintf(stderr, "vpf gateway: %llu cycles answered, %llu dropped, worst reply %.0f us; %llu episodes, %llu steps\n",
+  std::fprintf(stderr,
+               "vpf gateway: %llu cycles answered, %llu dropped, worst reply %.0f us; %llu episodes, %llu steps\n",
                static_cast<unsigned long long>(c.answered.load()), static_cast<unsigned long long>(c.dropped_total()),
                c.max_handle_ns.load() * 1e-3, static_cast<unsigned long long>(node.counters().episodes),
                static_cast<unsigned long long>(node.counters().steps));
@@ -81,23 +82,29 @@ int run(const CliArgs& args) {
   install_stop_signals();
 
   if (config.rsi.realtime_priority > 0 && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-    std::fprintf(stderr, "vpf gateway: warning: mlockall failed (%s): page faults may delay replies\n", std::strerror(errno));
+    std::fprintf(stderr, "vpf gateway: warning: mlockall failed (%s): page faults may delay replies\n",
+                 std::strerror(errno));
   RsiServer rsi(config);
   Participant participant(dds_options_from(args, "vpf gateway"));
   std::unique_ptr<FrameSource> camera;
-  if (config.camera.source == "dds") camera = std::make_unique<DdsCameraSource>(participant, config.env.env_id);
-  else if (config.camera.source != "none") camera = std::make_unique<CameraSource>(config.camera, rsi);
+  if (config.camera.source == "dds")
+    camera = std::make_unique<DdsCameraSource>(participant, config.env.env_id);
+  else if (config.camera.source != "none")
+    camera = std::make_unique<CameraSource>(config.camera, rsi);
   GatewayNode node(config, participant, rsi, camera.get());
   rsi.start();
-  if (!rsi.scheduling_warning().empty()) std::fprintf(stderr, "vpf gateway: warning: %s\n", rsi.scheduling_warning().c_str());
+  if (!rsi.scheduling_warning().empty())
+    std::fprintf(stderr, "vpf gateway: warning: %s\n", rsi.scheduling_warning().c_str());
   if (camera) camera->start();
-  std::fprintf(stderr, "vpf gateway: RSI on udp %s:%u (%.0f ms cycle, max %.2f m/s), camera: %s, DDS domain %u, env %u\n",
+  std::fprintf(stderr,
+               "vpf gateway: RSI on udp %s:%u (%.0f ms cycle, max %.2f m/s), camera: %s, DDS domain %u, env %u\n",
                config.rsi.listen_address.c_str(), rsi.port(), config.limits.cycle_s * 1e3, config.limits.max_speed_m_s,
                camera ? camera->description().c_str() : "none", participant.options().domain_id, config.env.env_id);
 
   const int64_t start_ns = steady_clock_ns();
   int64_t next_status_ns = start_ns + 1'000'000'000;
-  while (!stop_requested() && !node.closed() && (duration_s <= 0 || (steady_clock_ns() - start_ns) * 1e-9 < duration_s)) {
+  while (!stop_requested() && !node.closed() &&
+         (duration_s <= 0 || (steady_clock_ns() - start_ns) * 1e-9 < duration_s)) {
     node.poll();
     if (!quiet && steady_clock_ns() >= next_status_ns) {
       print_status(config, rsi, node);

@@ -49,7 +49,8 @@ int main(int argc, char** argv) {
     if (port < 1 || port > 65535) throw UsageError("option '--port' must be 1..65535, got '" + args.get("port") + "'");
     c.port = static_cast<std::uint16_t>(port);
     const double cycle_ms = args.get_double("cycle-ms");
-    if (cycle_ms != 4 && cycle_ms != 12) throw UsageError("option '--cycle-ms' must be 4 or 12, got '" + args.get("cycle-ms") + "'");
+    if (cycle_ms != 4 && cycle_ms != 12)
+      throw UsageError("option '--cycle-ms' must be 4 or 12, got '" + args.get("cycle-ms") + "'");
     c.cycle_s = cycle_ms * 1e-3;
     c.start_tcp = parse_pose(args.get("start"));
     const double seconds = args.get_double("seconds");
@@ -63,7 +64,8 @@ int main(int argc, char** argv) {
       while (!stop_requested()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
       emulator.stop();
     });
-    std::fprintf(stderr, "vpf rsi-emulator: sending <Rob> to %s:%u every %g ms\n", c.gateway_host.c_str(), c.port, cycle_ms);
+    std::fprintf(stderr, "vpf rsi-emulator: sending <Rob> to %s:%u every %g ms\n", c.gateway_host.c_str(), c.port,
+                 cycle_ms);
     gateway::EmulatorStats s;
     try {
       s = emulator.run(static_cast<std::uint64_t>(seconds / c.cycle_s));
@@ -75,12 +77,13 @@ int main(int argc, char** argv) {
     request_stop();
     watcher.join();
     const gateway::CartesianPose& t = emulator.tcp();
-    std::printf("vpf rsi-emulator: %llu cycles, %llu replies on time, %llu late, %llu wrong IPOC, %llu unparsable%s\n"
-                "  TCP now X %.2f Y %.2f Z %.2f mm, A %.2f B %.2f C %.2f deg; reply latency p50 %.0f us, p99 %.0f us\n",
-                static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.replies),
-                static_cast<unsigned long long>(s.late), static_cast<unsigned long long>(s.wrong_ipoc),
-                static_cast<unsigned long long>(s.bad_replies), s.stopped_by_timeout ? " (RSI timeout stop)" : "",
-                t.x_mm, t.y_mm, t.z_mm, t.a_deg, t.b_deg, t.c_deg, s.latency_p50_us, s.latency_p99_us);
+    std::printf(
+        "vpf rsi-emulator: %llu cycles, %llu replies on time, %llu late, %llu wrong IPOC, %llu unparsable%s\n"
+        "  TCP now X %.2f Y %.2f Z %.2f mm, A %.2f B %.2f C %.2f deg; reply latency p50 %.0f us, p99 %.0f us\n",
+        static_cast<unsigned long long>(s.cycles), static_cast<unsigned long long>(s.replies),
+        static_cast<unsigned long long>(s.late), static_cast<unsigned long long>(s.wrong_ipoc),
+        static_cast<unsigned long long>(s.bad_replies), s.stopped_by_timeout ? " (RSI timeout stop)" : "", t.x_mm,
+        t.y_mm, t.z_mm, t.a_deg, t.b_deg, t.c_deg, s.latency_p50_us, s.latency_p99_us);
     return s.wrong_ipoc == 0 && s.bad_replies == 0 ? kExitOk : kExitError;
   });
 }

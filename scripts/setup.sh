@@ -19,6 +19,7 @@ PACKAGES=(
   libcli11-dev                                              # command lines (pipeline/cli_args.h)
   libboost-dev                                              # Boost.Beast: the Foxglove WebSocket server (vpf bridge)
   help2man man-db                                           # man pages from --help, and man to check them
+  clang-format                                              # scripts/format.sh, and the test that the tree is formatted
 )
 # `scripts/setup.sh bench`: also what the benchmarks compare against (not needed to build).
 if [ "${1:-}" = bench ]; then

@@ -5,12 +5,12 @@
 // again under the same id: the trainer takes a returning env back. An env closed by its
 // trainer (--close-env) ends normally; the farm ends when every env has, or on Ctrl-C.
 // Exit code 1 when an env failed and was not restarted.
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 #include <thread>
-#include <unistd.h>
 #include <vector>
 
 #include "pipeline/child_processes.h"
@@ -58,11 +58,13 @@ FarmOptions farm_options_from(const CliArgs& a) {
   f.envs = static_cast<int>(envs);
   const int64_t first = a.get_int("first-env-id");
   if (first < 0 || first + envs - 1 > 4294967294LL)
-    throw UsageError("option '--first-env-id' must leave the env ids in [0, 4294967294], got '" + a.get("first-env-id") + "'");
+    throw UsageError("option '--first-env-id' must leave the env ids in [0, 4294967294], got '" +
+                     a.get("first-env-id") + "'");
   f.first_env_id = static_cast<uint32_t>(first);
   f.restart = a.get_switch("restart");
   f.quiet = a.get_switch("quiet");
-  f.log_dir = a.has("log-dir") ? a.get("log-dir") : (fs::temp_directory_path() / ("vpf-farm-" + std::to_string(getpid()))).string();
+  f.log_dir = a.has("log-dir") ? a.get("log-dir")
+                               : (fs::temp_directory_path() / ("vpf-farm-" + std::to_string(getpid()))).string();
   for (const std::string& name : a.given_names()) {
     if (is_farm_option(name)) continue;
     f.sim_args.push_back("--" + name);
@@ -98,7 +100,8 @@ class Farm {
       for (FarmEnv& env : envs_) {
         if (!env.ended && !children_.running(env.handle)) on_exit(env);
         ended += env.ended;
-        if (!env.ended && !env.reported_ready && !last_line_of(children_.log_file(env.handle), "ready, waiting").empty())
+        if (!env.ended && !env.reported_ready &&
+            !last_line_of(children_.log_file(env.handle), "ready, waiting").empty())
           env.reported_ready = true;
         ready += env.reported_ready && !env.ended;
       }

@@ -12,12 +12,13 @@
 
 int main(int argc, char** argv) {
   vpf::exit_skipping_teardown(vpf::run_command("vpf sim", [&] {
-    vpf::CliArgs args("vpf sim",
-                      "Simulate a robot whose tool camera follows a line on a workbench, over DDS.\n"
-                      "  vpf sim --mode expert --path train|test|NAME|generated|FILE.csv [--robot irb4600|kr6r900] [--episodes N]\n"
-                      "  vpf sim --mode env --env-id K      (driven by vpf/env_command and vpf/action)\n"
-                      "  vpf sim --mode camera --env-id K --path FILE.csv   (the camera twin of env K)\n"
-                      "  vpf sim --render-to DIR            (also write the camera frames as PNG)");
+    vpf::CliArgs args(
+        "vpf sim",
+        "Simulate a robot whose tool camera follows a line on a workbench, over DDS.\n"
+        "  vpf sim --mode expert --path train|test|NAME|generated|FILE.csv [--robot irb4600|kr6r900] [--episodes N]\n"
+        "  vpf sim --mode env --env-id K      (driven by vpf/env_command and vpf/action)\n"
+        "  vpf sim --mode camera --env-id K --path FILE.csv   (the camera twin of env K)\n"
+        "  vpf sim --render-to DIR            (also write the camera frames as PNG)");
     vpf::add_dds_options(args);
     vpf::sim::add_sim_options(args);
     if (!args.parse(argc, argv)) return vpf::kExitOk;

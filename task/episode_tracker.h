@@ -35,9 +35,9 @@ constexpr double kUsualStep_m = 0.015;
 uint32_t default_max_steps(double path_length_m, size_t waypoint_count);
 
 struct StepOutcome {
-  double distance_m = 0;   // Eq. 10: to the nearest point of the whole polyline
-  double reward = 0;       // Eq. 9
-  double progress = 0;     // arc length reached / path length
+  double distance_m = 0;  // Eq. 10: to the nearest point of the whole polyline
+  double reward = 0;      // Eq. 9
+  double progress = 0;    // arc length reached / path length
   msg::EndReason reason = msg::END_NONE;
   bool ended() const { return reason != msg::END_NONE; }
 };

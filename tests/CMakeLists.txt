@@ -65,3 +65,10 @@ if(NOT VPF_SIM_LIBS_ONLY AND VPF_HELP2MAN AND VPF_MAN)
                    vpf vpf-sim vpf-record vpf-replay vpf-bag vpf-bridge vpf-monitor vpf-gateway)
   set_tests_properties(Docs.EveryProgramHasAManPageWithItsOptions PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+
+# The tree is formatted by its .clang-format (scripts/format.sh formats it).
+find_program(VPF_CLANG_FORMAT clang-format)
+if(VPF_CLANG_FORMAT)
+  add_test(NAME Style.EveryCxxFileIsClangFormatted COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/format.sh --check)
+  set_tests_properties(Style.EveryCxxFileIsClangFormatted PROPERTIES LABELS unit TIMEOUT 300)
+endif()

@@ -46,6 +46,5 @@ int main(int argc, char** argv) {
         const std::vector<std::string> rest = all_but(argc, argv, i);
         return vpf::run_command(report.name, [&] { return report.run(rest, std::cout, std::cerr); });
       }
-  vpf::exit_skipping_teardown(
-      vpf::run_command("vpf eval", [&] { return vpf::policy::run_eval_command(argc, argv); }));
+  vpf::exit_skipping_teardown(vpf::run_command("vpf eval", [&] { return vpf::policy::run_eval_command(argc, argv); }));
 }

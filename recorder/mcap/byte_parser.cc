@@ -4,19 +4,18 @@
 
 namespace vpf::mcap {
 
-ByteParser::ByteParser(const uint8_t* data, size_t size, const std::string& file,
-                       uint64_t record_offset, const char* record)
+ByteParser::ByteParser(const uint8_t* data, size_t size, const std::string& file, uint64_t record_offset,
+                       const char* record)
     : data_(data), size_(size), file_(file), record_offset_(record_offset), record_(record) {}
 
 void ByteParser::fail(const std::string& what) const {
-  throw McapError(file_, std::string("malformed ") + record_ + " record" +
-                             at_offset(record_offset_) + ": " + what);
+  throw McapError(file_, std::string("malformed ") + record_ + " record" + at_offset(record_offset_) + ": " + what);
 }
 
 void ByteParser::need(uint64_t n) const {
   if (n > size_ - pos_) {
-    fail("a field of " + std::to_string(n) + " bytes at byte " + std::to_string(pos_) +
-         " runs past its end (" + std::to_string(size_) + " bytes)");
+    fail("a field of " + std::to_string(n) + " bytes at byte " + std::to_string(pos_) + " runs past its end (" +
+         std::to_string(size_) + " bytes)");
   }
 }
 

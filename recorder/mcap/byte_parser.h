@@ -14,8 +14,7 @@ namespace vpf::mcap {
 class ByteParser {
  public:
   // `file` and `record_offset` only feed error messages; `record` names the record type.
-  ByteParser(const uint8_t* data, size_t size, const std::string& file, uint64_t record_offset,
-             const char* record);
+  ByteParser(const uint8_t* data, size_t size, const std::string& file, uint64_t record_offset, const char* record);
 
   uint8_t u8();
   uint16_t u16();

@@ -15,8 +15,8 @@ ChunkBuilder::ChunkBuilder(size_t expected_size_bytes) : crc_state_(kCrc32Init) 
   records_.reserve(std::min(expected_size_bytes, cap) + std::min(expected_size_bytes, cap) / 4 + 4096);
 }
 
-void ChunkBuilder::add_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
-                               uint64_t publish_time_ns, const uint8_t* data, size_t size) {
+void ChunkBuilder::add_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
+                               const uint8_t* data, size_t size) {
   uint64_t offset = records_.size();
   uint8_t* out = records_.extend(kMessagePrefixSize + size);
   out[0] = static_cast<uint8_t>(Op::message);

@@ -19,8 +19,8 @@ class ChunkBuilder {
 
   explicit ChunkBuilder(size_t expected_size_bytes);
 
-  void add_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
-                   uint64_t publish_time_ns, const uint8_t* data, size_t size);
+  void add_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
+                   const uint8_t* data, size_t size);
 
   bool empty() const { return message_count_ == 0; }
   size_t size_bytes() const { return records_.size(); }

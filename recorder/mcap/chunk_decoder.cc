@@ -16,8 +16,8 @@ std::string hex(uint32_t v) {
 
 }  // namespace
 
-DecodedChunk ChunkDecoder::decode(const std::string& file, uint64_t offset,
-                                  const uint8_t* content, uint64_t length, ByteBuffer& buffer) {
+DecodedChunk ChunkDecoder::decode(const std::string& file, uint64_t offset, const uint8_t* content, uint64_t length,
+                                  ByteBuffer& buffer) {
   ByteParser in(content, static_cast<size_t>(length), file, offset, "Chunk");
   DecodedChunk chunk;
   chunk.header = parse_chunk(in);
@@ -25,14 +25,13 @@ DecodedChunk ChunkDecoder::decode(const std::string& file, uint64_t offset,
   const std::string where = "Chunk record" + at_offset(offset);
   if (h.compression.empty()) {
     if (h.records_size != h.uncompressed_size) {
-      throw McapError(file, "malformed " + where + ": uncompressed_size " +
-                                std::to_string(h.uncompressed_size) + " but " +
-                                std::to_string(h.records_size) + " bytes of records");
+      throw McapError(file, "malformed " + where + ": uncompressed_size " + std::to_string(h.uncompressed_size) +
+                                " but " + std::to_string(h.records_size) + " bytes of records");
     }
     chunk.records = h.records;
   } else {
-    std::string problem = decompressor_.decompress(h.compression, h.records, h.records_size,
-                                                   h.uncompressed_size, buffer);
+    std::string problem =
+        decompressor_.decompress(h.compression, h.records, h.records_size, h.uncompressed_size, buffer);
     if (!problem.empty()) throw McapError(file, "cannot decompress " + where + ": " + problem);
     chunk.records = buffer.data();
   }
@@ -40,8 +39,8 @@ DecodedChunk ChunkDecoder::decode(const std::string& file, uint64_t offset,
   if (h.uncompressed_crc != 0) {
     uint32_t computed = crc32(chunk.records, chunk.size);
     if (computed != h.uncompressed_crc) {
-      throw McapError(file, "CRC mismatch in " + where + " (stored " + hex(h.uncompressed_crc) +
-                                ", computed " + hex(computed) + ")");
+      throw McapError(file, "CRC mismatch in " + where + " (stored " + hex(h.uncompressed_crc) + ", computed " +
+                                hex(computed) + ")");
     }
   }
   return chunk;

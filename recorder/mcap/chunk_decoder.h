@@ -25,8 +25,8 @@ class ChunkDecoder {
   // `content` is the Chunk record after its 9-byte prefix; `offset` is the record's offset
   // (for errors). Throws McapError for a malformed record, a compression error or a CRC
   // mismatch. The result points into `content` or `buffer`.
-  DecodedChunk decode(const std::string& file, uint64_t offset, const uint8_t* content,
-                      uint64_t length, ByteBuffer& buffer);
+  DecodedChunk decode(const std::string& file, uint64_t offset, const uint8_t* content, uint64_t length,
+                      ByteBuffer& buffer);
 
  private:
   ChunkDecompressor decompressor_;

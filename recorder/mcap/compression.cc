@@ -37,9 +37,12 @@ unsigned long long zstd_content_size(const uint8_t* data, size_t size) {
 
 std::string_view compression_name(Compression compression) {
   switch (compression) {
-    case Compression::none: return "";
-    case Compression::lz4: return "lz4";
-    case Compression::zstd: return "zstd";
+    case Compression::none:
+      return "";
+    case Compression::lz4:
+      return "lz4";
+    case Compression::zstd:
+      return "zstd";
   }
   VPF_DEMAND(false, "every Compression value has a name");
   return "";
@@ -49,12 +52,10 @@ Compression compression_from_name(std::string_view name) {
   if (name.empty() || name == "none") return Compression::none;
   if (name == "lz4") return Compression::lz4;
   if (name == "zstd") return Compression::zstd;
-  throw std::invalid_argument("unknown compression '" + std::string(name) +
-                              "' (expected none, lz4 or zstd)");
+  throw std::invalid_argument("unknown compression '" + std::string(name) + "' (expected none, lz4 or zstd)");
 }
 
-ChunkCompressor::ChunkCompressor(Compression compression, int level)
-    : compression_(compression), level_(level) {
+ChunkCompressor::ChunkCompressor(Compression compression, int level) : compression_(compression), level_(level) {
   if (compression == Compression::zstd) {
     context_ = ZSTD_createCCtx();
     if (level_ == 0) level_ = 1;  // ~400 MB/s on one core, close to level 3's ratio on images
@@ -78,8 +79,7 @@ void ChunkCompressor::compress(const uint8_t* data, size_t size, ByteBuffer& out
   size_t written = 0;
   if (compression_ == Compression::zstd) {
     out.resize(ZSTD_compressBound(size));
-    written = ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(context_), out.data(), out.size(), data,
-                                size, level_);
+    written = ZSTD_compressCCtx(static_cast<ZSTD_CCtx*>(context_), out.data(), out.size(), data, size, level_);
     if (ZSTD_isError(written)) {
       throw std::runtime_error(std::string("zstd: ") + ZSTD_getErrorName(written));
     }
@@ -96,8 +96,7 @@ void ChunkCompressor::compress(const uint8_t* data, size_t size, ByteBuffer& out
     size_t n = LZ4F_compressBegin(cctx, out.data(), out.size(), &prefs);
     if (!LZ4F_isError(n)) {
       written = n;
-      n = LZ4F_compressUpdate(cctx, out.data() + written, out.size() - written, data, size,
-                              nullptr);
+      n = LZ4F_compressUpdate(cctx, out.data() + written, out.size() - written, data, size, nullptr);
     }
     if (!LZ4F_isError(n)) {
       written += n;
@@ -114,9 +113,8 @@ ChunkDecompressor::~ChunkDecompressor() {
   LZ4F_freeDecompressionContext(static_cast<LZ4F_dctx*>(lz4_));
 }
 
-std::string ChunkDecompressor::decompress(std::string_view compression, const uint8_t* data,
-                                          size_t size, uint64_t uncompressed_size,
-                                          ByteBuffer& out) {
+std::string ChunkDecompressor::decompress(std::string_view compression, const uint8_t* data, size_t size,
+                                          uint64_t uncompressed_size, ByteBuffer& out) {
   // Sizes are checked against what the compressed bytes can hold before anything is
   // allocated, so a corrupt size field is an error message, not a huge allocation.
   if (compression.empty()) {
@@ -129,16 +127,14 @@ std::string ChunkDecompressor::decompress(std::string_view compression, const ui
     unsigned long long frames = zstd_content_size(data, size);
     if (frames == ZSTD_CONTENTSIZE_ERROR) return "zstd: not a sequence of zstd frames";
     if (frames != ZSTD_CONTENTSIZE_UNKNOWN && frames != uncompressed_size) {
-      return "zstd frames hold " + std::to_string(frames) + " bytes, not " +
-             std::to_string(uncompressed_size);
+      return "zstd frames hold " + std::to_string(frames) + " bytes, not " + std::to_string(uncompressed_size);
     }
     if (frames == ZSTD_CONTENTSIZE_UNKNOWN && uncompressed_size > (uint64_t{1} << 32)) {
       return "implausible uncompressed size " + std::to_string(uncompressed_size);
     }
     out.resize(uncompressed_size);
     if (zstd_ == nullptr) zstd_ = ZSTD_createDCtx();
-    size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(zstd_), out.data(), out.size(), data,
-                                   size);
+    size_t n = ZSTD_decompressDCtx(static_cast<ZSTD_DCtx*>(zstd_), out.data(), out.size(), data, size);
     if (ZSTD_isError(n)) return std::string("zstd: ") + ZSTD_getErrorName(n);
     if (n != uncompressed_size) return "zstd data decompresses to " + std::to_string(n) + " bytes";
     return {};
@@ -146,8 +142,8 @@ std::string ChunkDecompressor::decompress(std::string_view compression, const ui
   if (compression == "lz4") {
     // LZ4 cannot compress better than 255:1 (plus a little frame overhead).
     if (uncompressed_size > 256 * static_cast<uint64_t>(size) + 65536) {
-      return "implausible uncompressed size " + std::to_string(uncompressed_size) + " for " +
-             std::to_string(size) + " bytes of lz4";
+      return "implausible uncompressed size " + std::to_string(uncompressed_size) + " for " + std::to_string(size) +
+             " bytes of lz4";
     }
     out.resize(uncompressed_size);
     if (lz4_ == nullptr) {

@@ -40,8 +40,8 @@ class ChunkDecompressor {
   // Replaces `out` with exactly `uncompressed_size` bytes decompressed from the chunk's
   // records. Returns an empty string on success, else what went wrong (the caller adds the
   // file and offset): unknown compression, corrupt data, or a size other than announced.
-  std::string decompress(std::string_view compression, const uint8_t* data, size_t size,
-                         uint64_t uncompressed_size, ByteBuffer& out);
+  std::string decompress(std::string_view compression, const uint8_t* data, size_t size, uint64_t uncompressed_size,
+                         ByteBuffer& out);
 
  private:
   void* zstd_ = nullptr;  // ZSTD_DCtx*

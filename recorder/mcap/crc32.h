@@ -13,9 +13,7 @@ uint32_t crc32_update(uint32_t state, const void* data, size_t size);
 inline uint32_t crc32_final(uint32_t state) { return state ^ 0xFFFFFFFFu; }
 
 // One-shot CRC of a buffer.
-inline uint32_t crc32(const void* data, size_t size) {
-  return crc32_final(crc32_update(kCrc32Init, data, size));
-}
+inline uint32_t crc32(const void* data, size_t size) { return crc32_final(crc32_update(kCrc32Init, data, size)); }
 
 // The CRC of A followed by B, from crc(A), crc(B) and len(B) (zlib's crc32_combine). The
 // writer uses it to fold an uncompressed chunk, whose CRC it already has, into the

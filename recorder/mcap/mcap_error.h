@@ -12,8 +12,7 @@ namespace vpf::mcap {
 
 class McapError : public std::runtime_error {
  public:
-  McapError(const std::string& file, const std::string& what)
-      : std::runtime_error(file + ": " + what), file_(file) {}
+  McapError(const std::string& file, const std::string& what) : std::runtime_error(file + ": " + what), file_(file) {}
 
   const std::string& file() const { return file_; }
 

@@ -31,8 +31,7 @@ McapReader::McapReader(const std::string& file) : source_(file) {
   RawRecord record;
   if (!scanner.next(record)) throw McapError(file, scanner.stop_reason() + kCutShort);
   if (record.opcode != static_cast<uint8_t>(Op::header)) {
-    throw McapError(file, "expected a Header record" + at_offset(kMagicSize) + ", found " +
-                              op_name(record.opcode));
+    throw McapError(file, "expected a Header record" + at_offset(kMagicSize) + ", found " + op_name(record.opcode));
   }
   ByteParser header(record.content, record.length, file, record.offset, "Header");
   header_ = parse_header(header);
@@ -40,8 +39,8 @@ McapReader::McapReader(const std::string& file) : source_(file) {
 
   // The end of the file: Footer, then the closing magic.
   if (size < data_start_ + kFooterAndMagicSize) {
-    throw McapError(file, "incomplete: no Footer and closing magic after offset " +
-                              std::to_string(data_start_) + kCutShort);
+    throw McapError(file,
+                    "incomplete: no Footer and closing magic after offset " + std::to_string(data_start_) + kCutShort);
   }
   const uint64_t footer_offset = size - kFooterAndMagicSize;
   uint8_t tail[kFooterAndMagicSize];
@@ -49,8 +48,7 @@ McapReader::McapReader(const std::string& file) : source_(file) {
   if (std::memcmp(tail + kFooterAndMagicSize - kMagicSize, kMagic, kMagicSize) != 0) {
     throw McapError(file, "incomplete: no closing magic" + at_offset(size - kMagicSize) + kCutShort);
   }
-  if (tail[0] != static_cast<uint8_t>(Op::footer) ||
-      load_le<uint64_t>(tail + 1) != kFooterContentSize) {
+  if (tail[0] != static_cast<uint8_t>(Op::footer) || load_le<uint64_t>(tail + 1) != kFooterContentSize) {
     throw McapError(file, "malformed Footer record" + at_offset(footer_offset));
   }
   ByteParser footer_in(tail + kRecordPrefixSize, kFooterContentSize, file, footer_offset, "Footer");
@@ -75,10 +73,9 @@ McapReader::~McapReader() = default;
 void McapReader::read_summary(const Footer& footer, uint64_t footer_offset) {
   const std::string& file = source_.path();
   if (footer.summary_start < data_start_ || footer.summary_start > footer_offset ||
-      (footer.summary_offset_start != 0 && (footer.summary_offset_start < footer.summary_start ||
-                                            footer.summary_offset_start > footer_offset))) {
-    throw McapError(file, "malformed Footer record" + at_offset(footer_offset) +
-                              ": summary offsets out of range");
+      (footer.summary_offset_start != 0 &&
+       (footer.summary_offset_start < footer.summary_start || footer.summary_offset_start > footer_offset))) {
+    throw McapError(file, "malformed Footer record" + at_offset(footer_offset) + ": summary offsets out of range");
   }
   has_summary_ = true;
   // The summary, plus the Footer up to its CRC field, which the summary CRC also covers.
@@ -88,65 +85,69 @@ void McapReader::read_summary(const Footer& footer, uint64_t footer_offset) {
   summary.resize(crc_covered);
   source_.read(footer.summary_start, crc_covered, summary.data(), "summary section");
   if (footer.summary_crc != 0 && crc32(summary.data(), crc_covered) != footer.summary_crc) {
-    throw McapError(file, "summary CRC mismatch (summary section" +
-                              at_offset(footer.summary_start) + " is corrupt)");
+    throw McapError(file, "summary CRC mismatch (summary section" + at_offset(footer.summary_start) + " is corrupt)");
   }
 
-  size_t walked = walk_records(summary.data(), summary_size, [&](uint8_t op, const uint8_t* body,
-                                                                 uint64_t length, size_t pos) {
-    const uint64_t offset = footer.summary_start + pos;
-    ByteParser in(body, static_cast<size_t>(length), file, offset, op_name(op).c_str());
-    switch (static_cast<Op>(op)) {
-      case Op::schema: register_schema(parse_schema(in)); break;
-      case Op::channel: register_channel(parse_channel(in)); break;
-      case Op::chunk_index: {
-        ChunkInfo chunk = parse_chunk_index(in);
-        if (chunk.offset < data_start_ || chunk.offset > footer.summary_start ||
-            chunk.length > footer.summary_start - chunk.offset) {
-          throw McapError(file, "malformed ChunkIndex record" + at_offset(offset) +
-                                    ": chunk lies outside the data section");
+  size_t walked =
+      walk_records(summary.data(), summary_size, [&](uint8_t op, const uint8_t* body, uint64_t length, size_t pos) {
+        const uint64_t offset = footer.summary_start + pos;
+        ByteParser in(body, static_cast<size_t>(length), file, offset, op_name(op).c_str());
+        switch (static_cast<Op>(op)) {
+          case Op::schema:
+            register_schema(parse_schema(in));
+            break;
+          case Op::channel:
+            register_channel(parse_channel(in));
+            break;
+          case Op::chunk_index: {
+            ChunkInfo chunk = parse_chunk_index(in);
+            if (chunk.offset < data_start_ || chunk.offset > footer.summary_start ||
+                chunk.length > footer.summary_start - chunk.offset) {
+              throw McapError(
+                  file, "malformed ChunkIndex record" + at_offset(offset) + ": chunk lies outside the data section");
+            }
+            chunks_.push_back(std::move(chunk));
+            break;
+          }
+          case Op::statistics:
+            stats_ = parse_statistics(in);
+            break;
+          case Op::metadata_index:
+            metadata_indexes_.push_back(parse_metadata_index(in));
+            break;
+          default:
+            break;  // SummaryOffset, AttachmentIndex, and records from newer writers
         }
-        chunks_.push_back(std::move(chunk));
-        break;
-      }
-      case Op::statistics: stats_ = parse_statistics(in); break;
-      case Op::metadata_index: metadata_indexes_.push_back(parse_metadata_index(in)); break;
-      default: break;  // SummaryOffset, AttachmentIndex, and records from newer writers
-    }
-  });
+      });
   if (walked != summary_size) {
-    throw McapError(file, "malformed summary section: the record" +
-                              at_offset(footer.summary_start + walked) + " runs into the Footer");
+    throw McapError(file, "malformed summary section: the record" + at_offset(footer.summary_start + walked) +
+                              " runs into the Footer");
   }
-  std::sort(chunks_.begin(), chunks_.end(),
-            [](const ChunkInfo& a, const ChunkInfo& b) { return a.offset < b.offset; });
+  std::sort(chunks_.begin(), chunks_.end(), [](const ChunkInfo& a, const ChunkInfo& b) { return a.offset < b.offset; });
 }
 
 void McapReader::register_schema(Schema schema) {
   if (schema.id != 0) schemas_.try_emplace(schema.id, std::move(schema));
 }
 
-void McapReader::register_channel(Channel channel) {
-  channels_.try_emplace(channel.id, std::move(channel));
-}
+void McapReader::register_channel(Channel channel) { channels_.try_emplace(channel.id, std::move(channel)); }
 
 std::vector<Metadata> McapReader::metadata() {
   std::vector<Metadata> result;
   ByteBuffer record;
   for (const MetadataIndex& index : metadata_indexes_) {
     if (index.offset > source_.size() || index.length > source_.size() - index.offset) {
-      throw McapError(source_.path(), "MetadataIndex points past the end of the file" +
-                                          at_offset(index.offset));
+      throw McapError(source_.path(), "MetadataIndex points past the end of the file" + at_offset(index.offset));
     }
     record.resize(static_cast<size_t>(index.length));
     source_.read(index.offset, record.size(), record.data(), "Metadata record");
     if (index.length < kRecordPrefixSize || record.data()[0] != static_cast<uint8_t>(Op::metadata) ||
         load_le<uint64_t>(record.data() + 1) != index.length - kRecordPrefixSize) {
-      throw McapError(source_.path(), "MetadataIndex points" + at_offset(index.offset) +
-                                          ", where there is no Metadata record");
+      throw McapError(source_.path(),
+                      "MetadataIndex points" + at_offset(index.offset) + ", where there is no Metadata record");
     }
-    ByteParser in(record.data() + kRecordPrefixSize, record.size() - kRecordPrefixSize,
-                  source_.path(), index.offset, "Metadata");
+    ByteParser in(record.data() + kRecordPrefixSize, record.size() - kRecordPrefixSize, source_.path(), index.offset,
+                  "Metadata");
     result.push_back(parse_metadata(in));
   }
   return result;

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "recorder/mcap/mcap_error.h"
 #include "recorder/mcap/chunk_decoder.h"
 #include "recorder/mcap/file_source.h"
+#include "recorder/mcap/mcap_error.h"
 #include "recorder/mcap/mcap_records.h"
 #include "recorder/mcap/mcap_types.h"
 
@@ -49,8 +49,7 @@ class McapReader {
 
   // Calls on_message for every message that passes `filter`, in log-time order. The
   // message's bytes are valid only during the call.
-  void for_each_message(const std::function<void(const Message&)>& on_message,
-                        const ReadFilter& filter = {});
+  void for_each_message(const std::function<void(const Message&)>& on_message, const ReadFilter& filter = {});
 
  private:
   // A block of records read in one go: a Chunk, or a run of Message records outside chunks.
@@ -70,8 +69,7 @@ class McapReader {
   void register_schema(Schema schema);
   void register_channel(Channel channel);
   // Loads a unit's records into a cursor holding the messages that pass the filter.
-  void load(const Unit& unit, size_t order, const std::vector<bool>& wanted,
-            const ReadFilter& filter, Cursor& cursor);
+  void load(const Unit& unit, size_t order, const std::vector<bool>& wanted, const ReadFilter& filter, Cursor& cursor);
 
   FileSource source_;
   Header header_;

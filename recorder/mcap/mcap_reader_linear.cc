@@ -43,13 +43,12 @@ void McapReader::index_linearly(uint64_t end) {
       }
       case Op::chunk: {
         DecodedChunk c = decoder_.decode(file, rec.offset, rec.content, rec.length, decompressed);
-        size_t walked = walk_records(c.records, c.size, [&](uint8_t op, const uint8_t* body,
-                                                           uint64_t length, size_t) {
+        size_t walked = walk_records(c.records, c.size, [&](uint8_t op, const uint8_t* body, uint64_t length, size_t) {
           read_inner(op, body, length, rec.offset);
         });
         if (walked != c.size) {
-          throw McapError(file, "malformed Chunk record" + at_offset(rec.offset) +
-                                    ": a record inside it runs past its end");
+          throw McapError(file,
+                          "malformed Chunk record" + at_offset(rec.offset) + ": a record inside it runs past its end");
         }
         ChunkInfo info;
         info.start_ns = c.header.start_ns;
@@ -63,17 +62,23 @@ void McapReader::index_linearly(uint64_t end) {
         break;
       }
       case Op::schema:
-      case Op::channel: read_inner(rec.opcode, rec.content, rec.length, rec.offset); break;
+      case Op::channel:
+        read_inner(rec.opcode, rec.content, rec.length, rec.offset);
+        break;
       case Op::metadata: {
         ByteParser in(rec.content, static_cast<size_t>(rec.length), file, rec.offset, "Metadata");
-        metadata_indexes_.push_back(
-            MetadataIndex{rec.offset, kRecordPrefixSize + rec.length, parse_metadata(in).name});
+        metadata_indexes_.push_back(MetadataIndex{rec.offset, kRecordPrefixSize + rec.length, parse_metadata(in).name});
         break;
       }
-      case Op::attachment: ++stats.attachment_count; break;
+      case Op::attachment:
+        ++stats.attachment_count;
+        break;
       case Op::data_end:
-      case Op::footer: data_end = true; break;
-      default: break;  // MessageIndex and records this reader does not know
+      case Op::footer:
+        data_end = true;
+        break;
+      default:
+        break;  // MessageIndex and records this reader does not know
     }
   }
   if (!data_end && !scanner.stop_reason().empty()) {
@@ -91,8 +96,7 @@ void McapReader::index_linearly(uint64_t end) {
     units_.push_back(Unit{chunk.offset, chunk.length, true, chunk.start_ns, chunk.end_ns, &chunk});
   }
   units_.insert(units_.end(), runs.begin(), runs.end());
-  std::sort(units_.begin(), units_.end(),
-            [](const Unit& a, const Unit& b) { return a.offset < b.offset; });
+  std::sort(units_.begin(), units_.end(), [](const Unit& a, const Unit& b) { return a.offset < b.offset; });
 }
 
 }  // namespace vpf::mcap

@@ -24,8 +24,8 @@ struct McapReader::Cursor {
   uint64_t time() const { return entries[next].log_time_ns; }
 };
 
-void McapReader::load(const Unit& unit, size_t order, const std::vector<bool>& wanted,
-                      const ReadFilter& filter, Cursor& cursor) {
+void McapReader::load(const Unit& unit, size_t order, const std::vector<bool>& wanted, const ReadFilter& filter,
+                      Cursor& cursor) {
   const std::string& file = source_.path();
   auto take_buffer = [&] {
     if (spare_buffers_.empty()) return std::make_unique<ByteBuffer>();
@@ -36,18 +36,17 @@ void McapReader::load(const Unit& unit, size_t order, const std::vector<bool>& w
   cursor.content = take_buffer();
   cursor.content->resize(static_cast<size_t>(unit.length));
   const uint8_t* data = cursor.content->data();
-  source_.read(unit.offset, unit.length, cursor.content->data(),
-               unit.is_chunk ? "Chunk record" : "Message record");
+  source_.read(unit.offset, unit.length, cursor.content->data(), unit.is_chunk ? "Chunk record" : "Message record");
   size_t size = static_cast<size_t>(unit.length);
   if (unit.is_chunk) {
     if (unit.length < kRecordPrefixSize || data[0] != static_cast<uint8_t>(Op::chunk) ||
         load_le<uint64_t>(data + 1) != unit.length - kRecordPrefixSize) {
-      throw McapError(file, "ChunkIndex points" + at_offset(unit.offset) + ", where there is no " +
-                                "Chunk record of " + std::to_string(unit.length) + " bytes");
+      throw McapError(file, "ChunkIndex points" + at_offset(unit.offset) + ", where there is no " + "Chunk record of " +
+                                std::to_string(unit.length) + " bytes");
     }
     cursor.decompressed = take_buffer();
-    DecodedChunk chunk = decoder_.decode(file, unit.offset, data + kRecordPrefixSize,
-                                         unit.length - kRecordPrefixSize, *cursor.decompressed);
+    DecodedChunk chunk = decoder_.decode(file, unit.offset, data + kRecordPrefixSize, unit.length - kRecordPrefixSize,
+                                         *cursor.decompressed);
     data = chunk.records;
     size = chunk.size;
   }
@@ -56,17 +55,15 @@ void McapReader::load(const Unit& unit, size_t order, const std::vector<bool>& w
   cursor.next = 0;
   cursor.order = order;
 
-  size_t walked = walk_records(data, size, [&](uint8_t op, const uint8_t* body, uint64_t length,
-                                               size_t pos) {
+  size_t walked = walk_records(data, size, [&](uint8_t op, const uint8_t* body, uint64_t length, size_t pos) {
     if (op == static_cast<uint8_t>(Op::message)) {
       if (length < kMessagePrefixSize - kRecordPrefixSize) {
-        throw McapError(file, "malformed Message record (" + std::to_string(length) +
-                                  " bytes) in the Chunk record" + at_offset(unit.offset));
+        throw McapError(file, "malformed Message record (" + std::to_string(length) + " bytes) in the Chunk record" +
+                                  at_offset(unit.offset));
       }
       uint16_t channel_id = load_le<uint16_t>(body);
       uint64_t log_time_ns = load_le<uint64_t>(body + 6);
-      if ((wanted.empty() || wanted[channel_id]) && log_time_ns >= filter.start_ns &&
-          log_time_ns <= filter.end_ns) {
+      if ((wanted.empty() || wanted[channel_id]) && log_time_ns >= filter.start_ns && log_time_ns <= filter.end_ns) {
         cursor.entries.push_back(Cursor::Entry{log_time_ns, pos});
       }
     } else if (op == static_cast<uint8_t>(Op::schema) || op == static_cast<uint8_t>(Op::channel)) {
@@ -76,20 +73,16 @@ void McapReader::load(const Unit& unit, size_t order, const std::vector<bool>& w
     }
   });
   if (walked != size) {
-    throw McapError(file, "malformed Chunk record" + at_offset(unit.offset) +
-                              ": the record at byte " + std::to_string(walked) +
-                              " of its records runs past their end");
+    throw McapError(file, "malformed Chunk record" + at_offset(unit.offset) + ": the record at byte " +
+                              std::to_string(walked) + " of its records runs past their end");
   }
-  auto by_time = [](const Cursor::Entry& a, const Cursor::Entry& b) {
-    return a.log_time_ns < b.log_time_ns;
-  };
+  auto by_time = [](const Cursor::Entry& a, const Cursor::Entry& b) { return a.log_time_ns < b.log_time_ns; };
   if (!std::is_sorted(cursor.entries.begin(), cursor.entries.end(), by_time)) {
     std::stable_sort(cursor.entries.begin(), cursor.entries.end(), by_time);
   }
 }
 
-void McapReader::for_each_message(const std::function<void(const Message&)>& on_message,
-                                  const ReadFilter& filter) {
+void McapReader::for_each_message(const std::function<void(const Message&)>& on_message, const ReadFilter& filter) {
   // Which channels pass: those named by id or by topic; no names means all.
   std::vector<bool> wanted;
   if (!filter.channel_ids.empty() || !filter.topics.empty()) {
@@ -113,9 +106,8 @@ void McapReader::for_each_message(const std::function<void(const Message&)>& on_
   for (size_t i = 0; i < units_.size(); ++i) {
     if (may_hold_wanted(units_[i])) pending.push_back(i);
   }
-  std::stable_sort(pending.begin(), pending.end(), [&](size_t a, size_t b) {
-    return units_[a].start_ns < units_[b].start_ns;
-  });
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&](size_t a, size_t b) { return units_[a].start_ns < units_[b].start_ns; });
 
   // A min-heap of loaded cursors on (next log time, file order).
   auto later = [](const Cursor* a, const Cursor* b) {
@@ -133,8 +125,7 @@ void McapReader::for_each_message(const std::function<void(const Message&)>& on_
   size_t next_unit = 0;
   for (;;) {
     // Load every unit that may hold a message earlier than (or as early as) the next one.
-    if (next_unit < pending.size() &&
-        (heap.empty() || units_[pending[next_unit]].start_ns <= heap.front()->time())) {
+    if (next_unit < pending.size() && (heap.empty() || units_[pending[next_unit]].start_ns <= heap.front()->time())) {
       Cursor* c;
       if (idle.empty()) {
         cursors.push_back(std::make_unique<Cursor>());

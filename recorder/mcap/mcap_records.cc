@@ -5,10 +5,10 @@
 namespace vpf::mcap {
 
 std::string op_name(uint8_t opcode) {
-  static const char* const kNames[] = {
-      "Header",          "Footer",     "Schema",   "Channel",       "Message",
-      "Chunk",           "MessageIndex", "ChunkIndex", "Attachment", "AttachmentIndex",
-      "Statistics",      "Metadata",   "MetadataIndex", "SummaryOffset", "DataEnd"};
+  static const char* const kNames[] = {"Header",        "Footer",          "Schema",       "Channel",
+                                       "Message",       "Chunk",           "MessageIndex", "ChunkIndex",
+                                       "Attachment",    "AttachmentIndex", "Statistics",   "Metadata",
+                                       "MetadataIndex", "SummaryOffset",   "DataEnd"};
   if (opcode >= 1 && opcode <= 15) return kNames[opcode - 1];
   char hex[8];
   std::snprintf(hex, sizeof(hex), "0x%02X", opcode);
@@ -22,9 +22,7 @@ size_t begin_record(ByteBuffer& out, Op op) {
   return length_at;
 }
 
-void end_record(ByteBuffer& out, size_t length_at) {
-  out.patch_u64(length_at, out.size() - length_at - 8);
-}
+void end_record(ByteBuffer& out, size_t length_at) { out.patch_u64(length_at, out.size() - length_at - 8); }
 
 void encode_header(ByteBuffer& out, const Header& header) {
   size_t at = begin_record(out, Op::header);

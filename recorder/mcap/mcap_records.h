@@ -39,7 +39,7 @@ std::string op_name(uint8_t opcode);
 
 inline constexpr uint8_t kMagic[8] = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 inline constexpr size_t kMagicSize = sizeof(kMagic);
-inline constexpr size_t kRecordPrefixSize = 9;   // opcode + u64 length
+inline constexpr size_t kRecordPrefixSize = 9;    // opcode + u64 length
 inline constexpr size_t kFooterContentSize = 20;  // two u64 offsets + u32 CRC
 inline constexpr size_t kFooterAndMagicSize = kRecordPrefixSize + kFooterContentSize + kMagicSize;
 inline constexpr size_t kMessagePrefixSize = kRecordPrefixSize + 2 + 4 + 8 + 8;

@@ -86,8 +86,7 @@ class Copier {
 
 }  // namespace
 
-RecoverResult recover(const std::string& broken, const std::string& fixed,
-                      std::optional<Compression> compression) {
+RecoverResult recover(const std::string& broken, const std::string& fixed, std::optional<Compression> compression) {
   FileSource source(broken);
   if (source.size() == 0) throw McapError(broken, "empty file (0 bytes), nothing to recover");
   uint8_t magic[kMagicSize] = {};
@@ -132,21 +131,22 @@ RecoverResult recover(const std::string& broken, const std::string& fixed,
           break;
         }
         ++result.chunks;
-        size_t walked = walk_records(chunk.records, chunk.size, [&](uint8_t op, const uint8_t* body,
-                                                                   uint64_t length, size_t) {
-          copier.copy(op, body, length, rec.offset);
-        });
+        size_t walked =
+            walk_records(chunk.records, chunk.size, [&](uint8_t op, const uint8_t* body, uint64_t length, size_t) {
+              copier.copy(op, body, length, rec.offset);
+            });
         result.bytes_dropped += chunk.size - walked;
         break;
       }
       case Op::schema:
       case Op::channel:
       case Op::message:
-      case Op::metadata: copier.copy(rec.opcode, rec.content, rec.length, rec.offset); break;
+      case Op::metadata:
+        copier.copy(rec.opcode, rec.content, rec.length, rec.offset);
+        break;
       case Op::data_end:
       case Op::footer:
-        result.stopped_because = "end of the data section" + at_offset(rec.offset) +
-                                 ": the file was complete";
+        result.stopped_because = "end of the data section" + at_offset(rec.offset) + ": the file was complete";
         data_end = true;
         break;
       case Op::header:
@@ -158,8 +158,11 @@ RecoverResult recover(const std::string& broken, const std::string& fixed,
       case Op::statistics:
       case Op::metadata_index:
       case Op::summary_offset:
-      case Op::attachment_index: break;  // indexes: the writer builds fresh ones
-      default: copier.drop(rec.length); break;  // attachments, records we do not know
+      case Op::attachment_index:
+        break;  // indexes: the writer builds fresh ones
+      default:
+        copier.drop(rec.length);
+        break;  // attachments, records we do not know
     }
   }
   if (!data_end) {

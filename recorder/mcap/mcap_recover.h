@@ -16,8 +16,8 @@
 namespace vpf::mcap {
 
 struct RecoverResult {
-  uint64_t messages = 0;   // copied into `fixed`
-  uint64_t chunks = 0;     // complete, CRC-valid chunks found in `broken`
+  uint64_t messages = 0;  // copied into `fixed`
+  uint64_t chunks = 0;    // complete, CRC-valid chunks found in `broken`
   uint64_t schemas = 0;
   uint64_t channels = 0;
   uint64_t metadata = 0;

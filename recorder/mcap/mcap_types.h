@@ -56,10 +56,10 @@ struct Metadata {
 
 // Where one chunk lies and what it holds (the ChunkIndex record).
 struct ChunkInfo {
-  uint64_t start_ns = 0;  // earliest log time in the chunk
-  uint64_t end_ns = 0;    // latest log time in the chunk
-  uint64_t offset = 0;    // of the Chunk record (its opcode) from the start of the file
-  uint64_t length = 0;    // of the whole Chunk record, opcode and length prefix included
+  uint64_t start_ns = 0;                               // earliest log time in the chunk
+  uint64_t end_ns = 0;                                 // latest log time in the chunk
+  uint64_t offset = 0;                                 // of the Chunk record (its opcode) from the start of the file
+  uint64_t length = 0;                                 // of the whole Chunk record, opcode and length prefix included
   std::map<uint16_t, uint64_t> message_index_offsets;  // channel -> MessageIndex record offset
   uint64_t message_index_length = 0;
   std::string compression;  // "", "lz4", "zstd"

@@ -37,8 +37,7 @@ void McapWriter::write_record_buffer() {
   sink_.write(scratch_.data(), scratch_.size());
 }
 
-uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding,
-                                std::string_view data) {
+uint16_t McapWriter::add_schema(const std::string& name, const std::string& encoding, std::string_view data) {
   for (const auto& [id, s] : schemas_) {
     if (s.name == name && s.encoding == encoding && s.data == data) return id;
   }
@@ -62,8 +61,7 @@ void McapWriter::add_schema_with_id(const Schema& schema) {
   schemas_.emplace(schema.id, schema);
 }
 
-uint16_t McapWriter::add_channel(uint16_t schema_id, const std::string& topic,
-                                 const std::string& message_encoding,
+uint16_t McapWriter::add_channel(uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
                                  const std::map<std::string, std::string>& metadata) {
   for (const auto& [id, c] : channels_) {
     if (c.schema_id == schema_id && c.topic == topic && c.message_encoding == message_encoding &&
@@ -80,8 +78,8 @@ uint16_t McapWriter::add_channel(uint16_t schema_id, const std::string& topic,
 void McapWriter::add_channel_with_id(const Channel& channel) {
   check_writable();
   if (channel.schema_id != 0 && schemas_.count(channel.schema_id) == 0) {
-    throw McapError(sink_.path(), "channel '" + channel.topic + "' refers to unknown schema id " +
-                                      std::to_string(channel.schema_id));
+    throw McapError(sink_.path(),
+                    "channel '" + channel.topic + "' refers to unknown schema id " + std::to_string(channel.schema_id));
   }
   auto it = channels_.find(channel.id);
   if (it != channels_.end()) {
@@ -100,8 +98,8 @@ void McapWriter::add_channel_with_id(const Channel& channel) {
   if (channel.id >= counts_.size()) counts_.resize(size_t{channel.id} + 1, 0);
 }
 
-void McapWriter::write_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
-                               uint64_t publish_time_ns, const uint8_t* data, size_t size) {
+void McapWriter::write_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
+                               const uint8_t* data, size_t size) {
   check_writable();
   if (channel_id >= counts_.size() || channels_.count(channel_id) == 0) {
     throw McapError(sink_.path(), "write_message: unknown channel id " + std::to_string(channel_id));
@@ -167,8 +165,7 @@ void McapWriter::write_chunk() {
   chunk_.clear();
 }
 
-void McapWriter::write_metadata(const std::string& name,
-                                const std::map<std::string, std::string>& entries) {
+void McapWriter::write_metadata(const std::string& name, const std::map<std::string, std::string>& entries) {
   check_writable();
   MetadataIndex index{sink_.position(), 0, name};
   encode_metadata(scratch_, Metadata{name, entries});

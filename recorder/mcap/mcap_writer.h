@@ -23,11 +23,11 @@
 #include <string_view>
 #include <vector>
 
-#include "recorder/mcap/mcap_error.h"
 #include "recorder/mcap/byte_buffer.h"
 #include "recorder/mcap/chunk_builder.h"
 #include "recorder/mcap/compression.h"
 #include "recorder/mcap/file_sink.h"
+#include "recorder/mcap/mcap_error.h"
 #include "recorder/mcap/mcap_records.h"
 #include "recorder/mcap/mcap_types.h"
 
@@ -55,8 +55,7 @@ class McapWriter {
   uint16_t add_schema(const std::string& name, const std::string& encoding, std::string_view data);
   // Returns the id (1, 2, ...) of a new channel, or of an identical one added before.
   // schema_id 0 means "no schema"; any other must come from add_schema().
-  uint16_t add_channel(uint16_t schema_id, const std::string& topic,
-                       const std::string& message_encoding,
+  uint16_t add_channel(uint16_t schema_id, const std::string& topic, const std::string& message_encoding,
                        const std::map<std::string, std::string>& metadata = {});
   // For copying a file (recover): keeps the record's own id. Throws if the id is taken by
   // a different schema/channel, or (channel) its schema is unknown.
@@ -64,8 +63,8 @@ class McapWriter {
   void add_channel_with_id(const Channel& channel);
 
   // Appends one message to the open chunk (copies `data`); writes the chunk when full.
-  void write_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns,
-                     uint64_t publish_time_ns, const uint8_t* data, size_t size);
+  void write_message(uint16_t channel_id, uint32_t sequence, uint64_t log_time_ns, uint64_t publish_time_ns,
+                     const uint8_t* data, size_t size);
   void write_message(const Message& m) {
     write_message(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data, m.size);
   }
@@ -96,7 +95,7 @@ class McapWriter {
   std::map<uint16_t, Channel> channels_;
   std::vector<ChunkInfo> chunk_indexes_;
   std::vector<MetadataIndex> metadata_indexes_;
-  Statistics stats_;  // channel_message_counts is filled from counts_ at close
+  Statistics stats_;              // channel_message_counts is filled from counts_ at close
   std::vector<uint64_t> counts_;  // messages by channel id
   bool closed_ = false;
 };

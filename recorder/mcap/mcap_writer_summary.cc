@@ -45,8 +45,7 @@ void McapWriter::write_summary() {
 
   encode_footer(scratch_, Footer{summary_start, summary_offset_start, 0});
   const size_t crc_covered = scratch_.size() - 4;  // all of the Footer but its CRC field
-  uint32_t summary_crc =
-      crc32_combine(sink_.crc(), crc32(scratch_.data(), crc_covered), crc_covered);
+  uint32_t summary_crc = crc32_combine(sink_.crc(), crc32(scratch_.data(), crc_covered), crc_covered);
   scratch_.patch_u32(crc_covered, summary_crc);
   scratch_.append(kMagic, kMagicSize);
   write_record_buffer();

@@ -16,8 +16,8 @@ namespace vpf::mcap {
 
 struct RawRecord {
   uint8_t opcode = 0;
-  uint64_t offset = 0;          // of the opcode, from the start of the file
-  uint64_t length = 0;          // of the content (the record is 9 + length bytes)
+  uint64_t offset = 0;               // of the opcode, from the start of the file
+  uint64_t length = 0;               // of the content (the record is 9 + length bytes)
   const uint8_t* content = nullptr;  // the first `loaded` content bytes, valid until next()
   uint64_t loaded = 0;
 };

@@ -25,9 +25,12 @@ bool is_device_index(const std::string& s) {
 
 void to_observation_pixels(const cv::Mat& image, std::uint8_t* rgb_out) {
   cv::Mat bgr;
-  if (image.channels() == 1) cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
-  else if (image.channels() == 4) cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
-  else bgr = image;
+  if (image.channels() == 1)
+    cv::cvtColor(image, bgr, cv::COLOR_GRAY2BGR);
+  else if (image.channels() == 4)
+    cv::cvtColor(image, bgr, cv::COLOR_BGRA2BGR);
+  else
+    bgr = image;
   cv::Mat small, rgb;
   cv::resize(bgr, small, cv::Size(kImageSidePx, kImageSidePx), 0, 0, cv::INTER_AREA);
   cv::cvtColor(small, rgb, cv::COLOR_BGR2RGB);
@@ -50,7 +53,8 @@ CameraSource::CameraSource(const CameraConfig& config, const RsiServer& rsi) : c
     still_ = cv::imread(source, cv::IMREAD_COLOR);
     if (still_.empty()) {
       // Not an image: try it as a video.
-      if (!capture_.open(source)) throw InputError("camera.source: " + source + ": neither an image nor a video OpenCV can read");
+      if (!capture_.open(source))
+        throw InputError("camera.source: " + source + ": neither an image nor a video OpenCV can read");
       description_ = "video file " + source + " (looped)";
     } else {
       description_ = "still image " + source;

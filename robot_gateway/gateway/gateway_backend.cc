@@ -186,8 +186,9 @@ bool GatewayBackend::camera_stopped() {
 }
 
 msg::PathState GatewayBackend::path_state_message(const msg::TcpPose& tcp) const {
-  const task::PathRelativePose rel = task::relative_to_path(tracker_.path_index(), {tcp.x_m(), tcp.y_m()}, tcp.yaw_rad(),
-                                                            tracker_.arc_length_m(), tracker_.progress_window_m());
+  const task::PathRelativePose rel =
+      task::relative_to_path(tracker_.path_index(), {tcp.x_m(), tcp.y_m()}, tcp.yaw_rad(), tracker_.arc_length_m(),
+                             tracker_.progress_window_m());
   msg::PathState state;
   state.lateral_offset_m(rel.lateral_offset_m);
   state.heading_error_rad(rel.heading_error_rad);
@@ -216,8 +217,7 @@ void GatewayBackend::start_step(const msg::Action& a) {
 // The turn of this step (radians), as vpf sim's TCP motion turns the camera (tcp_motion.cc):
 // follow faces the step's direction (the image's up along it), action takes the policy's
 // dyaw; both at most env.max_turn_per_step_deg. The limiter then adds rate and range limits.
-double GatewayBackend::turn_for(const Eigen::Vector2d& step_workbench_m, double dyaw_rad,
-                                double camera_yaw_rad) const {
+double GatewayBackend::turn_for(const Eigen::Vector2d& step_workbench_m, double dyaw_rad, double camera_yaw_rad) const {
   const double max_rad = config_.env.max_turn_per_step_deg * kDegToRad;
   double turn_rad = 0;
   if (config_.env.heading == "follow" && step_workbench_m.norm() > 1e-6)

@@ -95,9 +95,9 @@ class GatewayBackend : public env::EnvBackend {
   Writer<msg::RobotState> robot_state_writer_;
 
   Phase phase_ = Phase::kIdle;
-  std::string path_spec_;          // env.path, then the last reset's
-  bool has_path_ = false;          // then tracker_ scores each step
-  task::Path path_;                // in travel order
+  std::string path_spec_;  // env.path, then the last reset's
+  bool has_path_ = false;  // then tracker_ scores each step
+  task::Path path_;        // in travel order
   task::EpisodeTracker tracker_;
   std::uint32_t max_steps_ = 0, steps_ = 0;
   StartPose approach_{};
@@ -109,7 +109,7 @@ class GatewayBackend : public env::EnvBackend {
   env::EpisodeMeasures measures_;
   BackendCounters counters_;
 
-  std::uint64_t last_state_cycle_ = 0;        // state thread only
+  std::uint64_t last_state_cycle_ = 0;       // state thread only
   std::atomic<std::uint64_t> state_key_{0};  // episode << 32 | step, for robot_state
   std::atomic<double> state_energy_start_j_{0};
   std::atomic<std::uint64_t> robot_states_{0};

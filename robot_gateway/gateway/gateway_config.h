@@ -15,16 +15,16 @@ namespace vpf::gateway {
 
 struct RsiConfig {
   std::string listen_address = "0.0.0.0";  // the robot PC's address on the RSI network
-  std::uint16_t port = 49152;               // <PORT> of the RSI Ethernet config
-  std::string sen_type = "ImFree";          // <SENTYPE>: the Type of our <Sen> reply
-  int realtime_priority = 0;                // SCHED_FIFO priority of the cycle thread; 0: none
-  int cpu = -1;                             // pin the cycle thread to this CPU; -1: any
+  std::uint16_t port = 49152;              // <PORT> of the RSI Ethernet config
+  std::string sen_type = "ImFree";         // <SENTYPE>: the Type of our <Sen> reply
+  int realtime_priority = 0;               // SCHED_FIFO priority of the cycle thread; 0: none
+  int cpu = -1;                            // pin the cycle thread to this CPU; -1: any
   // Spin on the socket for this long around the moment the next <Rob> is due (one cycle
   // after the last) instead of sleeping in poll(): no wake-up latency from an idle CPU (on
   // a VM that is where the milliseconds come from). Spinning only around the due time keeps
   // a SCHED_FIFO thread clear of the kernel's real-time throttling. 0: always sleep.
   int busy_poll_us = 0;
-  double controller_timeout_s = 1.0;        // no <Rob> for this long: "waiting for controller"
+  double controller_timeout_s = 1.0;  // no <Rob> for this long: "waiting for controller"
 };
 
 struct CameraConfig {
@@ -32,8 +32,8 @@ struct CameraConfig {
   // a video file (played in a loop): anything cv::VideoCapture / cv::imread open; or "dds":
   // frames from the vpf/camera_frame topic (a capture program, or `vpf sim --mode camera`).
   std::string source = "none";
-  double fps = 30;                 // frames grabbed per second (files: the playback rate)
-  double yaw_offset_deg = 0;       // image "up" relative to the tool's A angle
+  double fps = 30;            // frames grabbed per second (files: the playback rate)
+  double yaw_offset_deg = 0;  // image "up" relative to the tool's A angle
   // Side of the square the camera sees on the workbench (measure it: a ruler under the
   // camera). A policy trained with another footprint is refused (vpf/env_info).
   double footprint_mm = 96;
@@ -43,9 +43,9 @@ struct CameraConfig {
 };
 
 struct EnvConfig {
-  std::uint32_t env_id = 0;        // the env id this robot answers to on vpf/env_command
-  double step_timeout_s = 2.0;     // an action not reached within this: the step ends anyway
-  double settle_speed_m_s = 0.002; // an action counts as done once the TCP is this slow...
+  std::uint32_t env_id = 0;           // the env id this robot answers to on vpf/env_command
+  double step_timeout_s = 2.0;        // an action not reached within this: the step ends anyway
+  double settle_speed_m_s = 0.002;    // an action counts as done once the TCP is this slow...
   double settle_distance_m = 0.0005;  // ... and this close to its goal
   // Episode step limit (truncated); 0: as vpf sim, 3 x the path's length / 15 mm (at least
   // waypoints + 10), and 1000 without a path.
@@ -54,7 +54,7 @@ struct EnvConfig {
   // distances; the workbench origin in the robot base frame maps it onto the robot.
   std::string path;
   std::array<double, 2> workbench_origin_mm{0, 0};
-  double off_track_m = 0.1;        // farther than this from the path: episode done
+  double off_track_m = 0.1;  // farther than this from the path: episode done
   // Who turns the tool (and camera) about z, as vpf sim --heading: "fixed" keeps A (the paper's
   // set-up); "follow" turns it to face each step's direction of travel, at most
   // max_turn_per_step_deg per step (vpf sim's default: 4 rad/s x 32 ms = 7.33 deg), so a policy
@@ -63,8 +63,8 @@ struct EnvConfig {
   // (limits.max_turn_deg_s, max_turn_accel_deg_s2, a_range_deg).
   std::string heading = "fixed";
   double max_turn_per_step_deg = 7.3339;
-  double settle_turn_deg = 0.1;    // a step counts as done once A is this close to its goal too
-  std::string robot = "kr6r900";   // advertised on vpf/env_info (a note, not a refusal: sim-to-real)
+  double settle_turn_deg = 0.1;   // a step counts as done once A is this close to its goal too
+  std::string robot = "kr6r900";  // advertised on vpf/env_info (a note, not a refusal: sim-to-real)
   // With a path, a reset first drives the TCP to the path's start (facing along it, or the
   // fixed view), as vpf sim starts its episodes there; false: episodes start where it stands.
   bool move_to_start = true;

@@ -25,7 +25,7 @@ class GatewayNode {
 
   // One pass: commands, actions, step completion. Waits at most ~2 ms.
   void poll() { server_.poll(); }
-  bool closed() const { return server_.closed(); }   // a COMMAND_CLOSE arrived
+  bool closed() const { return server_.closed(); }        // a COMMAND_CLOSE arrived
   void end_episode_stopped() { server_.stop_episode(); }  // shutdown: a running episode ends as STOPPED
   void flush();
   NodeCounters counters() const;

@@ -94,8 +94,9 @@ void RsiServer::apply_scheduling() {
     CPU_ZERO(&set);
     CPU_SET(config_.rsi.cpu, &set);
     if (const int e = pthread_setaffinity_np(thread_.native_handle(), sizeof set, &set); e != 0)
-      scheduling_warning_ += (scheduling_warning_.empty() ? "" : "; ") + std::string("cannot pin the RSI thread to CPU ") +
-                             std::to_string(config_.rsi.cpu) + ": " + std::strerror(e);
+      scheduling_warning_ += (scheduling_warning_.empty() ? "" : "; ") +
+                             std::string("cannot pin the RSI thread to CPU ") + std::to_string(config_.rsi.cpu) + ": " +
+                             std::strerror(e);
   }
 }
 
@@ -164,8 +165,9 @@ void RsiServer::handle_datagram(const char* data, std::size_t size, std::int64_t
   counters_.watchdog_stops.store(limiter_.watchdog_stops(), std::memory_order_relaxed);
   const std::size_t length = format_sensor_reply(correction, frame_.ipoc_text, config_.rsi.sen_type,
                                                  reply_buffer_.data(), reply_buffer_.size());
-  if (length == 0 || ::sendto(socket_, reply_buffer_.data(), length, 0, reinterpret_cast<sockaddr*>(peer_storage_.data()),
-                              peer_length_) != static_cast<ssize_t>(length)) {
+  if (length == 0 ||
+      ::sendto(socket_, reply_buffer_.data(), length, 0, reinterpret_cast<sockaddr*>(peer_storage_.data()),
+               peer_length_) != static_cast<ssize_t>(length)) {
     counters_.send_failures.fetch_add(1, std::memory_order_relaxed);
   } else {
     counters_.answered.fetch_add(1, std::memory_order_relaxed);

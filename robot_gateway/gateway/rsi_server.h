@@ -26,25 +26,25 @@ namespace vpf::gateway {
 // new action; the same id again changes nothing.
 struct MotionCommand {
   double dx_m = 0, dy_m = 0;
-  double da_deg = 0;                  // turn of the tool about z (A)
+  double da_deg = 0;  // turn of the tool about z (A)
   std::uint64_t id = 0;
 };
 
 // Cycle thread -> everyone else: what the newest answered cycle saw and did.
 struct CycleSnapshot {
-  std::uint64_t cycle = 0;            // answered cycles so far (1 = the first)
-  std::int64_t receive_ns = 0;        // steady clock when the <Rob> datagram arrived
+  std::uint64_t cycle = 0;      // answered cycles so far (1 = the first)
+  std::int64_t receive_ns = 0;  // steady clock when the <Rob> datagram arrived
   std::uint64_t ipoc = 0;
-  CartesianPose actual;               // RIst
-  std::array<double, 6> axis_deg{};   // AIPos (zeros when not sent)
+  CartesianPose actual;              // RIst
+  std::array<double, 6> axis_deg{};  // AIPos (zeros when not sent)
   std::array<double, 6> axis_velocity_deg_s{};
   std::array<double, 6> axis_power_w{};  // |k I omega| when motor_power is configured
-  double energy_j = 0;                // accumulated since the gateway started
+  double energy_j = 0;                   // accumulated since the gateway started
   bool has_axes = false, has_power = false;
-  Correction correction;              // what this cycle's reply asked for
-  double speed_m_s = 0;               // commanded TCP speed after this cycle
+  Correction correction;  // what this cycle's reply asked for
+  double speed_m_s = 0;   // commanded TCP speed after this cycle
   double distance_to_goal_m = 0;
-  double turn_rate_deg_s = 0;         // commanded A rate after this cycle
+  double turn_rate_deg_s = 0;  // commanded A rate after this cycle
   double turn_to_goal_deg = 0;
   std::uint64_t applied_command_id = 0;
   bool has_target = false, shutting_down = false;
@@ -53,14 +53,14 @@ struct CycleSnapshot {
 enum class DropReason : int { kMalformed = 0, kOversized, kDuplicateIpoc, kCount };
 
 struct RsiCounters {
-  std::atomic<std::uint64_t> datagrams{0};      // everything received
-  std::atomic<std::uint64_t> answered{0};       // replies sent
+  std::atomic<std::uint64_t> datagrams{0};  // everything received
+  std::atomic<std::uint64_t> answered{0};   // replies sent
   std::atomic<std::uint64_t> send_failures{0};
   std::array<std::atomic<std::uint64_t>, static_cast<int>(DropReason::kCount)> dropped{};
   std::array<std::atomic<std::uint64_t>, 16> parse_errors{};  // by ParseError value
-  std::atomic<std::uint64_t> max_handle_ns{0};  // receive -> reply sent, worst cycle
-  std::atomic<std::uint64_t> ipoc_restarts{0};  // IPOC went backwards: a new RSI session
-  std::atomic<std::uint64_t> watchdog_stops{0}; // goals dropped before reached: no action for watchdog_s
+  std::atomic<std::uint64_t> max_handle_ns{0};                // receive -> reply sent, worst cycle
+  std::atomic<std::uint64_t> ipoc_restarts{0};                // IPOC went backwards: a new RSI session
+  std::atomic<std::uint64_t> watchdog_stops{0};               // goals dropped before reached: no action for watchdog_s
   std::uint64_t dropped_total() const;
 };
 
@@ -72,8 +72,8 @@ class RsiServer {
   RsiServer(const RsiServer&) = delete;
   RsiServer& operator=(const RsiServer&) = delete;
 
-  void start();                 // spawns the cycle thread
-  void stop();                  // joins it; replies stop
+  void start();  // spawns the cycle thread
+  void stop();   // joins it; replies stop
   std::uint16_t port() const { return port_; }
 
   void command(const MotionCommand& c) { commands_.publish(c); }  // any thread

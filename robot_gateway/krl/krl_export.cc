@@ -21,7 +21,8 @@ void check(const KrlExportOptions& o, const task::Path& trajectory) {
   const std::string& name = o.program_name;
   bool valid = !name.empty() && name.size() <= 24 && std::isalpha(static_cast<unsigned char>(name[0]));
   for (char c : name) valid &= std::isalnum(static_cast<unsigned char>(c)) || c == '_';
-  if (!valid) throw std::invalid_argument("program name '" + name + "' is not a KRL name (letter, then letters, digits, _)");
+  if (!valid)
+    throw std::invalid_argument("program name '" + name + "' is not a KRL name (letter, then letters, digits, _)");
 }
 
 std::string pose(double x_mm, double y_mm, const KrlExportOptions& o) {

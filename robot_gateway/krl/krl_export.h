@@ -24,11 +24,11 @@ struct KrlExportOptions {
   // Tool orientation, KUKA ABC (ZYX Euler, deg): the tool X axis is its working direction,
   // so B = 90 points it straight down.
   double a_deg = 0.0, b_deg = 90.0, c_deg = 0.0;
-  int base_index = 1;                     // BASE_DATA[n] taught as the workbench frame
-  int tool_index = 1;                     // TOOL_DATA[n]: the camera/pen tool
-  double smoothing_weight = 1.0;          // 0: no smoothing
-  double resample_spacing_m = 0.0;        // > 0: equal spacing before smoothing
-  std::string source;                     // where the trajectory came from, for the header
+  int base_index = 1;               // BASE_DATA[n] taught as the workbench frame
+  int tool_index = 1;               // TOOL_DATA[n]: the camera/pen tool
+  double smoothing_weight = 1.0;    // 0: no smoothing
+  double resample_spacing_m = 0.0;  // > 0: equal spacing before smoothing
+  std::string source;               // where the trajectory came from, for the header
 };
 
 // Throws std::invalid_argument for options a controller would refuse (speed outside

@@ -22,9 +22,12 @@ double stoppable_speed(double distance_m, double accel, double dt) {
   double m = std::max(0.0, std::floor(std::sqrt(0.25 + 2.0 * distance_m / (adt * dt)) - 0.5));
   auto speed = [&](double k) { return distance_m / ((k + 1) * dt) + k * adt / 2; };
   for (int i = 0; i < 4; ++i) {  // floor() of a rounded root may be one off
-    if (m > 0 && speed(m) < m * adt) m -= 1;
-    else if (speed(m) > (m + 1) * adt) m += 1;
-    else break;
+    if (m > 0 && speed(m) < m * adt)
+      m -= 1;
+    else if (speed(m) > (m + 1) * adt)
+      m += 1;
+    else
+      break;
   }
   return speed(m);
 }
@@ -140,14 +143,18 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
     // Still on the way to the last goal (a step counts as settled within settle_distance, and
     // the policy answers at once): chain from that goal, or every step loses its last bit.
     Eigen::Vector2d from_m = commanded_m_;
-    if (velocity_m_s_.isZero()) from_m = commanded_m_ = actual_m;
-    else if (has_goal_) from_m = goal_m_;
+    if (velocity_m_s_.isZero())
+      from_m = commanded_m_ = actual_m;
+    else if (has_goal_)
+      from_m = goal_m_;
     const Eigen::Vector2d goal = from_m + pending_m_;
     // The turn likewise; A stays continuous (the actual angle is taken modulo 360 to the
     // commanded one, so a controller reporting -179 after +181 is the same place).
     double from_a = commanded_a_deg_;
-    if (turn_rate_deg_s_ == 0) from_a = commanded_a_deg_ += std::remainder(frame.actual.a_deg - commanded_a_deg_, 360.0);
-    else if (has_goal_) from_a = goal_a_deg_;
+    if (turn_rate_deg_s_ == 0)
+      from_a = commanded_a_deg_ += std::remainder(frame.actual.a_deg - commanded_a_deg_, 360.0);
+    else if (has_goal_)
+      from_a = goal_a_deg_;
     goal_a_deg_ = std::clamp(from_a + pending_a_deg_, limits_.a_min_deg, limits_.a_max_deg);
     goal_m_ = {std::clamp(goal.x(), limits_.box.x_min_mm * 1e-3, limits_.box.x_max_mm * 1e-3),
                std::clamp(goal.y(), limits_.box.y_min_mm * 1e-3, limits_.box.y_max_mm * 1e-3)};

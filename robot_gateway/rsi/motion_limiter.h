@@ -26,11 +26,11 @@ struct WorkspaceBox {
 };
 
 struct MotionLimits {
-  double max_speed_m_s = 0.25;   // default; at most 2 m/s (the paper's robot speed)
+  double max_speed_m_s = 0.25;  // default; at most 2 m/s (the paper's robot speed)
   double max_accel_m_s2 = 2.0;
-  double cycle_s = 0.004;        // RSI IPO_FAST; 0.012 (IPO) is also valid
+  double cycle_s = 0.004;  // RSI IPO_FAST; 0.012 (IPO) is also valid
   WorkspaceBox box;
-  double watchdog_s = 0.5;       // no action for this long -> come to rest (> one step's travel)
+  double watchdog_s = 0.5;  // no action for this long -> come to rest (> one step's travel)
   // The tool's turn about z (A). Rate and acceleration are safety defaults well below a
   // KR 6's wrist (A6 ~ 700 deg/s); the range is on A as commanded, continuous from the start.
   double max_turn_deg_s = 90;
@@ -83,7 +83,7 @@ class MotionLimiter {
   Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();
   Eigen::Vector2d commanded_m_ = Eigen::Vector2d::Zero();  // TCP x, y as commanded so far
   bool have_frame_ = false;
-  Eigen::Vector2d pending_m_ = Eigen::Vector2d::Zero();    // action not yet resolved to a goal
+  Eigen::Vector2d pending_m_ = Eigen::Vector2d::Zero();  // action not yet resolved to a goal
   bool pending_ = false;
   Eigen::Vector2d goal_m_ = Eigen::Vector2d::Zero();
   bool has_goal_ = false;

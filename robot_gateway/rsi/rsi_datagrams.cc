@@ -75,15 +75,24 @@ void format_robot_datagram(const RobotFrame& f, std::string& out) {
 
 std::string_view to_string(FuzzKind kind) {
   switch (kind) {
-    case FuzzKind::kTruncated: return "truncated";
-    case FuzzKind::kOversized: return "oversized";
-    case FuzzKind::kMissingIpoc: return "missing-ipoc";
-    case FuzzKind::kNaN: return "nan";
-    case FuzzKind::kInfinity: return "inf";
-    case FuzzKind::kNonNumeric: return "non-numeric";
-    case FuzzKind::kWrongRoot: return "wrong-root";
-    case FuzzKind::kRandomBytes: return "random-bytes";
-    case FuzzKind::kDuplicateIpoc: return "duplicate-ipoc";
+    case FuzzKind::kTruncated:
+      return "truncated";
+    case FuzzKind::kOversized:
+      return "oversized";
+    case FuzzKind::kMissingIpoc:
+      return "missing-ipoc";
+    case FuzzKind::kNaN:
+      return "nan";
+    case FuzzKind::kInfinity:
+      return "inf";
+    case FuzzKind::kNonNumeric:
+      return "non-numeric";
+    case FuzzKind::kWrongRoot:
+      return "wrong-root";
+    case FuzzKind::kRandomBytes:
+      return "random-bytes";
+    case FuzzKind::kDuplicateIpoc:
+      return "duplicate-ipoc";
   }
   return "unknown";
 }
@@ -103,16 +112,21 @@ std::string make_fuzz_datagram(FuzzKind kind, std::string_view valid, std::mt199
       if (from != std::string::npos && to != std::string::npos) out.erase(from, to + 7 - from);
       return out;
     }
-    case FuzzKind::kNaN: return with_rist_value(valid, " X=\"", "NaN");
-    case FuzzKind::kInfinity: return with_rist_value(valid, " Y=\"", "inf");
-    case FuzzKind::kNonNumeric: return with_rist_value(valid, " Z=\"", "abc");
-    case FuzzKind::kWrongRoot: return replaced(replaced(valid, "<Rob", "<Sen"), "</Rob>", "</Sen>");
+    case FuzzKind::kNaN:
+      return with_rist_value(valid, " X=\"", "NaN");
+    case FuzzKind::kInfinity:
+      return with_rist_value(valid, " Y=\"", "inf");
+    case FuzzKind::kNonNumeric:
+      return with_rist_value(valid, " Z=\"", "abc");
+    case FuzzKind::kWrongRoot:
+      return replaced(replaced(valid, "<Rob", "<Sen"), "</Rob>", "</Sen>");
     case FuzzKind::kRandomBytes: {
       std::string out(std::uniform_int_distribution<std::size_t>(1, 600)(rng), '\0');
       for (char& c : out) c = static_cast<char>(std::uniform_int_distribution<int>(0, 255)(rng));
       return out;
     }
-    case FuzzKind::kDuplicateIpoc: return replaced(valid, "</Rob>", "<IPOC>18446744073709551615</IPOC></Rob>");
+    case FuzzKind::kDuplicateIpoc:
+      return replaced(valid, "</Rob>", "<IPOC>18446744073709551615</IPOC></Rob>");
   }
   return std::string(valid);
 }

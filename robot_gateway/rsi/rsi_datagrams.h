@@ -17,13 +17,13 @@ namespace vpf::gateway {
 void format_robot_datagram(const RobotFrame& frame, std::string& out);
 
 enum class FuzzKind {
-  kTruncated,      // a valid datagram cut at a random byte
-  kOversized,      // 60 KB: a valid datagram padded with an unknown element
+  kTruncated,  // a valid datagram cut at a random byte
+  kOversized,  // 60 KB: a valid datagram padded with an unknown element
   kMissingIpoc,
-  kNaN,            // RIst X="NaN"
-  kInfinity,       // RIst Y="inf"
-  kNonNumeric,     // RIst Z="abc"
-  kWrongRoot,      // <Sen> instead of <Rob>
+  kNaN,         // RIst X="NaN"
+  kInfinity,    // RIst Y="inf"
+  kNonNumeric,  // RIst Z="abc"
+  kWrongRoot,   // <Sen> instead of <Rob>
   kRandomBytes,
   kDuplicateIpoc,  // two <IPOC> elements with different values
 };

@@ -11,8 +11,8 @@
 
 #include <algorithm>
 #include <cerrno>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <stdexcept>
 
@@ -62,7 +62,8 @@ double percentile(std::vector<double>& v, double q) {
 }  // namespace
 
 RsiEmulator::RsiEmulator(EmulatorConfig config) : config_(std::move(config)), tcp_(config_.start_tcp) {
-  if (!(config_.cycle_s >= 0.001 && config_.cycle_s <= 0.1)) throw std::invalid_argument("EmulatorConfig: cycle_s in [0.001, 0.1]");
+  if (!(config_.cycle_s >= 0.001 && config_.cycle_s <= 0.1))
+    throw std::invalid_argument("EmulatorConfig: cycle_s in [0.001, 0.1]");
   if (config_.timeout_cycles < 1) throw std::invalid_argument("EmulatorConfig: timeout_cycles >= 1");
   if (config_.fuzz && config_.fuzz_every < 1) throw std::invalid_argument("EmulatorConfig: fuzz_every >= 1");
 }
@@ -78,12 +79,14 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
     sockaddr_in local{};
     local.sin_family = AF_INET;
     local.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (bind(socket_, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0) throw std::runtime_error("RsiEmulator: bind failed");
+    if (bind(socket_, reinterpret_cast<sockaddr*>(&local), sizeof local) != 0)
+      throw std::runtime_error("RsiEmulator: bind failed");
   }
   sockaddr_in gateway{};
   gateway.sin_family = AF_INET;
   gateway.sin_port = htons(config_.port);
-  if (inet_pton(AF_INET, config_.gateway_host.c_str(), &gateway.sin_addr) != 1) throw std::runtime_error("RsiEmulator: bad gateway_host");
+  if (inet_pton(AF_INET, config_.gateway_host.c_str(), &gateway.sin_addr) != 1)
+    throw std::runtime_error("RsiEmulator: bad gateway_host");
 
   EmulatorStats stats;
   int old_policy = SCHED_OTHER;
@@ -130,16 +133,22 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
       const ssize_t n = recv(socket_, reply_buffer.data(), reply_buffer.size(), MSG_DONTWAIT);
       if (n < 0) continue;
       const std::int64_t got_ns = now_ns();
-      if (parse_sensor_reply(std::string_view(reply_buffer.data(), static_cast<std::size_t>(n)), reply) != ParseError::kNone) {
+      if (parse_sensor_reply(std::string_view(reply_buffer.data(), static_cast<std::size_t>(n)), reply) !=
+          ParseError::kNone) {
         ++stats.bad_replies;
       } else if (reply.ipoc == frame.ipoc) {
         answered = true;
         ++stats.replies;
         latencies_us.push_back(static_cast<double>(got_ns - sent_ns) * 1e-3);
         const Correction& c = reply.correction;
-        stats.max_abs_correction_mm = std::max({stats.max_abs_correction_mm, std::abs(c.x_mm), std::abs(c.y_mm), std::abs(c.z_mm)});
-        tcp_.x_mm += c.x_mm; tcp_.y_mm += c.y_mm; tcp_.z_mm += c.z_mm;
-        tcp_.a_deg += c.a_deg; tcp_.b_deg += c.b_deg; tcp_.c_deg += c.c_deg;
+        stats.max_abs_correction_mm =
+            std::max({stats.max_abs_correction_mm, std::abs(c.x_mm), std::abs(c.y_mm), std::abs(c.z_mm)});
+        tcp_.x_mm += c.x_mm;
+        tcp_.y_mm += c.y_mm;
+        tcp_.z_mm += c.z_mm;
+        tcp_.a_deg += c.a_deg;
+        tcp_.b_deg += c.b_deg;
+        tcp_.c_deg += c.c_deg;
       } else if (reply.ipoc >= config_.ipoc_start && reply.ipoc < frame.ipoc &&
                  (reply.ipoc - config_.ipoc_start) % ipoc_step == 0) {
         ++stats.stale_replies;
@@ -151,7 +160,10 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
       missed_in_row = 0;
     } else {
       ++stats.late;
-      if (++missed_in_row >= config_.timeout_cycles) { stats.stopped_by_timeout = true; break; }
+      if (++missed_in_row >= config_.timeout_cycles) {
+        stats.stopped_by_timeout = true;
+        break;
+      }
     }
   }
   pthread_setschedparam(pthread_self(), old_policy, &old_param);  // the caller's thread again as it was

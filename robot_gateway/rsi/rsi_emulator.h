@@ -21,9 +21,9 @@ struct EmulatorConfig {
   std::uint16_t port = 49152;              // where the gateway listens
   int timeout_cycles = 100;                // consecutive missed replies before the stop
   CartesianPose start_tcp{500, 0, 800, 180, 0, 180};
-  std::uint64_t ipoc_start = 1000;         // KSS advances IPOC by the cycle in ms
-  bool fuzz = false;                       // send malformed datagrams between valid ones
-  int fuzz_every = 3;                      // one malformed datagram every this many cycles
+  std::uint64_t ipoc_start = 1000;  // KSS advances IPOC by the cycle in ms
+  bool fuzz = false;                // send malformed datagrams between valid ones
+  int fuzz_every = 3;               // one malformed datagram every this many cycles
   std::uint64_t seed = 1;
   // The real controller's cycle is hard real-time; SCHED_FIFO at this priority makes the
   // emulator's own timing trustworthy under load (0: normal scheduling). Needs CAP_SYS_NICE;
@@ -32,15 +32,15 @@ struct EmulatorConfig {
 };
 
 struct EmulatorStats {
-  std::uint64_t cycles = 0;          // valid datagrams sent
-  std::uint64_t replies = 0;         // on time, right IPOC (applied)
-  std::uint64_t late = 0;            // cycles with no on-time reply
-  std::uint64_t stale_replies = 0;   // replies for an earlier cycle's IPOC (arrived too late)
-  std::uint64_t wrong_ipoc = 0;      // replies with an IPOC never sent
-  std::uint64_t bad_replies = 0;     // replies that do not parse
+  std::uint64_t cycles = 0;         // valid datagrams sent
+  std::uint64_t replies = 0;        // on time, right IPOC (applied)
+  std::uint64_t late = 0;           // cycles with no on-time reply
+  std::uint64_t stale_replies = 0;  // replies for an earlier cycle's IPOC (arrived too late)
+  std::uint64_t wrong_ipoc = 0;     // replies with an IPOC never sent
+  std::uint64_t bad_replies = 0;    // replies that do not parse
   std::uint64_t fuzz_sent = 0;
   bool stopped_by_timeout = false;
-  double max_abs_correction_mm = 0;  // largest |RKorr X/Y/Z| applied
+  double max_abs_correction_mm = 0;                                   // largest |RKorr X/Y/Z| applied
   double latency_p50_us = 0, latency_p99_us = 0, latency_max_us = 0;  // send -> on-time reply
   std::string scheduling_warning;
 };
@@ -56,7 +56,7 @@ class RsiEmulator {
   // Throws std::runtime_error when the socket cannot be set up.
   EmulatorStats run(std::uint64_t cycles);
 
-  void stop() { stop_requested_ = true; }  // thread-safe; ends run() within a cycle
+  void stop() { stop_requested_ = true; }            // thread-safe; ends run() within a cycle
   const CartesianPose& tcp() const { return tcp_; }  // the simulated TCP after run()
 
  private:

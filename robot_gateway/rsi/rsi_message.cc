@@ -13,8 +13,7 @@ constexpr std::array<std::string_view, 6> kPoseKeys{"X", "Y", "Z", "A", "B", "C"
 constexpr std::array<std::string_view, 6> kAxisKeys{"A1", "A2", "A3", "A4", "A5", "A6"};
 
 // Reads the six attributes `keys` of `e`; every one required, every one a finite number.
-ParseError read_six(const Element& e, const std::array<std::string_view, 6>& keys,
-                    std::array<double, 6>& out) {
+ParseError read_six(const Element& e, const std::array<std::string_view, 6>& keys, std::array<double, 6>& out) {
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const std::string_view* v = e.attribute(keys[i]);
     if (v == nullptr) return ParseError::kMissingField;
@@ -99,34 +98,51 @@ class RobVisitor final : public xml::ElementVisitor {
 
 std::string_view to_string(ParseError error) {
   switch (error) {
-    case ParseError::kNone: return "ok";
-    case ParseError::kEmpty: return "empty datagram";
-    case ParseError::kTooLarge: return "datagram larger than 8192 bytes";
-    case ParseError::kMalformed: return "not well-formed XML (truncated, bad syntax or trailing bytes)";
-    case ParseError::kTooDeep: return "elements nested too deeply";
-    case ParseError::kTooManyAttributes: return "too many attributes on one element";
-    case ParseError::kDuplicateConflict: return "attribute or element repeated with a different value";
-    case ParseError::kWrongRoot: return "wrong root element";
-    case ParseError::kMissingIpoc: return "no <IPOC> element";
-    case ParseError::kBadIpoc: return "IPOC is not an unsigned decimal number";
-    case ParseError::kMissingField: return "a required element or attribute is missing";
-    case ParseError::kBadNumber: return "a value is not a finite number";
+    case ParseError::kNone:
+      return "ok";
+    case ParseError::kEmpty:
+      return "empty datagram";
+    case ParseError::kTooLarge:
+      return "datagram larger than 8192 bytes";
+    case ParseError::kMalformed:
+      return "not well-formed XML (truncated, bad syntax or trailing bytes)";
+    case ParseError::kTooDeep:
+      return "elements nested too deeply";
+    case ParseError::kTooManyAttributes:
+      return "too many attributes on one element";
+    case ParseError::kDuplicateConflict:
+      return "attribute or element repeated with a different value";
+    case ParseError::kWrongRoot:
+      return "wrong root element";
+    case ParseError::kMissingIpoc:
+      return "no <IPOC> element";
+    case ParseError::kBadIpoc:
+      return "IPOC is not an unsigned decimal number";
+    case ParseError::kMissingField:
+      return "a required element or attribute is missing";
+    case ParseError::kBadNumber:
+      return "a value is not a finite number";
   }
   return "unknown error";
 }
 
 // Shared by both parsers: size checks, walk, and walker errors mapped to ParseError.
-ParseError walk_datagram(std::string_view datagram, xml::ElementVisitor& visitor,
-                         const ParseError& visitor_error) {
+ParseError walk_datagram(std::string_view datagram, xml::ElementVisitor& visitor, const ParseError& visitor_error) {
   if (datagram.empty()) return ParseError::kEmpty;
   if (datagram.size() > kMaxDatagramBytes) return ParseError::kTooLarge;
   switch (xml::walk(datagram, visitor)) {
-    case xml::WalkError::kNone: return ParseError::kNone;
-    case xml::WalkError::kMalformed: return ParseError::kMalformed;
-    case xml::WalkError::kTooDeep: return ParseError::kTooDeep;
-    case xml::WalkError::kTooManyAttributes: return ParseError::kTooManyAttributes;
-    case xml::WalkError::kDuplicateAttribute: return ParseError::kDuplicateConflict;
-    case xml::WalkError::kVisitor: return visitor_error;
+    case xml::WalkError::kNone:
+      return ParseError::kNone;
+    case xml::WalkError::kMalformed:
+      return ParseError::kMalformed;
+    case xml::WalkError::kTooDeep:
+      return ParseError::kTooDeep;
+    case xml::WalkError::kTooManyAttributes:
+      return ParseError::kTooManyAttributes;
+    case xml::WalkError::kDuplicateAttribute:
+      return ParseError::kDuplicateConflict;
+    case xml::WalkError::kVisitor:
+      return visitor_error;
   }
   return ParseError::kMalformed;
 }

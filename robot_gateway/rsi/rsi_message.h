@@ -31,13 +31,13 @@ struct CartesianPose {
 
 struct RobotFrame {
   std::uint64_t ipoc = 0;
-  CartesianPose actual;                                   // RIst (required)
-  std::optional<CartesianPose> setpoint;                  // RSol
-  std::optional<std::array<double, 6>> axis_actual_deg;   // AIPos A1..A6
-  std::optional<std::array<double, 6>> axis_setpoint_deg; // ASPos A1..A6
-  std::optional<std::array<double, 6>> motor_current;     // MACur A1..A6 (controller units)
-  std::optional<int> delay;                               // Delay D: packets late so far
-  std::string ipoc_text;  // the IPOC digits verbatim, to echo in the reply
+  CartesianPose actual;                                    // RIst (required)
+  std::optional<CartesianPose> setpoint;                   // RSol
+  std::optional<std::array<double, 6>> axis_actual_deg;    // AIPos A1..A6
+  std::optional<std::array<double, 6>> axis_setpoint_deg;  // ASPos A1..A6
+  std::optional<std::array<double, 6>> motor_current;      // MACur A1..A6 (controller units)
+  std::optional<int> delay;                                // Delay D: packets late so far
+  std::string ipoc_text;                                   // the IPOC digits verbatim, to echo in the reply
 };
 
 // One cycle's RKorr in relative mode: mm and deg to add to the path in this cycle.
@@ -49,16 +49,16 @@ struct Correction {
 enum class ParseError {
   kNone,
   kEmpty,
-  kTooLarge,           // over kMaxDatagramBytes
-  kMalformed,          // not well-formed: truncated, bad syntax, random bytes, trailing bytes
+  kTooLarge,   // over kMaxDatagramBytes
+  kMalformed,  // not well-formed: truncated, bad syntax, random bytes, trailing bytes
   kTooDeep,
   kTooManyAttributes,
   kDuplicateConflict,  // an attribute or element given twice with different values
   kWrongRoot,          // not <Rob> (or not <Sen> for a reply)
   kMissingIpoc,
-  kBadIpoc,            // not an unsigned 64-bit decimal number
-  kMissingField,       // RIst absent, or an element without one of its attributes
-  kBadNumber,          // non-numeric, NaN or infinite value
+  kBadIpoc,       // not an unsigned 64-bit decimal number
+  kMissingField,  // RIst absent, or an element without one of its attributes
+  kBadNumber,     // non-numeric, NaN or infinite value
 };
 
 std::string_view to_string(ParseError error);
@@ -80,8 +80,7 @@ ParseResult parse_robot_frame(std::string_view datagram);
 
 // The same into a caller-owned frame: after the first call it reuses ipoc_text's capacity,
 // so the cycle thread parses without allocating. `out` is unspecified on error.
-ParseError parse_robot_frame(std::string_view datagram, RobotFrame& out,
-                             std::string_view* message = nullptr);
+ParseError parse_robot_frame(std::string_view datagram, RobotFrame& out, std::string_view* message = nullptr);
 
 // ---- the reply ----
 
@@ -93,12 +92,11 @@ inline constexpr std::size_t kMaxReplyBytes = 512;
 // allocating and returns the length; returns 0 (nothing usable) when capacity is too small,
 // ipoc_text is not 1-20 decimal digits, sen_type is empty or holds '"', '<', '&' or '>', or a
 // value is not finite or |value| >= 1e9.
-std::size_t format_sensor_reply(const Correction& c, std::string_view ipoc_text,
-                                std::string_view sen_type, char* out, std::size_t capacity);
+std::size_t format_sensor_reply(const Correction& c, std::string_view ipoc_text, std::string_view sen_type, char* out,
+                                std::size_t capacity);
 
 // Convenience form; returns "" where the buffer form returns 0.
-std::string format_sensor_reply(const Correction& c, std::string_view ipoc_text,
-                                std::string_view sen_type = "ImFree");
+std::string format_sensor_reply(const Correction& c, std::string_view ipoc_text, std::string_view sen_type = "ImFree");
 
 // The controller side's view of a reply (used by the emulator and tests). RKorr is
 // optional in RSI (no correction this cycle) and reads as zeros when absent.

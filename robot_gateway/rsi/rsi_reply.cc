@@ -15,7 +15,10 @@ class Writer {
  public:
   Writer(char* out, std::size_t capacity) : out_(out), cap_(capacity) {}
   void put(std::string_view s) {
-    if (!ok_ || s.size() > cap_ - len_) { ok_ = false; return; }
+    if (!ok_ || s.size() > cap_ - len_) {
+      ok_ = false;
+      return;
+    }
     std::memcpy(out_ + len_, s.data(), s.size());
     len_ += s.size();
   }
@@ -23,7 +26,10 @@ class Writer {
     if (std::abs(v) < 0.00005) v = 0.0;  // no "-0.0000"
     char tmp[32];
     const auto [end, ec] = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::fixed, 4);
-    if (ec != std::errc()) { ok_ = false; return; }
+    if (ec != std::errc()) {
+      ok_ = false;
+      return;
+    }
     put(std::string_view(tmp, static_cast<std::size_t>(end - tmp)));
   }
   std::size_t result() const { return ok_ ? len_ : 0; }
@@ -47,11 +53,16 @@ class SenVisitor final : public xml::ElementVisitor {
       if (!xml::iequals(e.name, "Sen")) error_ = ParseError::kWrongRoot;
     } else if (e.depth == 1 && xml::iequals(e.name, "IPOC")) {
       std::string_view digits;
-      if (!xml::parse_ipoc(e.text, out_.ipoc, digits)) error_ = ParseError::kBadIpoc;
-      else if (seen_ipoc_ && digits != out_.ipoc_text) error_ = ParseError::kDuplicateConflict;
-      else { out_.ipoc_text.assign(digits.data(), digits.size()); seen_ipoc_ = true; }
+      if (!xml::parse_ipoc(e.text, out_.ipoc, digits))
+        error_ = ParseError::kBadIpoc;
+      else if (seen_ipoc_ && digits != out_.ipoc_text)
+        error_ = ParseError::kDuplicateConflict;
+      else {
+        out_.ipoc_text.assign(digits.data(), digits.size());
+        seen_ipoc_ = true;
+      }
     } else if (e.depth == 1 && xml::iequals(e.name, "RKorr")) {
-      double* fields[6] = {&out_.correction.x_mm, &out_.correction.y_mm, &out_.correction.z_mm,
+      double* fields[6] = {&out_.correction.x_mm,  &out_.correction.y_mm,  &out_.correction.z_mm,
                            &out_.correction.a_deg, &out_.correction.b_deg, &out_.correction.c_deg};
       const char* keys[6] = {"X", "Y", "Z", "A", "B", "C"};
       for (int i = 0; i < 6 && error_ == ParseError::kNone; ++i) {
@@ -70,8 +81,8 @@ class SenVisitor final : public xml::ElementVisitor {
 
 }  // namespace
 
-std::size_t format_sensor_reply(const Correction& c, std::string_view ipoc_text,
-                                std::string_view sen_type, char* out, std::size_t capacity) {
+std::size_t format_sensor_reply(const Correction& c, std::string_view ipoc_text, std::string_view sen_type, char* out,
+                                std::size_t capacity) {
   std::uint64_t ipoc = 0;
   std::string_view digits;
   if (out == nullptr || !xml::parse_ipoc(ipoc_text, ipoc, digits) || digits.size() != ipoc_text.size() ||

@@ -7,9 +7,7 @@ namespace vpf::gateway::xml {
 namespace {
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-bool is_name_start(char c) {
-  return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':';
-}
+bool is_name_start(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_' || c == ':'; }
 bool is_name_char(char c) { return is_name_start(c) || (c >= '0' && c <= '9') || c == '-' || c == '.'; }
 char lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
 
@@ -21,13 +19,18 @@ class Cursor {
   char peek() const { return done() ? '\0' : s_[i_]; }
   bool starts_with(std::string_view p) const { return s_.substr(i_).starts_with(p); }
   void advance(std::size_t n) { i_ = (n > s_.size() - i_) ? s_.size() : i_ + n; }
-  void skip_space() { while (!done() && is_space(s_[i_])) ++i_; }
+  void skip_space() {
+    while (!done() && is_space(s_[i_])) ++i_;
+  }
   std::size_t pos() const { return i_; }
   std::string_view slice(std::size_t from, std::size_t to) const { return s_.substr(from, to - from); }
   // Moves past the next occurrence of `end`; false (cursor at end) when there is none.
   bool skip_past(std::string_view end) {
     const std::size_t at = s_.find(end, i_);
-    if (at == std::string_view::npos) { i_ = s_.size(); return false; }
+    if (at == std::string_view::npos) {
+      i_ = s_.size();
+      return false;
+    }
     i_ = at + end.size();
     return true;
   }
@@ -67,8 +70,16 @@ WalkError parse_start_tag(Cursor& c, Element& e, bool& self_closing) {
   if (e.name.empty()) return WalkError::kMalformed;
   for (;;) {
     c.skip_space();
-    if (c.starts_with("/>")) { c.advance(2); self_closing = true; return WalkError::kNone; }
-    if (c.peek() == '>') { c.advance(1); self_closing = false; return WalkError::kNone; }
+    if (c.starts_with("/>")) {
+      c.advance(2);
+      self_closing = true;
+      return WalkError::kNone;
+    }
+    if (c.peek() == '>') {
+      c.advance(1);
+      self_closing = false;
+      return WalkError::kNone;
+    }
     const std::string_view name = c.name();
     if (name.empty()) return WalkError::kMalformed;
     c.skip_space();
@@ -111,7 +122,11 @@ const std::string_view* Element::attribute(std::string_view attribute_name) cons
 }
 
 WalkError walk(std::string_view document, ElementVisitor& visitor) {
-  struct Open { Element element; std::size_t content_start = 0; bool has_child = false; };
+  struct Open {
+    Element element;
+    std::size_t content_start = 0;
+    bool has_child = false;
+  };
   std::array<Open, kMaxDepth> stack;
   std::size_t depth = 0;
   Cursor c(document);
@@ -140,7 +155,10 @@ WalkError walk(std::string_view document, ElementVisitor& visitor) {
       if (!open.has_child) open.element.text = c.slice(open.content_start, lt);
       if (!visitor.on_element(open.element)) return WalkError::kVisitor;
       --depth;
-      if (depth == 0) root_done = true; else stack[depth - 1].has_child = true;
+      if (depth == 0)
+        root_done = true;
+      else
+        stack[depth - 1].has_child = true;
     } else if (c.starts_with("<!")) {
       return WalkError::kMalformed;  // CDATA / DOCTYPE: never sent by RSI
     } else {
@@ -152,7 +170,10 @@ WalkError walk(std::string_view document, ElementVisitor& visitor) {
       open.element.depth = depth;
       if (self_closing) {
         if (!visitor.on_element(open.element)) return WalkError::kVisitor;
-        if (depth == 0) root_done = true; else stack[depth - 1].has_child = true;
+        if (depth == 0)
+          root_done = true;
+        else
+          stack[depth - 1].has_child = true;
       } else {
         open.content_start = c.pos();
         ++depth;

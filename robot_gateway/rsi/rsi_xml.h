@@ -62,6 +62,5 @@ bool parse_ipoc(std::string_view text, std::uint64_t& out, std::string_view& dig
 namespace vpf::gateway {
 // Size checks, then walk; walker errors mapped to ParseError. `visitor_error` is read after
 // the walk (hence a reference): it is what the visitor recorded when it stopped the walk.
-ParseError walk_datagram(std::string_view datagram, xml::ElementVisitor& visitor,
-                         const ParseError& visitor_error);
+ParseError walk_datagram(std::string_view datagram, xml::ElementVisitor& visitor, const ParseError& visitor_error);
 }  // namespace vpf::gateway

@@ -13,8 +13,8 @@ double footprint_for(double height_m, double fov_rad) {
   return 2.0 * height_m * std::tan(0.5 * fov_rad);
 }
 
-Eigen::Vector2d workbench_to_image_px(const Eigen::Vector2d& point_m, double x_m, double y_m,
-                                      double yaw_rad, const CameraConfig& config) {
+Eigen::Vector2d workbench_to_image_px(const Eigen::Vector2d& point_m, double x_m, double y_m, double yaw_rad,
+                                      const CameraConfig& config) {
   const double metres_per_px = config.footprint_m / config.resolution_px;
   const double centre_px = 0.5 * (config.resolution_px - 1);
   const Eigen::Vector2d offset_m = point_m - Eigen::Vector2d{x_m, y_m};
@@ -22,8 +22,8 @@ Eigen::Vector2d workbench_to_image_px(const Eigen::Vector2d& point_m, double x_m
           centre_px - offset_m.dot(task::image_up(yaw_rad)) / metres_per_px};
 }
 
-Eigen::Vector2d image_px_to_workbench(const Eigen::Vector2d& pixel, double x_m, double y_m,
-                                      double yaw_rad, const CameraConfig& config) {
+Eigen::Vector2d image_px_to_workbench(const Eigen::Vector2d& pixel, double x_m, double y_m, double yaw_rad,
+                                      const CameraConfig& config) {
   const double metres_per_px = config.footprint_m / config.resolution_px;
   const double centre_px = 0.5 * (config.resolution_px - 1);
   const double right_m = (pixel.x() - centre_px) * metres_per_px;

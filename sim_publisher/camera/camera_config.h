@@ -28,9 +28,9 @@ struct CameraConfig {
   // footprint_for(). [ours]: the paper gives neither; the feasibility probe used 96 mm,
   // i.e. 1.5 mm/px at 64 px, which shows an 8 mm line as ≈ 5 px with room to see curves.
   double footprint_m = 0.096;
-  int resolution_px = 64;       // the image is resolution_px × resolution_px (paper: 64)
-  double brightness_gain = 1.0; // every channel × gain, saturated at 255 (exposure / lighting)
-  double noise_sd = 0.0;        // Gaussian sensor noise per pixel and channel, 0–255 units
+  int resolution_px = 64;        // the image is resolution_px × resolution_px (paper: 64)
+  double brightness_gain = 1.0;  // every channel × gain, saturated at 255 (exposure / lighting)
+  double noise_sd = 0.0;         // Gaussian sensor noise per pixel and channel, 0–255 units
   // Anti-aliasing: the bench is sampled supersample × supersample times per pixel and
   // box-averaged. 1 = one bilinear sample per pixel from a texture pre-shrunk to the
   // camera's own scale (≈ 3× faster, a little blurrier).
@@ -44,11 +44,11 @@ double footprint_for(double height_m, double fov_rad);
 
 // Where workbench point `point_m` appears in the image of a camera at (x_m, y_m, yaw_rad),
 // as (col, row) in the pixel-centre convention; may lie outside [−0.5, N−0.5].
-Eigen::Vector2d workbench_to_image_px(const Eigen::Vector2d& point_m, double x_m, double y_m,
-                                      double yaw_rad, const CameraConfig& config);
+Eigen::Vector2d workbench_to_image_px(const Eigen::Vector2d& point_m, double x_m, double y_m, double yaw_rad,
+                                      const CameraConfig& config);
 
 // The inverse: the workbench point seen at image position `pixel` (col, row).
-Eigen::Vector2d image_px_to_workbench(const Eigen::Vector2d& pixel, double x_m, double y_m,
-                                      double yaw_rad, const CameraConfig& config);
+Eigen::Vector2d image_px_to_workbench(const Eigen::Vector2d& pixel, double x_m, double y_m, double yaw_rad,
+                                      const CameraConfig& config);
 
 }  // namespace vpf::sim

@@ -8,8 +8,7 @@ namespace vpf::sim {
 namespace {
 
 // Distance from p to the segment [a, b] (a == b is a point).
-double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                           const Eigen::Vector2d& b) {
+double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   const Eigen::Vector2d ab = b - a;
   const double length_sq = ab.squaredNorm();
   const double t = length_sq > 0.0 ? std::clamp((p - a).dot(ab) / length_sq, 0.0, 1.0) : 0.0;
@@ -19,8 +18,7 @@ double distance_to_segment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
 // Raises `coverage` (CV_32F, same size as the image) to this segment's coverage inside
 // the segment's bounding box. Taking the maximum over segments makes joins seamless: a
 // pixel near a join is covered as much as its nearest segment covers it.
-void cover_segment(cv::Mat& coverage, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                   double half_width_px) {
+void cover_segment(cv::Mat& coverage, const Eigen::Vector2d& a, const Eigen::Vector2d& b, double half_width_px) {
   const double reach = half_width_px + 1.0;  // coverage is zero beyond half width + 0.5
   // Clamp in double before converting, so far-away points cannot overflow an int.
   auto first = [](double v, int size) {
@@ -45,8 +43,8 @@ void cover_segment(cv::Mat& coverage, const Eigen::Vector2d& a, const Eigen::Vec
 
 }  // namespace
 
-void paint_polyline(cv::Mat& rgb, const std::vector<Eigen::Vector2d>& points_px,
-                    double width_px, const cv::Vec3b& colour) {
+void paint_polyline(cv::Mat& rgb, const std::vector<Eigen::Vector2d>& points_px, double width_px,
+                    const cv::Vec3b& colour) {
   if (rgb.type() != CV_8UC3) throw std::invalid_argument("paint_polyline: image must be CV_8UC3");
   if (!(width_px > 0.0)) throw std::invalid_argument("paint_polyline: width must be positive");
   if (points_px.empty()) return;

@@ -20,7 +20,7 @@ namespace vpf::sim {
 // ((col, row), pixel-centre convention) with stroke width `width_px`:
 // pixel = pixel + (colour − pixel) · coverage. Parts outside the image are clipped.
 // One point paints a round dot; no points paint nothing.
-void paint_polyline(cv::Mat& rgb, const std::vector<Eigen::Vector2d>& points_px,
-                    double width_px, const cv::Vec3b& colour);
+void paint_polyline(cv::Mat& rgb, const std::vector<Eigen::Vector2d>& points_px, double width_px,
+                    const cv::Vec3b& colour);
 
 }  // namespace vpf::sim

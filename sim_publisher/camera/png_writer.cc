@@ -23,8 +23,7 @@ void write_png(const std::string& file, const uint8_t* rgb, int w, int h) {
     throw std::runtime_error("write_png: cannot write '" + file + "': " + e.what());
   }
   if (!written) {
-    throw std::runtime_error("write_png: cannot write '" + file +
-                             "' (does the folder exist and is it writable?)");
+    throw std::runtime_error("write_png: cannot write '" + file + "' (does the folder exist and is it writable?)");
   }
 }
 

@@ -29,8 +29,7 @@ void check(const WorkbenchTexture& texture, const CameraConfig& config) {
 
 }  // namespace
 
-TcpCamera::TcpCamera(const WorkbenchTexture& texture, const CameraConfig& config)
-    : config_(config) {
+TcpCamera::TcpCamera(const WorkbenchTexture& texture, const CameraConfig& config) : config_(config) {
   check(texture, config);
   const double wanted_pixels_per_m = config.supersample * config.resolution_px / config.footprint_m;
   if (texture.pixels_per_m > wanted_pixels_per_m) {
@@ -66,23 +65,18 @@ cv::Matx33d TcpCamera::homography(double x_m, double y_m, double yaw_rad) const 
   const double metres_per_px = config_.footprint_m / m;
   const double centre_px = 0.5 * (m - 1);
   // Buffer pixel (col, row) → camera-plane metres (right, up); row grows downwards.
-  const cv::Matx33d camera_from_buffer(metres_per_px, 0.0, -metres_per_px * centre_px,
-                                       0.0, -metres_per_px, metres_per_px * centre_px,
-                                       0.0, 0.0, 1.0);
+  const cv::Matx33d camera_from_buffer(metres_per_px, 0.0, -metres_per_px * centre_px, 0.0, -metres_per_px,
+                                       metres_per_px * centre_px, 0.0, 0.0, 1.0);
   // (right, up) → workbench metres: columns are the image-right and image-up directions.
   const Eigen::Vector2d right = task::image_right(yaw_rad), up = task::image_up(yaw_rad);
-  const cv::Matx33d workbench_from_camera(right.x(), up.x(), x_m,
-                                          right.y(), up.y(), y_m,
-                                          0.0, 0.0, 1.0);
+  const cv::Matx33d workbench_from_camera(right.x(), up.x(), x_m, right.y(), up.y(), y_m, 0.0, 0.0, 1.0);
   // Workbench metres → texture pixels; rows grow as y falls.
-  const cv::Matx33d texture_from_workbench(sampled_pixels_per_m_.x(), 0.0, origin_px_.x(),
-                                           0.0, -sampled_pixels_per_m_.y(), origin_px_.y(),
-                                           0.0, 0.0, 1.0);
+  const cv::Matx33d texture_from_workbench(sampled_pixels_per_m_.x(), 0.0, origin_px_.x(), 0.0,
+                                           -sampled_pixels_per_m_.y(), origin_px_.y(), 0.0, 0.0, 1.0);
   return texture_from_workbench * workbench_from_camera * camera_from_buffer;
 }
 
-void TcpCamera::render(double x_m, double y_m, double yaw_rad, uint8_t* rgb_out,
-                       std::mt19937* rng) const {
+void TcpCamera::render(double x_m, double y_m, double yaw_rad, uint8_t* rgb_out, std::mt19937* rng) const {
   if (rgb_out == nullptr) throw std::invalid_argument("TcpCamera::render: rgb_out is null");
   if (!std::isfinite(x_m) || !std::isfinite(y_m) || !std::isfinite(yaw_rad)) {
     throw std::invalid_argument("TcpCamera::render: the pose must be finite");

@@ -43,8 +43,7 @@ class TcpCamera {
   // (std::invalid_argument otherwise, and for a non-finite pose). Not thread-safe: render() reuses scratch buffers,
   // so use one TcpCamera per thread. Its own image buffers are allocated once, in the
   // constructor (cv::warpAffine still allocates small coordinate maps inside OpenCV).
-  void render(double x_m, double y_m, double yaw_rad, uint8_t* rgb_out,
-              std::mt19937* rng = nullptr) const;
+  void render(double x_m, double y_m, double yaw_rad, uint8_t* rgb_out, std::mt19937* rng = nullptr) const;
 
   // Maps supersampled-buffer pixel (col, row, 1) to homogeneous coordinates in the
   // (pre-shrunk) texture; exposed for tests and for a future tilted camera.
@@ -59,10 +58,10 @@ class TcpCamera {
 
  private:
   CameraConfig config_;
-  cv::Mat texture_rgb_;                    // pre-shrunk copy, CV_8UC3 RGB
-  Eigen::Vector2d sampled_pixels_per_m_;   // may differ slightly in x and y after rounding
-  Eigen::Vector2d origin_px_;              // workbench (0, 0) in texture_rgb_
-  int border_mode_;                        // BORDER_CONSTANT or BORDER_REPLICATE
+  cv::Mat texture_rgb_;                   // pre-shrunk copy, CV_8UC3 RGB
+  Eigen::Vector2d sampled_pixels_per_m_;  // may differ slightly in x and y after rounding
+  Eigen::Vector2d origin_px_;             // workbench (0, 0) in texture_rgb_
+  int border_mode_;                       // BORDER_CONSTANT or BORDER_REPLICATE
   cv::Scalar border_rgb_;
 
   // Scratch, reused across render() calls.

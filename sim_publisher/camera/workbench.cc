@@ -51,15 +51,13 @@ WorkbenchTexture draw_workbench(const task::Path& path, const WorkbenchStyle& st
   return texture;
 }
 
-WorkbenchTexture load_workbench_image(const std::string& file, double pixels_per_m,
-                                      Eigen::Vector2d origin_px) {
+WorkbenchTexture load_workbench_image(const std::string& file, double pixels_per_m, Eigen::Vector2d origin_px) {
   if (!(pixels_per_m > 0.0)) {
     throw std::invalid_argument("load_workbench_image: pixels_per_m must be > 0 for '" + file + "'");
   }
   std::error_code error;
   if (!std::filesystem::is_regular_file(file, error)) {
-    throw std::runtime_error("load_workbench_image: workbench image '" + file +
-                             "' does not exist or is not a file");
+    throw std::runtime_error("load_workbench_image: workbench image '" + file + "' does not exist or is not a file");
   }
   // imread returns an empty Mat (it does not throw) for unreadable, corrupt or empty files.
   cv::Mat bgr = cv::imread(file, cv::IMREAD_COLOR);

@@ -14,8 +14,7 @@ namespace {
 
 void check(const WorkbenchRandomisation& random) {
   if (random.background_jitter < 0 || random.line_jitter < 0 || random.grain_sd < 0.0 ||
-      random.gradient_amplitude < 0.0 || random.blotch_amplitude < 0.0 ||
-      random.distractor_count < 0) {
+      random.gradient_amplitude < 0.0 || random.blotch_amplitude < 0.0 || random.distractor_count < 0) {
     throw std::invalid_argument("WorkbenchRandomisation: jitters, amplitudes, grain and counts must be >= 0");
   }
   if (!(random.line_width_min_m > 0.0) || random.line_width_min_m > random.line_width_max_m) {
@@ -35,8 +34,7 @@ cv::Vec3b jitter(const cv::Vec3b& colour, int range, std::mt19937& rng) {
 
 // Relative brightness change per texel: a linear ramp in a random direction plus smooth
 // blotches (a coarse grid of random values, upsampled with bicubic interpolation).
-cv::Mat lighting_gain(cv::Size size, double pixels_per_m, const WorkbenchRandomisation& random,
-                      std::mt19937& rng) {
+cv::Mat lighting_gain(cv::Size size, double pixels_per_m, const WorkbenchRandomisation& random, std::mt19937& rng) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   const double angle = std::uniform_real_distribution<double>(0.0, 2.0 * std::numbers::pi)(rng);
   const double half_diagonal_px = 0.5 * std::hypot(size.width, size.height);
@@ -66,8 +64,7 @@ cv::Mat lighting_gain(cv::Size size, double pixels_per_m, const WorkbenchRandomi
 
 // Faint neutral smudges: short round-capped strokes in a darker or lighter shade of the
 // background, painted in a small region of interest around each.
-void paint_distractors(cv::Mat& rgb, double pixels_per_m, const cv::Vec3b& background,
-                       int count, std::mt19937& rng) {
+void paint_distractors(cv::Mat& rgb, double pixels_per_m, const cv::Vec3b& background, int count, std::mt19937& rng) {
   std::uniform_real_distribution<double> col_px(0.0, rgb.cols - 1.0), row_px(0.0, rgb.rows - 1.0);
   std::uniform_real_distribution<double> radius_m(0.002, 0.012), length_m(0.0, 0.02);
   std::uniform_real_distribution<double> angle(0.0, 2.0 * std::numbers::pi), shade(0.05, 0.2);
@@ -96,15 +93,13 @@ void paint_distractors(cv::Mat& rgb, double pixels_per_m, const cv::Vec3b& backg
 
 }  // namespace
 
-WorkbenchStyle randomised_style(const WorkbenchStyle& style, const WorkbenchRandomisation& random,
-                                std::mt19937& rng) {
+WorkbenchStyle randomised_style(const WorkbenchStyle& style, const WorkbenchRandomisation& random, std::mt19937& rng) {
   check(random);
   if (!random.enabled) return style;
   WorkbenchStyle out = style;
   out.background_rgb = jitter(style.background_rgb, random.background_jitter, rng);
   out.line_rgb = jitter(style.line_rgb, random.line_jitter, rng);
-  out.line_width_m =
-      std::uniform_real_distribution<double>(random.line_width_min_m, random.line_width_max_m)(rng);
+  out.line_width_m = std::uniform_real_distribution<double>(random.line_width_min_m, random.line_width_max_m)(rng);
   return out;
 }
 
@@ -115,8 +110,7 @@ WorkbenchTexture randomised_workbench(const task::Path& path, const WorkbenchSty
 
   // Smudges go under the line (ink over stains), so draw the bench without the line first.
   WorkbenchTexture texture = draw_workbench(task::Path{path.name, {}}, drawn);
-  paint_distractors(texture.rgb, texture.pixels_per_m, drawn.background_rgb,
-                    random.distractor_count, rng);
+  paint_distractors(texture.rgb, texture.pixels_per_m, drawn.background_rgb, random.distractor_count, rng);
   std::vector<Eigen::Vector2d> points_px;
   points_px.reserve(path.waypoints_m.size());
   for (const Eigen::Vector2d& waypoint : path.waypoints_m) {

@@ -42,8 +42,7 @@ struct WorkbenchRandomisation {
 
 // Draws one random appearance of the style: colours and line width (the lighting, grain and
 // distractors are drawn by randomised_workbench). Exposed so that callers can log it.
-WorkbenchStyle randomised_style(const WorkbenchStyle& style, const WorkbenchRandomisation& random,
-                                std::mt19937& rng);
+WorkbenchStyle randomised_style(const WorkbenchStyle& style, const WorkbenchRandomisation& random, std::mt19937& rng);
 
 // The workbench with `path` drawn in a random appearance. Throws std::invalid_argument for
 // inconsistent ranges (negative jitter, width min > max, ...).

@@ -26,8 +26,8 @@ class BlurCamera {
 
  private:
   CameraConfig config_;
-  TcpCamera clean_;                 // gain 1, no noise
-  mutable cv::Mat frame_;           // one render, CV_8UC3
+  TcpCamera clean_;        // gain 1, no noise
+  mutable cv::Mat frame_;  // one render, CV_8UC3
   mutable cv::Mat sum_f32_, noise_f32_;
 };
 

@@ -35,7 +35,8 @@ task::Path twin_path(const SimConfig& config) {
 WorkbenchTexture twin_workbench(const SimConfig& config) {
   if (config.workbench_image) {
     const WorkbenchImage& image = *config.workbench_image;
-    return load_workbench_image(image.file, image.pixels_per_m, Eigen::Vector2d(image.origin_col_px, image.origin_row_px));
+    return load_workbench_image(image.file, image.pixels_per_m,
+                                Eigen::Vector2d(image.origin_col_px, image.origin_row_px));
   }
   return draw_workbench(twin_path(config), config.workbench);
 }
@@ -78,7 +79,8 @@ class CameraTwin {
     const int64_t period_ns = static_cast<int64_t>(1e9 / fps);
     int64_t next_frame_ns = start_ns;
     if (!config_.quiet)
-      std::fprintf(stderr, "vpf sim [camera for env %u]: rendering vpf/robot_state poses into vpf/camera_frame, %.0f fps\n",
+      std::fprintf(stderr,
+                   "vpf sim [camera for env %u]: rendering vpf/robot_state poses into vpf/camera_frame, %.0f fps\n",
                    config_.env_id, fps);
     while (!stop_requested()) {
       const bool fresh = take_states();
@@ -115,8 +117,11 @@ class CameraTwin {
   void publish_frame() {
     const StampedPose& newest = history_.back();
     uint8_t* rgb = frame_->pixels().data();
-    if (realistic_) render_realistic(newest.stamp_ns, rgb);
-    else camera_->render(newest.tcp.x_m, newest.tcp.y_m, newest.tcp.yaw_rad, rgb, config_.camera.noise_sd > 0 ? &rng_ : nullptr);
+    if (realistic_)
+      render_realistic(newest.stamp_ns, rgb);
+    else
+      camera_->render(newest.tcp.x_m, newest.tcp.y_m, newest.tcp.yaw_rad, rgb,
+                      config_.camera.noise_sd > 0 ? &rng_ : nullptr);
     frame_->env_id(config_.env_id);
     frame_->frame(++summary_.frames);
     frame_->stamp_ns(newest.stamp_ns);
@@ -135,7 +140,8 @@ class CameraTwin {
     const double exposure_s = config_.realism.exposure_s;
     const double end_s = stamp_ns * 1e-9;
     std::vector<PlanarPose> poses;
-    for (double t_s : exposure_times(end_s - exposure_s / 2, exposure_s, static_cast<int>(config_.realism.blur_samples)))
+    for (double t_s :
+         exposure_times(end_s - exposure_s / 2, exposure_s, static_cast<int>(config_.realism.blur_samples)))
       poses.push_back(camera_pose(pose_at(history_, static_cast<int64_t>(t_s * 1e9)), mount_));
     const double since_start_s = (steady_clock_ns() - first_render_ns()) * 1e-9;
     blur_->render(poses, lighting_.gain_at(since_start_s), rgb, config_.camera.noise_sd > 0 ? &rng_ : nullptr);

@@ -42,8 +42,9 @@ msg::StepResult step_result_message(const SimWorld& world, const msg::StepKey& k
 
 msg::PathState path_state_message(const SimWorld& world, const msg::StepKey& key) {
   const task::EpisodeTracker& episode = world.episode();
-  const task::PathRelativePose rel = task::relative_to_path(episode.path_index(), world.tcp().position_m(), world.tcp().yaw_rad,
-                                                episode.arc_length_m(), episode.progress_window_m());
+  const task::PathRelativePose rel =
+      task::relative_to_path(episode.path_index(), world.tcp().position_m(), world.tcp().yaw_rad,
+                             episode.arc_length_m(), episode.progress_window_m());
   msg::PathState state;
   state.key(key);
   state.stamp_ns(world.sim_time_ns());

@@ -52,8 +52,7 @@ double parse_value(const RealismParameter& p, const std::string& text) {
   const bool numeric = !text.empty() && *end == '\0' && errno == 0 && std::isfinite(value);
   const bool in_range = numeric && value >= p.min && value <= p.max && (!p.integer || value == std::floor(value));
   if (!in_range)
-    throw UsageError(std::string(kOption) + ": key '" + p.key + "' must be " + range_text(p) + ", got '" + text +
-                     "'");
+    throw UsageError(std::string(kOption) + ": key '" + p.key + "' must be " + range_text(p) + ", got '" + text + "'");
   return value;
 }
 
@@ -86,8 +85,7 @@ RealismProfile parse_realism(const std::string& text) {
   RealismProfile profile = preset_named(text.substr(0, colon)).profile;
   if (colon == std::string::npos) return profile;
   const std::string overrides = text.substr(colon + 1);
-  if (overrides.empty())
-    throw UsageError(std::string(kOption) + ": expected KEY=VALUE,... after '" + text + "'");
+  if (overrides.empty()) throw UsageError(std::string(kOption) + ": expected KEY=VALUE,... after '" + text + "'");
   std::set<std::string> seen;
   size_t start = 0;
   while (start <= overrides.size()) {
@@ -126,8 +124,7 @@ std::string realism_help_text() {
 }
 
 std::string describe(const RealismProfile& profile) {
-  if (profile.is_ideal())
-    return "realism " + profile.name + " (exact servo, image at rest, no delay, exact mount)";
+  if (profile.is_ideal()) return "realism " + profile.name + " (exact servo, image at rest, no delay, exact mount)";
   std::string out = "realism " + profile.name + ":";
   for (const auto& p : realism_parameters()) out += std::string(" ") + p.key + "=" + number_text(profile.*p.field);
   return out;

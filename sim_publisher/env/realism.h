@@ -22,15 +22,15 @@ struct RealismProfile {
   std::string name = "ideal";
   // Servo (sim_publisher/env/servo_model.h): the set-point moves toward the goal every
   // RSI cycle within a speed and an acceleration limit; the measured TCP lags it.
-  double rsi_cycle_s = 0.004;     // set-point update period
-  double max_speed_m_s = 0;       // set-point speed limit; 0 = unlimited
-  double max_accel_m_s2 = 0;      // set-point acceleration limit; 0 = unlimited
-  double servo_tau_s = 0;         // first-order lag of the measured TCP; 0 = none
+  double rsi_cycle_s = 0.004;  // set-point update period
+  double max_speed_m_s = 0;    // set-point speed limit; 0 = unlimited
+  double max_accel_m_s2 = 0;   // set-point acceleration limit; 0 = unlimited
+  double servo_tau_s = 0;      // first-order lag of the measured TCP; 0 = none
   // Image timing: the image shows the TCP delay_s before the step's motion begins (middle of
   // the exposure), blurred over exposure_s with blur_samples renders.
   double delay_s = 0;
   double exposure_s = 0;
-  double blur_samples = 1;        // an integer, kept as double for the shared parameter table
+  double blur_samples = 1;  // an integer, kept as double for the shared parameter table
   // Camera mount relative to the TCP (tool frame: x = image right, y = image up), plus a
   // per-episode uniform jitter of +-mount_jitter_m per axis and +-mount_jitter_rad.
   double mount_x_m = 0, mount_y_m = 0, mount_yaw_rad = 0;
@@ -70,7 +70,7 @@ const std::vector<RealismPreset>& realism_presets();  // ideal first
 // "NAME" or "NAME:key=value,key=value". Throws UsageError (see the contract).
 RealismProfile parse_realism(const std::string& text);
 
-std::string realism_help_text();                          // every profile, value, unit, source
-std::string describe(const RealismProfile& profile);     // one line for the start banner
+std::string realism_help_text();                      // every profile, value, unit, source
+std::string describe(const RealismProfile& profile);  // one line for the start banner
 
 }  // namespace vpf::sim

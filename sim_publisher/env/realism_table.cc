@@ -7,21 +7,28 @@ namespace vpf::sim {
 const std::vector<RealismParameter>& realism_parameters() {
   using P = RealismProfile;
   static const std::vector<RealismParameter> table = {
-      {"rsi_cycle_s", "s", 0.001, 0.032, false, "set-point update period (sub-steps per control step = round(32 ms / it))", &P::rsi_cycle_s},
+      {"rsi_cycle_s", "s", 0.001, 0.032, false,
+       "set-point update period (sub-steps per control step = round(32 ms / it))", &P::rsi_cycle_s},
       {"max_speed_m_s", "m/s", 0, 10, false, "set-point speed limit, 0 = unlimited", &P::max_speed_m_s},
       {"max_accel_m_s2", "m/s^2", 0, 200, false, "set-point acceleration limit, 0 = unlimited", &P::max_accel_m_s2},
-      {"servo_tau_s", "s", 0, 0.5, false, "first-order lag of the measured TCP behind the set-point, 0 = none", &P::servo_tau_s},
-      {"delay_s", "s", 0, 0.2, false, "image to motion: the image shows the TCP this long before the step's motion begins", &P::delay_s},
+      {"servo_tau_s", "s", 0, 0.5, false, "first-order lag of the measured TCP behind the set-point, 0 = none",
+       &P::servo_tau_s},
+      {"delay_s", "s", 0, 0.2, false,
+       "image to motion: the image shows the TCP this long before the step's motion begins", &P::delay_s},
       {"exposure_s", "s", 0, 0.05, false, "exposure time (motion blur), centred on the image time", &P::exposure_s},
-      {"blur_samples", "renders", 1, 8, true, "renders averaged over the exposure (skipped below 0.3 px of motion)", &P::blur_samples},
+      {"blur_samples", "renders", 1, 8, true, "renders averaged over the exposure (skipped below 0.3 px of motion)",
+       &P::blur_samples},
       {"mount_x_m", "m", -0.02, 0.02, false, "camera offset from the TCP along image right", &P::mount_x_m},
       {"mount_y_m", "m", -0.02, 0.02, false, "camera offset from the TCP along image up", &P::mount_y_m},
       {"mount_yaw_rad", "rad", -0.2, 0.2, false, "camera rotation about the tool axis", &P::mount_yaw_rad},
-      {"mount_jitter_m", "m", 0, 0.01, false, "per-episode mount offset jitter, uniform +- per axis", &P::mount_jitter_m},
+      {"mount_jitter_m", "m", 0, 0.01, false, "per-episode mount offset jitter, uniform +- per axis",
+       &P::mount_jitter_m},
       {"mount_jitter_rad", "rad", 0, 0.1, false, "per-episode mount rotation jitter, uniform +-", &P::mount_jitter_rad},
-      {"noise_sd", "0-255", 0, 64, false, "sensor noise SD per pixel and channel (--noise, when given, wins)", &P::noise_sd},
+      {"noise_sd", "0-255", 0, 64, false, "sensor noise SD per pixel and channel (--noise, when given, wins)",
+       &P::noise_sd},
       {"light_drift", "x gain", 0, 0.5, false, "amplitude of the slow sinusoidal brightness drift", &P::light_drift},
-      {"light_period_s", "s", 0.1, 3600, false, "period of the brightness drift (random phase per episode)", &P::light_period_s},
+      {"light_period_s", "s", 0.1, 3600, false, "period of the brightness drift (random phase per episode)",
+       &P::light_period_s},
       {"light_jitter", "x gain", 0, 0.5, false, "per-episode brightness gain jitter, uniform +-", &P::light_jitter},
   };
   return table;
@@ -56,13 +63,16 @@ RealismPreset kr6_rsi() {
   r.light_jitter = 0.05;
   RealismPreset p{r, "a KUKA KR 6 R900 sixx corrected through RSI at 4 ms (IPO_FAST), USB camera on a bracket", {}};
   p.sources = {
-      {"rsi_cycle_s", "KUKA.RSI manual: RSI_ON(#RELATIVE, #IPO_FAST) corrects every 4 ms (robot_gateway/kuka/vpf_rsi.src)"},
+      {"rsi_cycle_s",
+       "KUKA.RSI manual: RSI_ON(#RELATIVE, #IPO_FAST) corrects every 4 ms (robot_gateway/kuka/vpf_rsi.src)"},
       {"max_speed_m_s", "paper (paper 7): the real KR6 ran LIN moves at 2 m/s"},
       {"max_accel_m_s2", "[ours]: 2 m/s reached in 0.2 s; KUKA gives no Cartesian limit for RSI corrections"},
       {"servo_tau_s", "[ours]: about 3 RSI cycles of following lag of the axis position control"},
-      {"delay_s", "[ours] sum: USB camera transfer ~1 frame at 60 fps (17 ms) + CNN inference ~5 ms (docs/benchmarks.md: actor+critic "
-                  "batch 1, 219-228/s here) + RSI pipeline 2 cycles (8 ms: a correction sent in cycle k is interpolated "
-                  "in k+1 and reaches the axes in k+2)"},
+      {"delay_s",
+       "[ours] sum: USB camera transfer ~1 frame at 60 fps (17 ms) + CNN inference ~5 ms (docs/benchmarks.md: "
+       "actor+critic "
+       "batch 1, 219-228/s here) + RSI pipeline 2 cycles (8 ms: a correction sent in cycle k is interpolated "
+       "in k+1 and reaches the axes in k+2)"},
       {"exposure_s", "[ours]: a USB camera at a fixed 1/125 s exposure under bench lighting"},
       {"blur_samples", "[ours]: one render per 2.7 ms of exposure"},
       {"mount_x_m", "[ours]: a hand-made camera bracket is off by ~mm"},

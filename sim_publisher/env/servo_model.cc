@@ -15,9 +15,12 @@ double braking_speed_m_s(double distance_m, double accel_m_s2, double cycle_s) {
   auto last_speed = [&](double m) { return distance_m / ((m + 1) * cycle_s) - u * m / 2; };
   double m = std::floor(std::sqrt(2.0 * distance_m / (u * cycle_s)));  // continuous estimate
   for (int i = 0; i < 64; ++i) {
-    if (last_speed(m) > u) m += 1;
-    else if (m > 0 && last_speed(m) <= 0) m -= 1;
-    else break;
+    if (last_speed(m) > u)
+      m += 1;
+    else if (m > 0 && last_speed(m) <= 0)
+      m -= 1;
+    else
+      break;
   }
   return last_speed(m) + m * u;
 }

@@ -17,11 +17,11 @@
 namespace vpf::sim {
 
 struct ServoParams {
-  double cycle_s = 0.004;        // > 0
-  double max_speed_m_s = 0;      // 0 = unlimited
-  double max_accel_m_s2 = 0;     // 0 = unlimited
-  double max_turn_rad_s = 0;     // 0 = unlimited
-  double tau_s = 0;              // 0 = no lag
+  double cycle_s = 0.004;     // > 0
+  double max_speed_m_s = 0;   // 0 = unlimited
+  double max_accel_m_s2 = 0;  // 0 = unlimited
+  double max_turn_rad_s = 0;  // 0 = unlimited
+  double tau_s = 0;           // 0 = no lag
 };
 
 // The set-point velocity for the next cycle, from the current one: toward the goal at the

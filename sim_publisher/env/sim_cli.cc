@@ -94,7 +94,8 @@ void add_sim_options(CliArgs& a, SimOptionScope scope) {
   a.add_option("path", "train|test|NAME|generated[:S]|FILE.csv",
                "path to follow: built-in (train, test, uturn, spiral, sarcs, corners), generated (a new random "
                "path of lines and arcs every episode, from its seed [ours]; generated:S the path of seed S), or a CSV "
-               "file (header x_m,y_m, metres)" + std::string(publishing ? "" : " (paper §7: the test path)"),
+               "file (header x_m,y_m, metres)" +
+                   std::string(publishing ? "" : " (paper §7: the test path)"),
                publishing ? d.path : "test");
   a.add_option("resample", "M", "resample the path to this spacing (m)", "0");
   a.add_option("smooth", "W", "smooth the path (least squares via CHOLMOD, weight W)", "0");
@@ -117,7 +118,8 @@ void add_sim_options(CliArgs& a, SimOptionScope scope) {
   a.add_option("max-steps", "N", "step limit per episode (0: 3 x path length / 15 mm, at least waypoints + 10)", "0");
   a.add_option("start-jitter", "M[,DEG]",
                "start each episode off the first waypoint: uniform +-M across the path and +-DEG of heading, "
-               "drawn from the episode seed [ours; 0: on the waypoint]", "0");
+               "drawn from the episode seed [ours; 0: on the waypoint]",
+               "0");
   a.add_option("camera-footprint", "M", "side of the square the camera sees (m)", "0.096");
   a.add_option("brightness", "GAIN", "camera brightness gain", "1.0");
   a.add_option("noise", "SD", "camera noise standard deviation (0-255 units; unset: the --realism profile's)", "0");
@@ -136,8 +138,9 @@ void add_sim_options(CliArgs& a, SimOptionScope scope) {
   a.add_option("corrective-offset", "M", "lateral offset range of corrective samples (+-M)", "0.015");
   a.add_option("corrective-yaw", "DEG", "camera yaw range of corrective samples (+-DEG)", "20");
   a.add_option("rate-hz", "R", "expert mode: steps per second (0: as fast as possible)", "0");
-  a.add_switch("batch", "expert mode: send observations 8 to a sample on vpf/observation_batch (vpf's readers "
-                        "take them as single observations; for streaming at full rate)");
+  a.add_switch("batch",
+               "expert mode: send observations 8 to a sample on vpf/observation_batch (vpf's readers "
+               "take them as single observations; for streaming at full rate)");
   a.add_option("wait-subscribers", "N", "expert mode: wait for N observation subscribers first", "1");
   a.add_option("wait-timeout", "S", "how long to wait for them", "30");
   a.add_option("render-to", "DIR", "also write every camera frame as PNG into DIR");
@@ -151,7 +154,8 @@ SimConfig sim_config_from(const CliArgs& a) {
   SimConfig c;
   read_world_options(a, c);
   if (!a.declared("mode")) return c;  // SimOptionScope::world: SimConfig's defaults for the rest
-  c.mode = one_of<SimMode>(a, "mode", {{"expert", SimMode::expert}, {"env", SimMode::env}, {"camera", SimMode::camera}});
+  c.mode =
+      one_of<SimMode>(a, "mode", {{"expert", SimMode::expert}, {"env", SimMode::env}, {"camera", SimMode::camera}});
   c.env_id = static_cast<uint32_t>(a.get_uint("env-id"));
   c.episodes = static_cast<uint32_t>(a.get_uint("episodes"));
   c.corrective_per_step = static_cast<uint32_t>(a.get_uint("corrective"));
@@ -186,8 +190,8 @@ void read_world_options(const CliArgs& a, SimConfig& c) {
   if (c.physics_substeps < 1) throw UsageError("option '--substeps' must be >= 1");
   c.max_speed_m_s = positive(a, "max-speed");
   c.max_turn_rad_s = positive(a, "max-turn");
-  c.heading = one_of<HeadingMode>(a, "heading", {{"fixed", HeadingMode::fixed}, {"follow", HeadingMode::follow},
-                                                  {"action", HeadingMode::action}});
+  c.heading = one_of<HeadingMode>(
+      a, "heading", {{"fixed", HeadingMode::fixed}, {"follow", HeadingMode::follow}, {"action", HeadingMode::action}});
   c.camera_frame_actions = one_of<bool>(a, "action-frame", {{"workbench", false}, {"camera", true}});
   c.off_track_m = positive(a, "off-track");
   c.max_steps = static_cast<uint32_t>(a.get_uint("max-steps"));

@@ -37,14 +37,14 @@ struct StartJitter {  // see jittered_start() in tcp_motion.h
 struct SimConfig {
   SimMode mode = SimMode::expert;
   uint32_t env_id = 0;
-  std::string robot = "irb4600";   // paper §2: the paper's simulated robot is the ABB IRB4600-40
-  std::string urdf_file;           // empty: the shipped URDF of `robot`
-  std::string path = "train";      // "train", "test" or a CSV file
-  double resample_spacing_m = 0;   // > 0: resample the path to this spacing
-  double smoothing_weight = 0;     // > 0: CHOLMOD least-squares smoothing of the path
-  int direction = +1;              // +1: waypoints in file order ("+x"), -1: reversed ("-x")
+  std::string robot = "irb4600";      // paper §2: the paper's simulated robot is the ABB IRB4600-40
+  std::string urdf_file;              // empty: the shipped URDF of `robot`
+  std::string path = "train";         // "train", "test" or a CSV file
+  double resample_spacing_m = 0;      // > 0: resample the path to this spacing
+  double smoothing_weight = 0;        // > 0: CHOLMOD least-squares smoothing of the path
+  int direction = +1;                 // +1: waypoints in file order ("+x"), -1: reversed ("-x")
   bool alternate_directions = false;  // expert mode: +x, -x, +x, ... per episode
-  uint32_t episodes = 1;           // expert mode
+  uint32_t episodes = 1;              // expert mode
   // Corrective supervision (DART/DAgger style, beyond the paper): per on-path sample, this
   // many extra samples rendered at a pose pushed off the path (lateral offset uniform in
   // +-corrective_offset_m, camera yaw in +-corrective_yaw_rad), labelled with the expert
@@ -54,9 +54,9 @@ struct SimConfig {
   double corrective_yaw_rad = 0.349;  // 20 degrees
   uint64_t seed = 1;
 
-  double control_step_s = 0.032;   // paper §2: basic time step 32 ms
-  int physics_substeps = 8;        // 8 x 4 ms Bullet steps per control step [ours]
-  double max_speed_m_s = 1.0;      // TCP speed limit [ours]; expert steps need <= 0.63 m/s
+  double control_step_s = 0.032;  // paper §2: basic time step 32 ms
+  int physics_substeps = 8;       // 8 x 4 ms Bullet steps per control step [ours]
+  double max_speed_m_s = 1.0;     // TCP speed limit [ours]; expert steps need <= 0.63 m/s
   // Camera yaw rate limit [ours]: below the wrist's A6 speed (IRB4600 360 deg/s, KR6 615 deg/s),
   // so turning never saturates the axis and drags the TCP off its line; on tighter curves
   // the heading lags the path a little, which camera-frame actions absorb.
@@ -66,12 +66,12 @@ struct SimConfig {
   // which way to go, on any path (U-turns, spirals, the back-and-forth training path).
   // --heading fixed --action-frame workbench is the paper-style fixed orientation.
   HeadingMode heading = HeadingMode::follow;
-  bool camera_frame_actions = true;   // expert labels in the camera frame
+  bool camera_frame_actions = true;  // expert labels in the camera frame
 
-  double off_track_m = 0.1;        // episode ends beyond this distance (Eq. 9's last band) [ours]
-  uint32_t max_steps = 0;          // 0: from the path's length, see effective_max_steps [ours]
+  double off_track_m = 0.1;              // episode ends beyond this distance (Eq. 9's last band) [ours]
+  uint32_t max_steps = 0;                // 0: from the path's length, see effective_max_steps [ours]
   double completion_tolerance_m = 0.01;  // within this arc length of the end = complete [ours]
-  StartJitter start_jitter;        // per-episode start pose jitter [ours]; zero: on the first waypoint
+  StartJitter start_jitter;              // per-episode start pose jitter [ours]; zero: on the first waypoint
 
   CameraConfig camera;
   WorkbenchStyle workbench;
@@ -81,13 +81,13 @@ struct SimConfig {
   // Its noise_sd is already in camera.noise_sd (sim_cli.cc: unless --noise was given).
   RealismProfile realism;
 
-  double rate_hz = 0;              // expert mode pacing; 0 = as fast as readers take it
-  double camera_fps = 60;          // camera mode: frames per second at most
-  uint32_t wait_subscribers = 1;   // expert mode: wait for this many observation readers
-  bool batch_observations = false; // expert mode: observations 8 to a sample on vpf/observation_batch
+  double rate_hz = 0;               // expert mode pacing; 0 = as fast as readers take it
+  double camera_fps = 60;           // camera mode: frames per second at most
+  uint32_t wait_subscribers = 1;    // expert mode: wait for this many observation readers
+  bool batch_observations = false;  // expert mode: observations 8 to a sample on vpf/observation_batch
   double wait_timeout_s = 30;
-  std::string render_to_dir;       // non-empty: also write every frame as PNG there
-  bool autostart = false;          // env mode: begin an episode without waiting for a reset
+  std::string render_to_dir;  // non-empty: also write every frame as PNG there
+  bool autostart = false;     // env mode: begin an episode without waiting for a reset
   bool quiet = false;
 };
 
@@ -95,7 +95,7 @@ struct SimConfig {
 // the path (task::default_max_steps: 3 x length / 15 mm, at least waypoints + 10).
 uint32_t effective_max_steps(const SimConfig& config, double path_length_m, size_t waypoint_count);
 std::string describe(const SimConfig& config);  // one line per group, for the start banner
-const char* heading_name(HeadingMode heading);   // "fixed", "follow", "action"
+const char* heading_name(HeadingMode heading);  // "fixed", "follow", "action"
 // What this world's images and steps follow, as vpf/env_info advertises and checkpoints record.
 Conventions sim_conventions(const SimConfig& config);
 

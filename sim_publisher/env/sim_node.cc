@@ -40,11 +40,16 @@ class FrameDump {  // --render-to DIR: every observation as a PNG
 
 const char* reason_text(msg::EndReason reason) {
   switch (reason) {
-    case msg::END_PATH_COMPLETE: return "path complete";
-    case msg::END_OFF_TRACK: return "off track";
-    case msg::END_STEP_LIMIT: return "step limit";
-    case msg::END_STOPPED: return "stopped";
-    default: return "running";
+    case msg::END_PATH_COMPLETE:
+      return "path complete";
+    case msg::END_OFF_TRACK:
+      return "off track";
+    case msg::END_STEP_LIMIT:
+      return "step limit";
+    case msg::END_STOPPED:
+      return "stopped";
+    default:
+      return "running";
   }
 }
 
@@ -55,8 +60,8 @@ void print_episode_line(const SimConfig& config, const SimWorld& world, uint32_t
                "vpf sim [env %u]: episode %u '%s' %s: %u steps, %s, mean distance %.2f mm, reward %.0f, "
                "energy %.1f J, %.2f s simulated in %.2f s (%.0f steps/s)\n",
                config.env_id, episode, world.path().name.c_str(), world.direction() > 0 ? "+x" : "-x", e.steps(),
-               reason_text(e.end_reason()), e.mean_distance_m() * 1e3, e.total_reward(), e.energy_j(),
-               e.duration_s(), wall_s, wall_s > 0 ? e.steps() / wall_s : 0.0);
+               reason_text(e.end_reason()), e.mean_distance_m() * 1e3, e.total_reward(), e.energy_j(), e.duration_s(),
+               wall_s, wall_s > 0 ? e.steps() / wall_s : 0.0);
 }
 
 void pace(const SimConfig& config, int64_t start_ns, uint64_t steps_done) {
@@ -85,7 +90,8 @@ bool publish_corrective(const SimConfig& config, SimWorld& world, uint32_t episo
   std::uniform_real_distribution<double> yaw(-config.corrective_yaw_rad, config.corrective_yaw_rad);
   for (uint32_t k = 0; k < config.corrective_per_step; ++k) {
     const PlanarPose pose = world.perturbed_pose(lateral(rng), yaw(rng));
-    const msg::StepKey key = step_key(config.env_id, episode, kCorrectiveStepBase + step * config.corrective_per_step + k);
+    const msg::StepKey key =
+        step_key(config.env_id, episode, kCorrectiveStepBase + step * config.corrective_per_step + k);
     observation.key(key);
     observation.stamp_ns(world.sim_time_ns());
     msg::TcpPose tcp;
@@ -117,7 +123,8 @@ RunSummary run_expert(const SimConfig& config, Participant& participant) {
 
   if (config.wait_subscribers > 0) {
     if (!config.quiet)
-      std::fprintf(stderr, "vpf sim [env %u]: waiting for %u subscriber(s) of vpf/observation (--wait-subscribers 0 to skip)\n",
+      std::fprintf(stderr,
+                   "vpf sim [env %u]: waiting for %u subscriber(s) of vpf/observation (--wait-subscribers 0 to skip)\n",
                    config.env_id, config.wait_subscribers);
     const auto timeout = std::chrono::milliseconds(static_cast<int64_t>(config.wait_timeout_s * 1e3));
     const bool matched = writers.observation_batches

@@ -11,8 +11,8 @@
 // next Observation or Episode END (then it waits for the next reset).
 
 #include "pipeline/participant.h"
-#include "task/episode_tracker.h"
 #include "sim_publisher/env/sim_config.h"
+#include "task/episode_tracker.h"
 
 namespace vpf::sim {
 
@@ -20,12 +20,12 @@ struct RunSummary {
   uint32_t episodes = 0;
   uint64_t steps = 0;
   uint32_t completed = 0;
-  double mean_distance_m = 0;   // over every step of every episode
+  double mean_distance_m = 0;  // over every step of every episode
   double energy_j = 0;
   double wall_s = 0;
-  uint64_t stale_actions = 0;   // env mode: actions for a step that was not current
-  uint64_t invalid_actions = 0; // env mode: actions with NaN / infinite values, ignored
-  uint64_t rejected_resets = 0; // env mode: resets naming a path that could not be loaded
+  uint64_t stale_actions = 0;    // env mode: actions for a step that was not current
+  uint64_t invalid_actions = 0;  // env mode: actions with NaN / infinite values, ignored
+  uint64_t rejected_resets = 0;  // env mode: resets naming a path that could not be loaded
   void add_episode(const task::EpisodeTracker& episode);
 };
 

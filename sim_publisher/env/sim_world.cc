@@ -12,12 +12,12 @@
 #include "sim_publisher/camera/workbench_randomisation.h"
 #include "sim_publisher/env/blur_camera.h"
 #include "sim_publisher/env/servo_model.h"
-#include "task/path_spec.h"
+#include "sim_publisher/robot/kinematics.h"
 #include "task/path/builtin_paths.h"
 #include "task/path/generated_paths.h"
 #include "task/path/path_io.h"
 #include "task/path/path_smoothing.h"
-#include "sim_publisher/robot/kinematics.h"
+#include "task/path_spec.h"
 
 namespace vpf::sim {
 namespace {
@@ -36,7 +36,8 @@ task::PathOptions path_options(const SimConfig& config, const SimWorld* world) {
   options.resample_spacing_m = config.resample_spacing_m;
   options.smoothing_weight = config.smoothing_weight;
   // Reach is checked with the paper's camera orientation; other yaws only turn the wrist.
-  if (world) options.limits.reachable = [world](const Eigen::Vector2d& p) { return world->reachable(p, kPaperYaw_rad); };
+  if (world)
+    options.limits.reachable = [world](const Eigen::Vector2d& p) { return world->reachable(p, kPaperYaw_rad); };
   options.context = "for robot " + config.robot;
   return options;
 }
@@ -44,7 +45,8 @@ task::PathOptions path_options(const SimConfig& config, const SimWorld* world) {
 task::EpisodeRules sim_episode_rules(const SimConfig& config, const task::Path& path, uint32_t max_steps) {
   task::EpisodeRules rules;
   rules.off_track_m = config.off_track_m;
-  rules.max_steps = max_steps ? max_steps : effective_max_steps(config, task::path_length_m(path), path.waypoints_m.size());
+  rules.max_steps =
+      max_steps ? max_steps : effective_max_steps(config, task::path_length_m(path), path.waypoints_m.size());
   rules.completion_tolerance_m = config.completion_tolerance_m;
   return rules;
 }
@@ -72,7 +74,9 @@ bool SimWorld::reachable(const Eigen::Vector2d& point_m, double yaw_rad) const {
                              ik_seed_for(model_, placement_, point_m.x(), point_m.y(), yaw_rad));
 }
 
-task::Path SimWorld::load_path(const std::string& spec) const { return task::load_task_path(spec, path_options(config_, this)); }
+task::Path SimWorld::load_path(const std::string& spec) const {
+  return task::load_task_path(spec, path_options(config_, this));
+}
 
 void SimWorld::rebuild_workbench(uint64_t seed) {
   if (config_.workbench_image) {
@@ -87,8 +91,10 @@ void SimWorld::rebuild_workbench(uint64_t seed) {
   } else {
     texture_ = std::make_unique<WorkbenchTexture>(draw_workbench(path_file_order_, config_.workbench));
   }
-  if (realistic_) blur_camera_ = std::make_unique<BlurCamera>(*texture_, config_.camera);
-  else camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
+  if (realistic_)
+    blur_camera_ = std::make_unique<BlurCamera>(*texture_, config_.camera);
+  else
+    camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
 }
 
 void SimWorld::begin_episode(const std::string& requested_spec, int direction, uint64_t seed, uint32_t max_steps) {
@@ -137,7 +143,8 @@ void SimWorld::observe(uint8_t* rgb_out) {
 
 task::StepOutcome SimWorld::apply(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
   if (realistic_) return apply_realistic(step_m, camera_frame, dyaw_rad);
-  const Eigen::Vector2d step_workbench = camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
+  const Eigen::Vector2d step_workbench =
+      camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
   const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
   const IkResult ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_command_);
   // Out of reach: the robot stays at its last reachable set-point (the episode rules

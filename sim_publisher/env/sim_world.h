@@ -80,7 +80,7 @@ class SimWorld {
   void observe_at(const PlanarPose& pose, uint8_t* rgb_out);
   Eigen::Vector2d expert_step_from(const PlanarPose& pose, bool camera_frame) const;
 
-  PlanarPose tcp() const { return measured_tcp_; }  // from Bullet's joints (forward kinematics)
+  PlanarPose tcp() const { return measured_tcp_; }    // from Bullet's joints (forward kinematics)
   PlanarPose goal() const { return commanded_tcp_; }  // where the actions so far lead
   bool realistic() const { return realistic_; }       // config.realism is not ideal
   double tcp_height_m() const;
@@ -125,7 +125,7 @@ class SimWorld {
   bool realistic_ = false;
   std::unique_ptr<ServoModel> servo_;
   std::unique_ptr<BlurCamera> blur_camera_;
-  JointVector q_goal_;   // IK of the goal: the reach check and the seed for the next goal
+  JointVector q_goal_;  // IK of the goal: the reach check and the seed for the next goal
   PoseHistory history_;
   CameraMount mount_;
   Lighting lighting_;

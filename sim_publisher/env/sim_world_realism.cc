@@ -37,7 +37,8 @@ void SimWorld::begin_realism(uint64_t seed) {
 task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
   // The step is added to the goal, chained from the previous goal as the robot gateway does
   // while the TCP still moves. An unreachable goal is not taken (the TCP stops short).
-  const Eigen::Vector2d step_workbench = camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
+  const Eigen::Vector2d step_workbench =
+      camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
   const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
   const IkResult goal_ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_goal_);
   if (goal_ik.converged) {
@@ -76,14 +77,13 @@ void SimWorld::observe_realistic(const PlanarPose& shift, uint8_t* rgb_out) {
     return camera_pose(tcp, mount_);
   };
   std::vector<PlanarPose> poses;
-  const bool moving = r.exposure_s > 0 && r.blur_samples > 1 &&
-                      motion_px(camera_at(t_mid_s - r.exposure_s / 2), camera_at(t_mid_s + r.exposure_s / 2),
-                                config_.camera) >= 0.3;
+  const bool moving =
+      r.exposure_s > 0 && r.blur_samples > 1 &&
+      motion_px(camera_at(t_mid_s - r.exposure_s / 2), camera_at(t_mid_s + r.exposure_s / 2), config_.camera) >= 0.3;
   // Under 0.3 px of motion during the exposure a blur is invisible: one render.
   for (double t_s : exposure_times(t_mid_s, moving ? r.exposure_s : 0.0, static_cast<int>(r.blur_samples)))
     poses.push_back(camera_at(t_s));
-  blur_camera_->render(poses, lighting_.gain_at(t_mid_s), rgb_out,
-                       config_.camera.noise_sd > 0 ? &noise_rng_ : nullptr);
+  blur_camera_->render(poses, lighting_.gain_at(t_mid_s), rgb_out, config_.camera.noise_sd > 0 ? &noise_rng_ : nullptr);
 }
 
 }  // namespace vpf::sim

@@ -38,7 +38,8 @@ PlanarPose advance(const PlanarPose& pose, const Eigen::Vector2d& step_workbench
   return next;
 }
 
-PlanarPose jittered_start(const PlanarPose& on_path, double path_heading_rad, const StartJitter& jitter, uint64_t seed) {
+PlanarPose jittered_start(const PlanarPose& on_path, double path_heading_rad, const StartJitter& jitter,
+                          uint64_t seed) {
   if (jitter.lateral_m <= 0 && jitter.yaw_rad <= 0) return on_path;
   std::seed_seq start_seed{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 0x57A127u};
   std::mt19937 rng(start_seed);

@@ -24,8 +24,8 @@ Eigen::Vector2d limit_step(const Eigen::Vector2d& step_m, double max_step_m);
 double wrap_angle_rad(double angle_rad);
 
 struct MotionLimits {
-  double max_step_m;      // speed limit x control step
-  double max_turn_rad;    // yaw rate limit x control step
+  double max_step_m;    // speed limit x control step
+  double max_turn_rad;  // yaw rate limit x control step
 };
 MotionLimits motion_limits(const SimConfig& config);
 

@@ -4,21 +4,19 @@
 #include <array>
 #include <stdexcept>
 
-#include <btBulletDynamicsCommon.h>
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
 
 #include "sim_publisher/robot/kinematics.h"
 
 namespace vpf::sim {
 namespace {
 
-btVector3 to_bt(const Eigen::Vector3d& v) {
-  return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z()));
-}
+btVector3 to_bt(const Eigen::Vector3d& v) { return btVector3(btScalar(v.x()), btScalar(v.y()), btScalar(v.z())); }
 
 btQuaternion to_bt_rotation(const Eigen::Matrix3d& r) {
   const Eigen::Quaterniond q(r);
@@ -59,14 +57,15 @@ struct BulletRobot::World {
     auto collider = std::make_unique<btMultiBodyLinkCollider>(body.get(), link);
     collider->setCollisionShape(&collider_shape);
     world.addCollisionObject(collider.get(), /*group=*/1, /*mask=*/0);
-    if (link < 0) body->setBaseCollider(collider.get());
-    else body->getLink(link).m_collider = collider.get();
+    if (link < 0)
+      body->setBaseCollider(collider.get());
+    else
+      body->getLink(link).m_collider = collider.get();
     colliders[link + 1] = std::move(collider);
   }
 };
 
-BulletRobot::BulletRobot(const RobotModel& model, const RobotPlacement& placement,
-                         const PhysicsConfig& config)
+BulletRobot::BulletRobot(const RobotModel& model, const RobotPlacement& placement, const PhysicsConfig& config)
     : model_(model), placement_(placement), config_(config), world_(std::make_unique<World>()) {
   if (!(config.control_step_s > 0.0) || config.substeps < 1)
     throw std::invalid_argument("PhysicsConfig: control_step_s must be > 0 and substeps >= 1");
@@ -77,8 +76,8 @@ BulletRobot::BulletRobot(const RobotModel& model, const RobotPlacement& placemen
   // Bullet link frames sit at each link's COM with the axes of our joint frame, so the
   // joint-to-joint offset becomes "parent COM → pivot" (parent axes) and "pivot → COM".
   const LinkInertial& base = model.base_inertial;
-  auto body = std::make_unique<btMultiBody>(kRobotDof, btScalar(std::max(base.mass_kg, 1.0)),
-                                            principal_moments(base), /*fixedBase=*/true,
+  auto body = std::make_unique<btMultiBody>(kRobotDof, btScalar(std::max(base.mass_kg, 1.0)), principal_moments(base),
+                                            /*fixedBase=*/true,
                                             /*canSleep=*/false);
   btTransform base_tf;
   base_tf.setOrigin(to_bt(Eigen::Vector3d(placement.base_in_workbench.translation())));
@@ -89,9 +88,9 @@ BulletRobot::BulletRobot(const RobotModel& model, const RobotPlacement& placemen
     const RobotJoint& joint = model.joints[i];
     const LinkInertial& link = joint.child_inertial;
     body->setupRevolute(i, btScalar(std::max(link.mass_kg, 1e-3)), principal_moments(link), i - 1,
-                        to_bt_rotation(joint.origin.linear().transpose()),
-                        to_bt(joint.axis), to_bt(Eigen::Vector3d(joint.origin.translation() - parent_com)),
-                        to_bt(link.com_m), /*disableParentCollision=*/true);
+                        to_bt_rotation(joint.origin.linear().transpose()), to_bt(joint.axis),
+                        to_bt(Eigen::Vector3d(joint.origin.translation() - parent_com)), to_bt(link.com_m),
+                        /*disableParentCollision=*/true);
     parent_com = link.com_m;
   }
   body->finalizeMultiDof();

@@ -23,9 +23,9 @@
 namespace vpf::sim {
 
 struct PhysicsConfig {
-  double control_step_s = 0.032;  // paper §2: the basic time step
-  int substeps = 8;               // 4 ms physics steps (measured: ≈ 80 µs per control step)
-  double gravity_m_s2 = 9.81;     // paper §2
+  double control_step_s = 0.032;     // paper §2: the basic time step
+  int substeps = 8;                  // 4 ms physics steps (measured: ≈ 80 µs per control step)
+  double gravity_m_s2 = 9.81;        // paper §2
   double servo_position_gain = 1.0;  // fraction of the position error removed per sub-step
   // The six motors are coupled through the mass matrix; 10 Gauss–Seidel sweeps keep the
   // tracking error < 1 µm at ≈ 80 µs per control step (3: 15–30 µm).
@@ -44,8 +44,7 @@ class BulletRobot {
  public:
   // Keeps a copy of the model. Starts at placement.home_q, at rest.
   // Throws std::invalid_argument for control_step_s ≤ 0 or substeps < 1.
-  BulletRobot(const RobotModel& model, const RobotPlacement& placement,
-              const PhysicsConfig& config = {});
+  BulletRobot(const RobotModel& model, const RobotPlacement& placement, const PhysicsConfig& config = {});
   ~BulletRobot();
   BulletRobot(const BulletRobot&) = delete;
   BulletRobot& operator=(const BulletRobot&) = delete;

@@ -21,13 +21,11 @@ Vector6 pose_error(const Eigen::Isometry3d& target, const Eigen::Isometry3d& tcp
 }
 
 bool within_tolerance(const Vector6& e, const IkOptions& options) {
-  return e.head<3>().norm() <= options.position_tolerance_m &&
-         e.tail<3>().norm() <= options.orientation_tolerance_rad;
+  return e.head<3>().norm() <= options.position_tolerance_m && e.tail<3>().norm() <= options.orientation_tolerance_rad;
 }
 
 // One damped least-squares step dq = Jᵀ(J Jᵀ + λ²I)⁻¹ e, with the columns in `frozen` removed.
-JointVector dls_step(Jacobian6 jac, const Vector6& e, double lambda,
-                     const std::array<bool, kRobotDof>& frozen) {
+JointVector dls_step(Jacobian6 jac, const Vector6& e, double lambda, const std::array<bool, kRobotDof>& frozen) {
   for (int i = 0; i < kRobotDof; ++i)
     if (frozen[i]) jac.col(i).setZero();
   Matrix6 a = jac * jac.transpose();
@@ -76,8 +74,8 @@ JointVector clamp_to_limits(const RobotModel& model, const JointVector& q) {
   return q.cwiseMax(model.lower_limits_rad()).cwiseMin(model.upper_limits_rad());
 }
 
-IkResult solve_ik(const RobotModel& model, const Eigen::Isometry3d& target,
-                  const JointVector& q_seed, const IkOptions& options) {
+IkResult solve_ik(const RobotModel& model, const Eigen::Isometry3d& target, const JointVector& q_seed,
+                  const IkOptions& options) {
   VPF_DEMAND(model.joints.size() == kRobotDof, "the kinematics are written for six joints");
   const JointVector lower = model.lower_limits_rad();
   const JointVector upper = model.upper_limits_rad();

@@ -31,10 +31,10 @@ Jacobian6 geometric_jacobian(const RobotModel& model, const JointVector& q);
 Jacobian6 geometric_jacobian(const ChainFrames& frames, const RobotModel& model);
 
 struct IkOptions {
-  int max_iterations = 100;              // each tried step counts, accepted or not
+  int max_iterations = 100;  // each tried step counts, accepted or not
   double position_tolerance_m = 1e-5;
   double orientation_tolerance_rad = 1e-4;
-  double damping = 1e-3;                 // initial Levenberg–Marquardt λ (m or rad)
+  double damping = 1e-3;  // initial Levenberg–Marquardt λ (m or rad)
   // Largest change of any joint per iteration: keeps far-away solves on the seed's branch
   // (elbow, wrist) instead of leaping to another configuration.
   double max_step_rad = 0.25;
@@ -53,8 +53,8 @@ struct IkResult {
 // The error is a rotation-matrix log, so yaw wrap-around (±π) needs no special handling and the
 // result stays continuous with the seed. About 2–4 iterations when seeded with the previous
 // control step's solution.
-IkResult solve_ik(const RobotModel& model, const Eigen::Isometry3d& target,
-                  const JointVector& q_seed, const IkOptions& options = {});
+IkResult solve_ik(const RobotModel& model, const Eigen::Isometry3d& target, const JointVector& q_seed,
+                  const IkOptions& options = {});
 
 // The TCP pose at (x_m, y_m, z_m) with the camera looking straight down. TCP axes are the
 // camera's optical frame (as OpenCV): z = viewing direction = −z of the frame the point is

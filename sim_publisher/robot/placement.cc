@@ -55,23 +55,19 @@ RobotPlacement default_placement(const std::string& robot_name) {
     p.reachable_half_extent_m = Eigen::Vector2d(0.50, 0.22);
     return p;
   }
-  throw std::runtime_error("no default placement for robot '" + robot_name +
-                           "'; valid names: irb4600, kr6r900");
+  throw std::runtime_error("no default placement for robot '" + robot_name + "'; valid names: irb4600, kr6r900");
 }
 
-Eigen::Isometry3d tool_down_target(const RobotPlacement& placement, double x_m, double y_m,
-                                   double yaw_rad) {
-  return placement.base_in_workbench.inverse() *
-         tool_down_pose(x_m, y_m, placement.tool_height_m, yaw_rad);
+Eigen::Isometry3d tool_down_target(const RobotPlacement& placement, double x_m, double y_m, double yaw_rad) {
+  return placement.base_in_workbench.inverse() * tool_down_pose(x_m, y_m, placement.tool_height_m, yaw_rad);
 }
 
-Eigen::Isometry3d tcp_in_workbench(const RobotModel& model, const RobotPlacement& placement,
-                                   const JointVector& q) {
+Eigen::Isometry3d tcp_in_workbench(const RobotModel& model, const RobotPlacement& placement, const JointVector& q) {
   return placement.base_in_workbench * forward_kinematics(model, q);
 }
 
-JointVector ik_seed_for(const RobotModel& model, const RobotPlacement& placement, double x_m,
-                        double y_m, double yaw_rad) {
+JointVector ik_seed_for(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m,
+                        double yaw_rad) {
   const Eigen::Isometry3d target = tool_down_target(placement, x_m, y_m, yaw_rad);
   JointVector q = placement.home_q;
   ChainFrames frames;
@@ -79,8 +75,8 @@ JointVector ik_seed_for(const RobotModel& model, const RobotPlacement& placement
   // Axis 1 turns the whole arm about the (vertical) base axis: aim it at the target.
   const Eigen::Vector3d home_p = frames.tcp.translation();
   const Eigen::Vector3d target_p = target.translation();
-  const double turn_rad = std::remainder(
-      std::atan2(target_p.y(), target_p.x()) - std::atan2(home_p.y(), home_p.x()), 2 * kPi);
+  const double turn_rad =
+      std::remainder(std::atan2(target_p.y(), target_p.x()) - std::atan2(home_p.y(), home_p.x()), 2 * kPi);
   const double axis1_up = (frames.joint[0].linear() * model.joints[0].axis).z();  // ±1
   q[0] += axis1_up * turn_rad;
   // Axis 6 (vertical while the tool points down) sets the remaining yaw.
@@ -94,14 +90,13 @@ JointVector ik_seed_for(const RobotModel& model, const RobotPlacement& placement
   return clamp_to_limits(model, q);
 }
 
-IkResult solve_tool_down(const RobotModel& model, const RobotPlacement& placement, double x_m,
-                         double y_m, double yaw_rad, const JointVector& q_seed,
-                         const IkOptions& options) {
+IkResult solve_tool_down(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m,
+                         double yaw_rad, const JointVector& q_seed, const IkOptions& options) {
   return solve_ik(model, tool_down_target(placement, x_m, y_m, yaw_rad), q_seed, options);
 }
 
-bool reachable(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m,
-               double yaw_rad, const JointVector& q_seed) {
+bool reachable(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m, double yaw_rad,
+               const JointVector& q_seed) {
   if (solve_tool_down(model, placement, x_m, y_m, yaw_rad, q_seed).converged) return true;
   const JointVector seed = ik_seed_for(model, placement, x_m, y_m, yaw_rad);
   return solve_tool_down(model, placement, x_m, y_m, yaw_rad, seed).converged;

@@ -38,27 +38,24 @@ RobotPlacement default_placement(const std::string& robot_name);
 
 // The tool-down TCP pose over workbench point (x_m, y_m) at the placement's tool height,
 // expressed in the robot BASE frame (what solve_ik wants).
-Eigen::Isometry3d tool_down_target(const RobotPlacement& placement, double x_m, double y_m,
-                                   double yaw_rad);
+Eigen::Isometry3d tool_down_target(const RobotPlacement& placement, double x_m, double y_m, double yaw_rad);
 
 // TCP pose in the workbench frame at q.
-Eigen::Isometry3d tcp_in_workbench(const RobotModel& model, const RobotPlacement& placement,
-                                   const JointVector& q);
+Eigen::Isometry3d tcp_in_workbench(const RobotModel& model, const RobotPlacement& placement, const JointVector& q);
 
 // A starting configuration for a tool-down target far from the current one (a reset, a jump):
 // home_q with axis 1 turned towards the point and axis 6 turned to the yaw, so the arm keeps
 // home's elbow-up, wrist-down branch and solve_ik only has to stretch or fold it.
-JointVector ik_seed_for(const RobotModel& model, const RobotPlacement& placement, double x_m,
-                        double y_m, double yaw_rad);
+JointVector ik_seed_for(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m,
+                        double yaw_rad);
 
 // Tool-down IK over a workbench point, seeded with q_seed (the previous step's q).
-IkResult solve_tool_down(const RobotModel& model, const RobotPlacement& placement, double x_m,
-                         double y_m, double yaw_rad, const JointVector& q_seed,
-                         const IkOptions& options = {});
+IkResult solve_tool_down(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m,
+                         double yaw_rad, const JointVector& q_seed, const IkOptions& options = {});
 
 // Whether (x_m, y_m, yaw_rad) is reachable tool-down within the joint limits: solve_tool_down
 // from q_seed, and if that fails, from ik_seed_for().
-bool reachable(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m,
-               double yaw_rad, const JointVector& q_seed);
+bool reachable(const RobotModel& model, const RobotPlacement& placement, double x_m, double y_m, double yaw_rad,
+               const JointVector& q_seed);
 
 }  // namespace vpf::sim

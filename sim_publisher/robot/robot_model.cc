@@ -38,8 +38,8 @@ struct MassAccumulator {
     const Eigen::Vector3d c = body_from_inertial.translation();
     mass_kg += in.mass;
     moment_kgm += in.mass * c;
-    inertia_origin_kgm2 += r * inertia * r.transpose() +
-                           in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    inertia_origin_kgm2 +=
+        r * inertia * r.transpose() + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   }
 
   LinkInertial result() const {
@@ -48,21 +48,19 @@ struct MassAccumulator {
     if (mass_kg <= 0.0) return out;
     out.com_m = moment_kgm / mass_kg;
     const Eigen::Vector3d& c = out.com_m;
-    out.inertia_kgm2 = inertia_origin_kgm2 -
-                       mass_kg * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+    out.inertia_kgm2 =
+        inertia_origin_kgm2 - mass_kg * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
     return out;
   }
 };
 
 // Adds `link` and every link hanging off it through fixed joints: they move as one body.
-void lump_fixed_subtree(const urdf::Link& link, const Eigen::Isometry3d& body_from_link,
-                        MassAccumulator& acc) {
+void lump_fixed_subtree(const urdf::Link& link, const Eigen::Isometry3d& body_from_link, MassAccumulator& acc) {
   if (link.inertial) acc.add(body_from_link * to_isometry(link.inertial->origin), *link.inertial);
   for (std::size_t i = 0; i < link.child_joints.size(); ++i) {
     const urdf::Joint& joint = *link.child_joints[i];
     if (joint.type != urdf::Joint::FIXED) continue;
-    lump_fixed_subtree(*link.child_links[i],
-                       body_from_link * to_isometry(joint.parent_to_joint_origin_transform), acc);
+    lump_fixed_subtree(*link.child_links[i], body_from_link * to_isometry(joint.parent_to_joint_origin_transform), acc);
   }
 }
 
@@ -83,8 +81,7 @@ std::string read_file(const std::string& path) {
 void check_limits(const std::string& path, const urdf::Joint& joint) {
   const auto& lim = joint.limits;
   if (!lim) fail(path, "revolute joint '" + joint.name + "' has no <limit>");
-  if (!(lim->lower < lim->upper))
-    fail(path, "joint '" + joint.name + "': lower limit must be below the upper limit");
+  if (!(lim->lower < lim->upper)) fail(path, "joint '" + joint.name + "': lower limit must be below the upper limit");
   if (!(lim->velocity > 0.0) || !(lim->effort > 0.0))
     fail(path, "joint '" + joint.name + "': velocity and effort limits must be > 0");
 }
@@ -143,8 +140,8 @@ RobotModel load_robot_model(const std::string& urdf_path) {
     since_last_joint = Eigen::Isometry3d::Identity();
   }
   if (model.joints.size() != kRobotDof)
-    fail(urdf_path, "expected 6 revolute joints between the root and 'tcp', found " +
-                        std::to_string(model.joints.size()));
+    fail(urdf_path,
+         "expected 6 revolute joints between the root and 'tcp', found " + std::to_string(model.joints.size()));
   model.joint6_to_tcp = since_last_joint;
   if (!flange_seen) model.joint6_to_flange = Eigen::Isometry3d::Identity();
   return model;

@@ -27,7 +27,7 @@ struct LinkInertial {
 struct RobotJoint {
   std::string name;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // parent joint frame → this, q = 0
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();            // unit, in this joint's frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit, in this joint's frame
   double lower_rad = 0.0;
   double upper_rad = 0.0;
   double max_velocity_rad_s = 0.0;
@@ -37,9 +37,9 @@ struct RobotJoint {
 };
 
 struct RobotModel {
-  std::string name;        // the URDF's robot name, e.g. "irb4600"
-  std::string urdf_path;   // where it was loaded from (for messages)
-  std::vector<RobotJoint> joints;                                  // exactly kRobotDof
+  std::string name;                // the URDF's robot name, e.g. "irb4600"
+  std::string urdf_path;           // where it was loaded from (for messages)
+  std::vector<RobotJoint> joints;  // exactly kRobotDof
   Eigen::Isometry3d joint6_to_flange = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d joint6_to_tcp = Eigen::Isometry3d::Identity();  // includes the tool
   LinkInertial base_inertial;  // the fixed base (unused by the dynamics; for the mass total)
@@ -60,7 +60,8 @@ struct RobotModel {
 RobotModel load_robot_model(const std::string& urdf_path);
 
 // The URDF shipped for a robot name: "irb4600" (ABB IRB 4600-40/2.55) or "kr6r900" (KUKA
-// KR 6 R900 sixx), in the data folder's robots/ (pipeline/data_paths.h). Throws std::runtime_error listing the valid names.
+// KR 6 R900 sixx), in the data folder's robots/ (pipeline/data_paths.h). Throws std::runtime_error listing the valid
+// names.
 std::string robot_urdf_path(const std::string& robot_name);
 const std::array<std::string, 2>& known_robot_names();
 

@@ -55,20 +55,17 @@ std::vector<PieceCurve> builtin_training_pieces() {
   return chain.pieces();
 }
 
-Path builtin_training_path() {
-  return Path{"train", sample_pieces(builtin_training_pieces(), kTrainingSteps)};
-}
+Path builtin_training_path() { return Path{"train", sample_pieces(builtin_training_pieces(), kTrainingSteps)}; }
 
 std::vector<PieceCurve> builtin_test_pieces() {
-  constexpr double x0 = -kTestHalfWidth_m, x1 = -0.28, x2 = -0.08, x3 = 0.12, x4 = 0.30,
-                   x5 = kTestHalfWidth_m;
+  constexpr double x0 = -kTestHalfWidth_m, x1 = -0.28, x2 = -0.08, x3 = 0.12, x4 = 0.30, x5 = kTestHalfWidth_m;
   constexpr double ramp_slope = 0.5;
   // Where each piece starts in y; every piece is written to end where the next one starts.
   constexpr double y0 = -kTestHalfHeight_m;
-  constexpr double y1 = y0 + ramp_slope * (x1 - x0);         // -0.29
-  constexpr double y2 = y1 + ramp_slope * (x2 - x1);         // -0.19
+  constexpr double y1 = y0 + ramp_slope * (x1 - x0);  // -0.29
+  constexpr double y2 = y1 + ramp_slope * (x2 - x1);  // -0.19
   constexpr double smoothstep_rise_m = 0.25;
-  constexpr double y3 = y2 + smoothstep_rise_m;              // 0.06, the arc starts and ends here
+  constexpr double y3 = y2 + smoothstep_rise_m;  // 0.06, the arc starts and ends here
   constexpr double y5 = kTestHalfHeight_m;
 
   const double sine_amplitude_m = 0.04;
@@ -76,8 +73,7 @@ std::vector<PieceCurve> builtin_test_pieces() {
   const double arc_radius_m = 0.12;
   const double arc_centre_x = 0.5 * (x3 + x4);
   const double arc_half_chord = 0.5 * (x4 - x3);
-  const double arc_centre_y = y3 - std::sqrt(arc_radius_m * arc_radius_m -
-                                             arc_half_chord * arc_half_chord);
+  const double arc_centre_y = y3 - std::sqrt(arc_radius_m * arc_radius_m - arc_half_chord * arc_half_chord);
   const double tanh_centre_x = 0.5 * (x4 + x5);
   const double tanh_gain_per_m = 25.0;
   const double tanh_edge = std::tanh(tanh_gain_per_m * (x5 - tanh_centre_x));
@@ -87,8 +83,7 @@ std::vector<PieceCurve> builtin_test_pieces() {
       graph_piece(x1, x2,
                   [=](double x) {
                     return y1 + ramp_slope * (x - x1) +
-                           sine_amplitude_m *
-                               std::sin(2.0 * std::numbers::pi * (x - x1) / sine_period_m);
+                           sine_amplitude_m * std::sin(2.0 * std::numbers::pi * (x - x1) / sine_period_m);
                   }),
       graph_piece(x2, x3,
                   [=](double x) {
@@ -99,8 +94,7 @@ std::vector<PieceCurve> builtin_test_pieces() {
                   [=](double x) {
                     const double dx = x - arc_centre_x;
                     // max(): at the chord ends the radicand may round to a hair below zero
-                    return arc_centre_y + std::sqrt(std::max(0.0, arc_radius_m * arc_radius_m -
-                                                                      dx * dx));
+                    return arc_centre_y + std::sqrt(std::max(0.0, arc_radius_m * arc_radius_m - dx * dx));
                   }),
       graph_piece(x4, x5,
                   [=](double x) {

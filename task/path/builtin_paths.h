@@ -41,7 +41,8 @@ Path builtin_test_path();
 std::vector<PieceCurve> builtin_training_pieces();
 std::vector<PieceCurve> builtin_test_pieces();
 
-// "train", "test", or one of extra_paths.h (uturn, spiral, sarcs, corners); anything else throws std::invalid_argument naming the valid names.
+// "train", "test", or one of extra_paths.h (uturn, spiral, sarcs, corners); anything else throws std::invalid_argument
+// naming the valid names.
 Path builtin_path(const std::string& name);
 
 // The names builtin_path accepts, for help texts and error messages.

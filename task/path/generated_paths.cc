@@ -12,8 +12,8 @@ namespace vpf::task {
 namespace {
 
 constexpr double kHalfWidthM = 0.42, kHalfHeightM = 0.34;
-constexpr double kMinSeparationM = 0.08;   // from stretches left long ago
-constexpr double kRecentM = 0.15;          // ... "long ago": this much path before the tip
+constexpr double kMinSeparationM = 0.08;  // from stretches left long ago
+constexpr double kRecentM = 0.15;         // ... "long ago": this much path before the tip
 constexpr int kTriesPerPiece = 60;
 constexpr double kCornerRadiusM = 0.008;
 // The camera turns with the path, and so does the wrist (A6): a path that keeps turning one

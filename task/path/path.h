@@ -11,8 +11,8 @@
 namespace vpf::task {
 
 struct Path {
-  std::string name;                         // "train", "test", or the CSV file it came from
-  std::vector<Eigen::Vector2d> waypoints_m; // in travel order for direction "+x"
+  std::string name;                          // "train", "test", or the CSV file it came from
+  std::vector<Eigen::Vector2d> waypoints_m;  // in travel order for direction "+x"
 };
 
 // The same line travelled the other way: direction "-x" of the paper (paper §7 runs every

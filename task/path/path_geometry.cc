@@ -17,8 +17,7 @@ double path_length_m(const Path& path) {
 
 PathIndex::PathIndex(const Path& path) : waypoints_m_(path.waypoints_m) {
   if (waypoints_m_.size() < 2) {
-    throw std::invalid_argument("PathIndex: path '" + path.name + "' has " +
-                                std::to_string(waypoints_m_.size()) +
+    throw std::invalid_argument("PathIndex: path '" + path.name + "' has " + std::to_string(waypoints_m_.size()) +
                                 " waypoint(s), needs at least 2");
   }
   const std::size_t segments = waypoints_m_.size() - 1;
@@ -44,8 +43,8 @@ PathIndex::PathIndex(const Path& path) : waypoints_m_(path.waypoints_m) {
   }
 }
 
-PathProjection PathIndex::project_on_segment(std::size_t i, const Eigen::Vector2d& point_m,
-                                             double t_min, double t_max) const {
+PathProjection PathIndex::project_on_segment(std::size_t i, const Eigen::Vector2d& point_m, double t_min,
+                                             double t_max) const {
   const Eigen::Vector2d& a = waypoints_m_[i];
   const double length = segment_length_m_[i];
   double t = 0.0;
@@ -68,8 +67,7 @@ PathProjection PathIndex::project(const Eigen::Vector2d& point_m) const {
   for (std::size_t i = 0; i < segment_length_m_.size(); ++i) {
     const Eigen::Vector2d& a = waypoints_m_[i];
     const double length = segment_length_m_[i];
-    const double along = length > 0.0 ? std::clamp(tangents_[i].dot(point_m - a), 0.0, length)
-                                      : 0.0;
+    const double along = length > 0.0 ? std::clamp(tangents_[i].dot(point_m - a), 0.0, length) : 0.0;
     const double sq = (point_m - (a + along * tangents_[i])).squaredNorm();
     if (sq < best_sq) {
       best_sq = sq;
@@ -79,10 +77,9 @@ PathProjection PathIndex::project(const Eigen::Vector2d& point_m) const {
   return project_on_segment(best, point_m, 0.0, 1.0);
 }
 
-PathProjection PathIndex::project_near(const Eigen::Vector2d& point_m,
-                                       double previous_arc_length_m, double window_m) const {
-  if (std::isnan(previous_arc_length_m) || std::isnan(window_m) || window_m < 0.0 ||
-      point_m.hasNaN()) {
+PathProjection PathIndex::project_near(const Eigen::Vector2d& point_m, double previous_arc_length_m,
+                                       double window_m) const {
+  if (std::isnan(previous_arc_length_m) || std::isnan(window_m) || window_m < 0.0 || point_m.hasNaN()) {
     throw std::invalid_argument("PathIndex::project_near: needs window_m >= 0 and no NaN");
   }
   const double centre_m = std::clamp(previous_arc_length_m, 0.0, length_m());
@@ -109,8 +106,7 @@ PathProjection PathIndex::project_near(const Eigen::Vector2d& point_m,
 std::size_t PathIndex::segment_at(double arc_length_m) const {
   // The last segment whose start is at or before arc_length_m (the first one at s = 0).
   const auto it = std::upper_bound(cumulative_m_.begin(), cumulative_m_.end() - 1, arc_length_m);
-  const auto index = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
-      0, (it - cumulative_m_.begin()) - 1));
+  const auto index = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, (it - cumulative_m_.begin()) - 1));
   return std::min(index, segment_count() - 1);
 }
 
@@ -142,8 +138,8 @@ PathProjection project_onto_path(const Path& path, const Eigen::Vector2d& point_
   return PathIndex(path).project(point_m);
 }
 
-PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& point_m,
-                                      double previous_arc_length_m, double window_m) {
+PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& point_m, double previous_arc_length_m,
+                                      double window_m) {
   return PathIndex(path).project_near(point_m, previous_arc_length_m, window_m);
 }
 

@@ -16,8 +16,8 @@ double path_length_m(const Path& path);
 
 // The point of the path nearest to a query point.
 struct PathProjection {
-  double distance_m = 0.0;    // Euclidean, in the workbench plane (paper Eq. 10)
-  double arc_length_m = 0.0;  // from the first waypoint to closest_point_m, along the path
+  double distance_m = 0.0;        // Euclidean, in the workbench plane (paper Eq. 10)
+  double arc_length_m = 0.0;      // from the first waypoint to closest_point_m, along the path
   std::size_t segment_index = 0;  // the nearest point lies on waypoints [i, i+1]
   Eigen::Vector2d closest_point_m = Eigen::Vector2d::Zero();
   // Unit direction of travel ("+x" order) of that segment; for a zero-length segment,
@@ -44,8 +44,7 @@ class PathIndex {
   // path; previous_arc_length_m is clamped to [0, length]). For paths that come back close
   // to themselves: progress moves on continuously instead of jumping to another branch.
   // Throws std::invalid_argument if window_m < 0 or an argument is NaN.
-  PathProjection project_near(const Eigen::Vector2d& point_m, double previous_arc_length_m,
-                              double window_m) const;
+  PathProjection project_near(const Eigen::Vector2d& point_m, double previous_arc_length_m, double window_m) const;
 
   // The path point at a given arc length (clamped to [0, length]) and its direction of
   // travel: where an expert should be after moving along the path.
@@ -60,8 +59,7 @@ class PathIndex {
 
  private:
   // Nearest point of segment i restricted to parameters [t_min, t_max] within [0, 1].
-  PathProjection project_on_segment(std::size_t i, const Eigen::Vector2d& point_m,
-                                    double t_min, double t_max) const;
+  PathProjection project_on_segment(std::size_t i, const Eigen::Vector2d& point_m, double t_min, double t_max) const;
   std::size_t segment_at(double arc_length_m) const;
 
   std::vector<Eigen::Vector2d> waypoints_m_;
@@ -84,7 +82,7 @@ PathRelativePose relative_to_path(const PathIndex& index, const Eigen::Vector2d&
 
 // One-off queries; build a PathIndex instead when projecting onto the same path repeatedly.
 PathProjection project_onto_path(const Path& path, const Eigen::Vector2d& point_m);
-PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& point_m,
-                                      double previous_arc_length_m, double window_m);
+PathProjection project_onto_path_near(const Path& path, const Eigen::Vector2d& point_m, double previous_arc_length_m,
+                                      double window_m);
 
 }  // namespace vpf::task

@@ -66,16 +66,14 @@ double parse_value(std::string_view field, std::string_view column, const std::s
   double value = 0.0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
   if (error == std::errc::result_out_of_range) {
-    throw PathError(where + "value '" + std::string(field) + "' in column " +
-                    std::string(column) + " is out of range");
+    throw PathError(where + "value '" + std::string(field) + "' in column " + std::string(column) + " is out of range");
   }
   if (error != std::errc() || end != digits.data() + digits.size()) {
-    throw PathError(where + "value '" + std::string(field) + "' in column " +
-                    std::string(column) + " is not a number");
+    throw PathError(where + "value '" + std::string(field) + "' in column " + std::string(column) + " is not a number");
   }
   if (!std::isfinite(value)) {
-    throw PathError(where + "value '" + std::string(field) + "' in column " +
-                    std::string(column) + " is not a finite number");
+    throw PathError(where + "value '" + std::string(field) + "' in column " + std::string(column) +
+                    " is not a finite number");
   }
   return value;
 }
@@ -101,8 +99,7 @@ ParsedCsv parse_csv(const std::string& file) {
     const std::vector<std::string_view> fields = split_fields(line);
     if (!header_seen) {
       if (fields.size() != 2 || fields[0] != kColumnNames[0] || fields[1] != kColumnNames[1]) {
-        throw PathError(where + "header is '" + std::string(line) + "', expected '" +
-                        std::string(kHeader) + "'");
+        throw PathError(where + "header is '" + std::string(line) + "', expected '" + std::string(kHeader) + "'");
       }
       header_seen = true;
       parsed.last_line = line_number;
@@ -127,9 +124,8 @@ ParsedCsv parse_csv(const std::string& file) {
 void check_count(const ParsedCsv& parsed, const PathLimits& limits) {
   const std::size_t count = parsed.path.waypoints_m.size();
   if (count < limits.min_waypoints) {
-    throw PathError(parsed.path.name + ":" + std::to_string(parsed.last_line) + ": path has " +
-                    std::to_string(count) + " waypoint(s), needs at least " +
-                    std::to_string(limits.min_waypoints));
+    throw PathError(parsed.path.name + ":" + std::to_string(parsed.last_line) + ": path has " + std::to_string(count) +
+                    " waypoint(s), needs at least " + std::to_string(limits.min_waypoints));
   }
 }
 

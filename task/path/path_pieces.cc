@@ -47,8 +47,8 @@ PieceCurve line_piece(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m
   };
 }
 
-PieceCurve sine_piece(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
-                      double amplitude_m, int half_periods) {
+PieceCurve sine_piece(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, double amplitude_m,
+                      int half_periods) {
   const Eigen::Vector2d baseline = to_m - from_m;
   if (baseline.norm() <= 0.0) throw std::invalid_argument("sine_piece: from and to coincide");
   if (half_periods < 1) throw std::invalid_argument("sine_piece: half_periods must be >= 1");
@@ -71,26 +71,22 @@ double piece_length_m(const PieceCurve& piece, int subdivisions) {
   return arc_length_table(piece, subdivisions).back();
 }
 
-std::vector<Eigen::Vector2d> sample_pieces(const std::vector<PieceCurve>& pieces,
-                                           std::size_t total_steps) {
+std::vector<Eigen::Vector2d> sample_pieces(const std::vector<PieceCurve>& pieces, std::size_t total_steps) {
   if (pieces.empty()) throw std::invalid_argument("sample_pieces: no pieces");
   if (total_steps < pieces.size()) {
-    throw std::invalid_argument("sample_pieces: " + std::to_string(total_steps) +
-                                " steps cannot cover " + std::to_string(pieces.size()) +
-                                " pieces (need at least one step each)");
+    throw std::invalid_argument("sample_pieces: " + std::to_string(total_steps) + " steps cannot cover " +
+                                std::to_string(pieces.size()) + " pieces (need at least one step each)");
   }
   std::vector<std::vector<double>> tables;
   tables.reserve(pieces.size());
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     if (k > 0 && (pieces[k](0.0) - pieces[k - 1](1.0)).norm() > kJoinTolerance_m) {
-      throw std::invalid_argument("sample_pieces: piece " + std::to_string(k) +
-                                  " does not start where piece " + std::to_string(k - 1) +
-                                  " ends");
+      throw std::invalid_argument("sample_pieces: piece " + std::to_string(k) + " does not start where piece " +
+                                  std::to_string(k - 1) + " ends");
     }
     tables.push_back(arc_length_table(pieces[k], kTableSubdivisions));
     if (tables.back().back() < kJoinTolerance_m) {
-      throw std::invalid_argument("sample_pieces: piece " + std::to_string(k) +
-                                  " has zero length");
+      throw std::invalid_argument("sample_pieces: piece " + std::to_string(k) + " has zero length");
     }
   }
 
@@ -113,9 +109,9 @@ std::vector<Eigen::Vector2d> sample_pieces(const std::vector<PieceCurve>& pieces
   for (std::size_t k = 0; k < pieces.size(); ++k) {
     const double length_m = tables[k].back();
     for (std::size_t j = 1; j <= steps[k]; ++j) {
-      const double t = j == steps[k] ? 1.0
-                                     : parameter_at(tables[k], length_m * static_cast<double>(j) /
-                                                                   static_cast<double>(steps[k]));
+      const double t = j == steps[k]
+                           ? 1.0
+                           : parameter_at(tables[k], length_m * static_cast<double>(j) / static_cast<double>(steps[k]));
       waypoints.push_back(pieces[k](t));
     }
   }

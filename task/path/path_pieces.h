@@ -22,8 +22,7 @@ PieceCurve line_piece(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m
 // amplitude_m * sin(pi * half_periods * t) to the left of the baseline (negative amplitude
 // = to the right). A whole number of half periods makes it end exactly on `to_m`, so the
 // next piece joins without a gap. Requires from != to and half_periods >= 1.
-PieceCurve sine_piece(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
-                      double amplitude_m, int half_periods);
+PieceCurve sine_piece(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, double amplitude_m, int half_periods);
 
 // The graph of y = y_of_x_m(x) for x from x_from_m to x_to_m (either way round), for
 // paths written as functions y = f(x) like the paper's test path.
@@ -38,8 +37,7 @@ double piece_length_m(const PieceCurve& piece, int subdivisions = 4096);
 // to their lengths (largest remainder, at least one each), so the spacing is about the same
 // everywhere: total length / total_steps. Throws std::invalid_argument if a piece does not
 // start where the previous one ended (more than 1 µm away), or total_steps < pieces.size().
-std::vector<Eigen::Vector2d> sample_pieces(const std::vector<PieceCurve>& pieces,
-                                           std::size_t total_steps);
+std::vector<Eigen::Vector2d> sample_pieces(const std::vector<PieceCurve>& pieces, std::size_t total_steps);
 
 // A pen that draws pieces one after the other, each starting where the last one ended;
 // used to lay out the training path as relative moves.

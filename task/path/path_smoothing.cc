@@ -33,10 +33,9 @@ class CholmodCommon {
 
   // CHOLMOD signals failure by a null result and common.status.
   void check(const void* result, const char* what) const {
-    if (result == nullptr || common_.status < CHOLMOD_OK ||
-        common_.status == CHOLMOD_NOT_POSDEF) {
-      throw std::runtime_error(std::string("smooth_path: CHOLMOD ") + what +
-                               " failed (status " + std::to_string(common_.status) + ")");
+    if (result == nullptr || common_.status < CHOLMOD_OK || common_.status == CHOLMOD_NOT_POSDEF) {
+      throw std::runtime_error(std::string("smooth_path: CHOLMOD ") + what + " failed (status " +
+                               std::to_string(common_.status) + ")");
     }
   }
 
@@ -72,8 +71,7 @@ using Dense = CholmodPtr<cholmod_dense, cholmod_free_dense>;
 
 Path resample_path(const Path& path, double spacing_m) {
   if (!(spacing_m > 0.0) || !std::isfinite(spacing_m)) {
-    throw std::invalid_argument("resample_path: spacing_m must be > 0 and finite, got " +
-                                std::to_string(spacing_m));
+    throw std::invalid_argument("resample_path: spacing_m must be > 0 and finite, got " + std::to_string(spacing_m));
   }
   const auto& w = path.waypoints_m;
   Path out{path.name, {}};
@@ -98,8 +96,7 @@ Path resample_path(const Path& path, double spacing_m) {
       ++segment;
       segment_m = (w[segment + 1] - w[segment]).norm();
     }
-    const double t = segment_m > 0.0 ? std::clamp((target_m - start_m) / segment_m, 0.0, 1.0)
-                                     : 0.0;
+    const double t = segment_m > 0.0 ? std::clamp((target_m - start_m) / segment_m, 0.0, 1.0) : 0.0;
     out.waypoints_m.push_back(w[segment] + t * (w[segment + 1] - w[segment]));
   }
   out.waypoints_m.push_back(w.back());  // exactly, not by accumulated arc length
@@ -121,8 +118,7 @@ Path smooth_path(const Path& path, double smoothing_weight) {
   const std::size_t m = n - 2;
   // The matrix is pentadiagonal: accumulate its lower band first, column by column:
   // band[0][u] = A(u, u), band[1][u] = A(u + 1, u), band[2][u] = A(u + 2, u).
-  std::vector<double> band[3] = {std::vector<double>(m, 1.0), std::vector<double>(m, 0.0),
-                                 std::vector<double>(m, 0.0)};
+  std::vector<double> band[3] = {std::vector<double>(m, 1.0), std::vector<double>(m, 0.0), std::vector<double>(m, 0.0)};
   CholmodCommon common;
   Dense rhs(cholmod_allocate_dense(m, 2, m, CHOLMOD_REAL, common.get()), common);
   common.check(rhs.get(), "allocate_dense");
@@ -134,8 +130,8 @@ Path smooth_path(const Path& path, double smoothing_weight) {
   constexpr double kStencil[3] = {1.0, -2.0, 1.0};
   for (std::size_t r = 0; r + 2 < n; ++r) {  // the second difference centred on r + 1
     for (std::size_t ka = 0; ka < 3; ++ka) {
-      const std::size_t a = r + ka;  // waypoint index of the row
-      if (a == 0 || a == n - 1) continue;  // pinned: no equation of its own
+      const std::size_t a = r + ka;               // waypoint index of the row
+      if (a == 0 || a == n - 1) continue;         // pinned: no equation of its own
       for (std::size_t kb = 0; kb <= ka; ++kb) {  // lower triangle: column <= row
         const std::size_t c = r + kb;
         const double value = smoothing_weight * kStencil[ka] * kStencil[kb];

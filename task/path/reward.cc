@@ -8,8 +8,7 @@ namespace vpf::task {
 
 double step_reward(double distance_m, const RewardTable& table) {
   if (std::isnan(distance_m) || distance_m < 0.0) {
-    throw std::invalid_argument("step_reward: distance must be >= 0, got " +
-                                std::to_string(distance_m));
+    throw std::invalid_argument("step_reward: distance must be >= 0, got " + std::to_string(distance_m));
   }
   // Strict "<" at every threshold, as Eq. 9 is written: exactly 0.01 m earns +5, not +10.
   if (distance_m < table.on_path_below_m) return table.on_path_reward;

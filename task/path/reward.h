@@ -11,15 +11,15 @@ inline constexpr double kAcceptableFollowingDistance_m = 0.02;
 // is strictly below ("Δ < 0.01 → +10"). Defaults are the paper's; change them to explore
 // other shapings without touching the code.
 struct RewardTable {
-  double on_path_below_m = 0.01;   // Δ < 0.01 m
+  double on_path_below_m = 0.01;  // Δ < 0.01 m
   double on_path_reward = 10.0;
-  double close_below_m = 0.02;     // Δ < 0.02 m (the acceptable following distance)
+  double close_below_m = 0.02;  // Δ < 0.02 m (the acceptable following distance)
   double close_reward = 5.0;
-  double near_below_m = 0.05;      // Δ < 0.05 m
+  double near_below_m = 0.05;  // Δ < 0.05 m
   double near_reward = -1.0;
-  double off_below_m = 0.1;        // Δ < 0.1 m
+  double off_below_m = 0.1;  // Δ < 0.1 m
   double off_reward = -2.0;
-  double lost_reward = -5.0;       // otherwise
+  double lost_reward = -5.0;  // otherwise
 };
 
 // Reward for one step at the given distance to the path. Throws std::invalid_argument for

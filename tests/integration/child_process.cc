@@ -97,7 +97,8 @@ std::string ChildProcess::stderr_text() const { return read_file(stderr_file_); 
 bool ChildProcess::wait_for_text(const std::string& file, const std::string& text, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (read_file(file).find(text) == std::string::npos) {
-    if (!running() || std::chrono::steady_clock::now() > deadline) return read_file(file).find(text) != std::string::npos;
+    if (!running() || std::chrono::steady_clock::now() > deadline)
+      return read_file(file).find(text) != std::string::npos;
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   }
   return true;

@@ -11,9 +11,7 @@
 namespace vpf::testing {
 namespace {
 
-size_t line_count(const std::string& text) {
-  return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
-}
+size_t line_count(const std::string& text) { return static_cast<size_t>(std::count(text.begin(), text.end(), '\n')); }
 
 std::string write_temp(const std::string& name, const std::string& content) {
   const auto file = std::filesystem::temp_directory_path() / ("vpf_cli_" + std::to_string(getpid()) + "_" + name);

@@ -30,8 +30,10 @@ TEST(DdsDomainIsolation, EachDomainGetsOnlyItsOwnSim) {
   }
   ASSERT_EQ(sim_a.wait(std::chrono::seconds(30)), 0) << sim_a.stderr_text();
   ASSERT_EQ(sim_b.wait(std::chrono::seconds(30)), 0) << sim_b.stderr_text();
-  while (observations_a.take_each([&](const auto&) { ++count_a; }, std::chrono::milliseconds(100))) {}
-  while (observations_b.take_each([&](const auto&) { ++count_b; }, std::chrono::milliseconds(100))) {}
+  while (observations_a.take_each([&](const auto&) { ++count_a; }, std::chrono::milliseconds(100))) {
+  }
+  while (observations_b.take_each([&](const auto&) { ++count_b; }, std::chrono::milliseconds(100))) {
+  }
   ASSERT_EQ(eps_a.size(), 2u);
   ASSERT_EQ(eps_b.size(), 2u);
   for (const auto& e : eps_a) EXPECT_EQ(e.data.path_name(), "test");

@@ -24,8 +24,8 @@ const std::string& security_dir() {
   static const std::string dir = [] {
     const std::string d = ::testing::TempDir() + "vpf_security_" + std::to_string(getpid());
     const std::string script = std::string(VPF_SOURCE_DIR) + "/robot_gateway/security/make_dds_security.sh";
-    const std::string command = "bash " + script + " " + d + "/robot > /dev/null && bash " + script + " " + d +
-                                "/rogue rogue > /dev/null";
+    const std::string command =
+        "bash " + script + " " + d + "/robot > /dev/null && bash " + script + " " + d + "/rogue rogue > /dev/null";
     if (std::system(command.c_str()) != 0) ADD_FAILURE() << "make_dds_security.sh failed";
     return d;
   }();
@@ -40,9 +40,9 @@ DdsOptions participant_options(uint32_t domain, const std::string& ca, const std
 }
 
 ChildProcess secured_env(uint32_t domain) {
-  return ChildProcess("vpf-sim", {"--mode", "env", "--path", "test", "--domain", std::to_string(domain),
-                                  "--dds-profiles", security_dir() + "/robot/vpf_secure_profiles.xml",
-                                  "--dds-profile", "vpf_secure_gateway"});
+  return ChildProcess("vpf-sim",
+                      {"--mode", "env", "--path", "test", "--domain", std::to_string(domain), "--dds-profiles",
+                       security_dir() + "/robot/vpf_secure_profiles.xml", "--dds-profile", "vpf_secure_gateway"});
 }
 
 // Resets env 0 and answers its first observation; true if a step result came back.
@@ -107,9 +107,9 @@ double gateway_motion_mm(uint32_t domain, int port, const std::string& ca, const
   const std::string config =
       write_gateway_config("secure_" + std::to_string(domain), port,
                            "camera:\n  source: " + write_camera_image() + "\nenv:\n  move_to_start: false\n");
-  auto gateway = start_gateway(config, domain, gateway_temp_file("secure.json"),
-                               {"--dds-profiles", security_dir() + "/robot/vpf_secure_profiles.xml",
-                                "--dds-profile", "vpf_secure_gateway"});
+  auto gateway = start_gateway(
+      config, domain, gateway_temp_file("secure.json"),
+      {"--dds-profiles", security_dir() + "/robot/vpf_secure_profiles.xml", "--dds-profile", "vpf_secure_gateway"});
   EmulatorThread emulator(emulator_for(port), 1'000'000);
   {
     Participant who(participant_options(domain, ca, profile));

@@ -76,8 +76,9 @@ TEST(DemoSmoke, EveryStageRunsAndLeavesTheRunFolder) {
 TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   const fs::path out = temp_dir("seeds");
   std::string err, stdout_text;
-  ASSERT_EQ(run_to_end("vpf", {"demo", "--out", out.string(), "--profile", "smoke", "--seeds", "2", "--realism",
-                               "kr6-rsi", "--precision", "bf16", "--recipe", "general", "--domain", "177"},
+  ASSERT_EQ(run_to_end("vpf",
+                       {"demo", "--out", out.string(), "--profile", "smoke", "--seeds", "2", "--realism", "kr6-rsi",
+                        "--precision", "bf16", "--recipe", "general", "--domain", "177"},
                        &err, &stdout_text, std::chrono::seconds(300)),
             0)
       << err << stdout_text;
@@ -114,8 +115,9 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
 TEST(DemoSmoke, FirstSeedRunsThatSeedAndTagsItsFiles) {
   const fs::path out = temp_dir("first_seed");
   std::string err, stdout_text;
-  ASSERT_EQ(run_to_end("vpf", {"demo", "--out", out.string(), "--profile", "smoke", "--first-seed", "3", "--skip-ppo",
-                               "--domain", "179"},
+  ASSERT_EQ(run_to_end("vpf",
+                       {"demo", "--out", out.string(), "--profile", "smoke", "--first-seed", "3", "--skip-ppo",
+                        "--domain", "179"},
                        &err, &stdout_text, std::chrono::seconds(240)),
             0)
       << err << stdout_text;
@@ -149,8 +151,8 @@ TEST(DemoSmoke, CtrlCStopsTheStageAndSaysWhichAndWhere) {
 TEST(DemoSmoke, RefusedPpoArgsStopTheDemoInThePreflight) {
   const fs::path out = temp_dir("ppoargs");
   std::string err, stdout_text;
-  EXPECT_EQ(run_to_end("vpf-demo", {"--out", out.string(), "--profile", "smoke", "--domain", "178", "--ppo-args",
-                                    "--noise-m -0.5"},
+  EXPECT_EQ(run_to_end("vpf-demo",
+                       {"--out", out.string(), "--profile", "smoke", "--domain", "178", "--ppo-args", "--noise-m -0.5"},
                        &err, &stdout_text, std::chrono::seconds(60)),
             1);
   EXPECT_NE(err.find("--noise-m"), std::string::npos) << err;

@@ -130,8 +130,19 @@ std::string EmulatedHosts::address(size_t host) const { return "10.231.0." + std
 // its own in which the host's folder is bind-mounted over /dev/shm; then exec, so that the
 // pid the test holds (and signals) is the program's.
 std::vector<std::string> EmulatedHosts::command_prefix(size_t host) const {
-  return {"netns",  "exec", hosts_.at(host), kUnshare, "--mount", "--propagation", "private", "/bin/sh", "-c",
-          "mount --bind \"$1\" /dev/shm && shift && exec \"$@\"", "vpf-host", shm_dirs_.at(host), "/usr/bin/env",
+  return {"netns",
+          "exec",
+          hosts_.at(host),
+          kUnshare,
+          "--mount",
+          "--propagation",
+          "private",
+          "/bin/sh",
+          "-c",
+          "mount --bind \"$1\" /dev/shm && shift && exec \"$@\"",
+          "vpf-host",
+          shm_dirs_.at(host),
+          "/usr/bin/env",
           "VPF_DDS_PROFILE=vpf_network"};
 }
 
@@ -160,7 +171,8 @@ void EmulatedHosts::set_link_up(size_t host, bool up) const {
 
 void EmulatedHosts::block_multicast(size_t host) const {
   // Without the route alone Fast DDS still sends it: it picks the interface itself.
-  if (!fs::exists(kNft)) throw std::runtime_error("emulated hosts: blocking multicast needs nftables (apt-get install nftables)");
+  if (!fs::exists(kNft))
+    throw std::runtime_error("emulated hosts: blocking multicast needs nftables (apt-get install nftables)");
   shell(std::string(kIp) + " -n " + hosts_.at(host) + " route del 224.0.0.0/4 dev eth0");
   const std::string in_host = std::string(kIp) + " netns exec " + hosts_.at(host) + " " + kNft + " ";
   shell(in_host + "add table inet vpf_multicast");
@@ -169,7 +181,8 @@ void EmulatedHosts::block_multicast(size_t host) const {
 }
 
 void EmulatedHosts::drop_received_percent(size_t host, int percent) const {
-  if (!fs::exists(kNft)) throw std::runtime_error("emulated hosts: packet loss needs nftables (apt-get install nftables)");
+  if (!fs::exists(kNft))
+    throw std::runtime_error("emulated hosts: packet loss needs nftables (apt-get install nftables)");
   const std::string in_host = std::string(kIp) + " netns exec " + hosts_.at(host) + " " + kNft + " ";
   shell_quietly(in_host + "delete table inet vpf_loss");
   if (percent <= 0) return;

@@ -81,8 +81,7 @@ class ScriptedBackend : public env::EnvBackend {
 class ServedEnv {
  public:
   ServedEnv(std::uint32_t domain, ScriptedBackend& backend)
-      : participant_(test_dds(domain)), server_(options(), participant_, backend),
-        thread_([this] {
+      : participant_(test_dds(domain)), server_(options(), participant_, backend), thread_([this] {
           while (!stop_ && !server_.closed()) server_.poll();
         }) {}
   ~ServedEnv() {
@@ -111,8 +110,14 @@ class ServedEnv {
 // The trainer's side of the protocol.
 struct Driver {
   explicit Driver(std::uint32_t domain)
-      : participant(test_dds(domain)), commands(participant), actions(participant), observations(participant),
-        results(participant), path_states(participant), episodes(participant), env_info(participant) {
+      : participant(test_dds(domain)),
+        commands(participant),
+        actions(participant),
+        observations(participant),
+        results(participant),
+        path_states(participant),
+        episodes(participant),
+        env_info(participant) {
     EXPECT_TRUE(commands.wait_for_readers(1, std::chrono::seconds(10)));
     EXPECT_TRUE(actions.wait_for_readers(1, std::chrono::seconds(10)));
     EXPECT_TRUE(env_info.wait_for_writers(1, std::chrono::seconds(10)));

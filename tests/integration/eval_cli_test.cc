@@ -109,8 +109,9 @@ TEST_F(EvalCli, ExpertFollowsAStraightPathInBothDirections) {
   const std::string path = write_straight_path(dir);
   const fs::path json = dir / "expert.json";
   std::string err, out;
-  ASSERT_EQ(run_to_end("vpf", {"eval", "--expert", "--path", path, "--runs", "2", "--json", json.string(), "--plots",
-                               (dir / "plots").string(), "--domain", kOwnSimDomain},
+  ASSERT_EQ(run_to_end("vpf",
+                       {"eval", "--expert", "--path", path, "--runs", "2", "--json", json.string(), "--plots",
+                        (dir / "plots").string(), "--domain", kOwnSimDomain},
                        &err, &out),
             0)
       << err;
@@ -137,8 +138,9 @@ TEST_F(EvalCli, TinyCheckpointRunsClosedLoopAndComparesWithTheExpert) {
   const std::string path = write_short_path(dir);
   const fs::path policy_json = dir / "sl1.json", expert_json = dir / "expert.json";
   std::string err, out;
-  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json",
-                                    policy_json.string(), "--domain", kOwnSimDomain},
+  ASSERT_EQ(run_to_end("vpf-eval",
+                       {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json", policy_json.string(),
+                        "--domain", kOwnSimDomain},
                        &err, &out),
             0)
       << err;
@@ -148,15 +150,16 @@ TEST_F(EvalCli, TinyCheckpointRunsClosedLoopAndComparesWithTheExpert) {
   EXPECT_NE(text.find("\"policy\": \"" + *checkpoint_ + "\""), std::string::npos) << text;
   EXPECT_NE(text.find("\"summary\""), std::string::npos) << text;
 
-  ASSERT_EQ(run_to_end("vpf-eval", {"--expert", "--path", path, "--runs", "2", "--json", expert_json.string(),
-                                    "--domain", kOwnSimDomain},
-                       &err),
-            0)
+  ASSERT_EQ(
+      run_to_end("vpf-eval",
+                 {"--expert", "--path", path, "--runs", "2", "--json", expert_json.string(), "--domain", kOwnSimDomain},
+                 &err),
+      0)
       << err;
-  ASSERT_EQ(run_to_end("vpf", {"eval", "--compare", policy_json.string(), expert_json.string(), "--names",
-                               "SL-1,Expert"},
-                       &err, &out),
-            0)
+  ASSERT_EQ(
+      run_to_end("vpf", {"eval", "--compare", policy_json.string(), expert_json.string(), "--names", "SL-1,Expert"},
+                 &err, &out),
+      0)
       << err;
   EXPECT_NE(out.find("SL-1"), std::string::npos) << out;
   EXPECT_NE(out.find("Expert"), std::string::npos) << out;
@@ -180,17 +183,18 @@ TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheNumbersOfEvalsOwnSim) {
   ChildProcess env("vpf-sim", {"--mode", "env", "--env-id", "3", "--path", path, "--domain", "171", "--quiet"});
   const fs::path over_dds = dir / "env.json", local = dir / "local.json";
   std::string err, out;
-  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "3", "--domain", "171", "--path", path,
-                                    "--runs", "2", "--json", over_dds.string(), "--plots", (dir / "plots").string(),
-                                    "--close-env"},
+  ASSERT_EQ(run_to_end("vpf-eval",
+                       {"--policy", *checkpoint_, "--drive-env", "3", "--domain", "171", "--path", path, "--runs", "2",
+                        "--json", over_dds.string(), "--plots", (dir / "plots").string(), "--close-env"},
                        &err, &out, std::chrono::seconds(90)),
             0)
       << err;
   EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << "--close-env ends the env\n" << env.stderr_text();
-  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json", local.string(),
-                                    "--domain", "171"},
-                       &err),
-            0)
+  ASSERT_EQ(
+      run_to_end("vpf-eval",
+                 {"--policy", *checkpoint_, "--path", path, "--runs", "2", "--json", local.string(), "--domain", "171"},
+                 &err),
+      0)
       << err;
   const std::string remote_text = read_text(over_dds), local_text = read_text(local);
   // Same world, same seeds, same policy: the env's Eq. 10 distances are those of eval's own sim.
@@ -201,7 +205,8 @@ TEST_F(EvalCli, DrivingAnEnvOverDdsGivesTheNumbersOfEvalsOwnSim) {
   for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(remote_mm[i], local_mm[i], 1e-6) << "run " << i;
   EXPECT_EQ(numbers_after(remote_text, "steps"), numbers_after(local_text, "steps"));
   EXPECT_EQ(strings_after(remote_text, "end_reason"), strings_after(local_text, "end_reason"));
-  const std::vector<double> remote_s = numbers_after(remote_text, "duration_s"), local_s = numbers_after(local_text, "duration_s");
+  const std::vector<double> remote_s = numbers_after(remote_text, "duration_s"),
+                            local_s = numbers_after(local_text, "duration_s");
   ASSERT_GE(remote_s.size(), 2u);
   for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(remote_s[i], local_s[i], 1e-6) << "run " << i;
   EXPECT_EQ(strings_after(remote_text, "env"), std::vector<std::string>{"env 3 on DDS domain 171"});
@@ -240,8 +245,9 @@ TEST_F(EvalCli, ACheckpointDrivesTheRobotGateway) {
   EmulatorThread emulator(emulator_for(port), 15000);
   const fs::path json = dir / "robot.json";
   std::string err, out;
-  const int code = run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "0", "--domain", "173", "--path",
-                                           path.string(), "--runs", "2", "--max-steps", "4", "--json", json.string()},
+  const int code = run_to_end("vpf-eval",
+                              {"--policy", *checkpoint_, "--drive-env", "0", "--domain", "173", "--path", path.string(),
+                               "--runs", "2", "--max-steps", "4", "--json", json.string()},
                               &err, &out, std::chrono::seconds(60));
   emulator.stop();
   emulator.join();
@@ -260,8 +266,9 @@ TEST_F(EvalCli, ACheckpointDrivesTheRobotGateway) {
 
 TEST_F(EvalCli, DrivingAnEnvThatIsNotThereIsOneClearError) {
   std::string err;
-  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--drive-env", "9", "--domain", "172", "--env-wait", "2",
-                                    "--runs", "1", "--quiet"},
+  EXPECT_EQ(run_to_end("vpf-eval",
+                       {"--policy", *checkpoint_, "--drive-env", "9", "--domain", "172", "--env-wait", "2", "--runs",
+                        "1", "--quiet"},
                        &err),
             1);
   EXPECT_NE(err.find("--drive-env 9"), std::string::npos) << err;
@@ -293,7 +300,8 @@ TEST_F(EvalCli, BadCheckpointPathOrImageExitOneNamingTheFile) {
   expect_one_error_naming({"--expert", "--path", missing_path}, missing_path);
   const fs::path garbage_png = dir / "bench.png";
   std::ofstream(garbage_png) << "not a png";
-  expect_one_error_naming({"--expert", "--path", path, "--workbench-image", garbage_png.string()}, garbage_png.string());
+  expect_one_error_naming({"--expert", "--path", path, "--workbench-image", garbage_png.string()},
+                          garbage_png.string());
   const std::string missing_png = (dir / "missing.png").string();
   expect_one_error_naming({"--expert", "--path", path, "--workbench-image", missing_png}, missing_png);
   const std::string missing_json = (dir / "missing.json").string();
@@ -304,8 +312,9 @@ TEST_F(EvalCli, BadCheckpointPathOrImageExitOneNamingTheFile) {
 TEST_F(EvalCli, ActionFrameMismatchIsRefused) {
   const fs::path dir = temp_dir("frame");
   std::string err;
-  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", *checkpoint_, "--path", write_straight_path(dir), "--heading", "fixed",
-                                    "--action-frame", "workbench", "--domain", kOwnSimDomain},
+  EXPECT_EQ(run_to_end("vpf-eval",
+                       {"--policy", *checkpoint_, "--path", write_straight_path(dir), "--heading", "fixed",
+                        "--action-frame", "workbench", "--domain", kOwnSimDomain},
                        &err),
             1);
   EXPECT_NE(err.find(*checkpoint_), std::string::npos) << err;

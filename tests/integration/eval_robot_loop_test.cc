@@ -76,9 +76,9 @@ const std::string& checkpoint() {
     if (fs::exists(ckpt)) return ckpt.string();
     fs::create_directories(dir);
     const std::string path = write_bend_path(dir);
-    ChildProcess trainer("vpf-train", {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at",
-                                       "0", "--threads", "2", "--precision", "bf16", "--out", (dir / "sl").string(),
-                                       "--quiet"});
+    ChildProcess trainer(
+        "vpf-train", {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at", "0", "--threads",
+                      "2", "--precision", "bf16", "--out", (dir / "sl").string(), "--quiet"});
     ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
                                  "--corrective", "3", "--domain", "180", "--quiet"});
     EXPECT_EQ(sim.wait(std::chrono::seconds(120)), 0) << sim.stderr_text();
@@ -89,7 +89,8 @@ const std::string& checkpoint() {
 }
 
 // A gateway whose pictures come over DDS, its RSI port and domain, and extra env lines.
-std::string dds_camera_config(const std::string& name, int port, const std::string& path, const std::string& env_extra) {
+std::string dds_camera_config(const std::string& name, int port, const std::string& path,
+                              const std::string& env_extra) {
   return write_gateway_config(name, port,
                               "camera:\n  source: dds\n  frame_timeout_s: 0.5\nenv:\n  path: " + path +
                                   "\n  workbench_origin_mm: [500, 0]\n  step_timeout_s: 5\n" + env_extra);
@@ -113,8 +114,9 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   const std::string path = write_bend_path(dir);
   std::string err, out;
   const fs::path sim_json = dir / "sim.json";
-  ASSERT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "2", "--json", sim_json.string(),
-                                    "--quiet", "--domain", "180"},
+  ASSERT_EQ(run_to_end("vpf-eval",
+                       {"--policy", checkpoint(), "--path", path, "--runs", "2", "--json", sim_json.string(), "--quiet",
+                        "--domain", "180"},
                        &err, &out, std::chrono::seconds(60)),
             0)
       << err;
@@ -122,13 +124,14 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   ASSERT_EQ(sim_mm.size(), 2u);
 
   const int port = 49665;
-  auto gateway = start_gateway(dds_camera_config("loop", port, path, "  heading: follow\n"), 181,
-                               (dir / "gateway.json").string());
+  auto gateway =
+      start_gateway(dds_camera_config("loop", port, path, "  heading: follow\n"), 181, (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);
   ChildProcess camera("vpf-sim", {"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "181", "--quiet"});
   const fs::path robot_json = dir / "robot.json";
-  const int code = run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "181", "--path",
-                                           path, "--runs", "2", "--direction", "both", "--json", robot_json.string()},
+  const int code = run_to_end("vpf-eval",
+                              {"--policy", checkpoint(), "--drive-env", "0", "--domain", "181", "--path", path,
+                               "--runs", "2", "--direction", "both", "--json", robot_json.string()},
                               &err, &out, std::chrono::seconds(150));
   camera.signal(SIGTERM);
   EXPECT_EQ(camera.wait(std::chrono::seconds(10)), 0) << camera.stderr_text();
@@ -156,12 +159,12 @@ TEST_F(RobotLoop, ACameraThatStopsBrakesTheArmAndIsOneClearError) {
   const fs::path dir = temp_dir("camera_stop");
   const std::string path = write_bend_path(dir);
   const int port = 49666;
-  auto gateway = start_gateway(dds_camera_config("stop", port, path, "  heading: follow\n"), 182,
-                               (dir / "gateway.json").string());
+  auto gateway =
+      start_gateway(dds_camera_config("stop", port, path, "  heading: follow\n"), 182, (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);
   auto camera = std::make_unique<ChildProcess>(
-      "vpf-sim", std::vector<std::string>{"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "182",
-                                          "--quiet"});
+      "vpf-sim",
+      std::vector<std::string>{"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "182", "--quiet"});
   ChildProcess eval("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "182", "--path", path,
                                  "--runs", "1", "--direction", "+x", "--env-wait", "20", "--quiet"});
   // The camera dies once the arm has moved a few steps along the path.
@@ -193,8 +196,9 @@ TEST_F(RobotLoop, ACameraThatStopsBrakesTheArmAndIsOneClearError) {
   auto gateway2 = start_gateway(dds_camera_config("stop2", port, path, "  heading: follow\n"), 182,
                                 (dir / "gateway2.json").string());
   EmulatorThread emulator2(emulator_for(port), 60000);
-  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "182", "--path", path,
-                                    "--runs", "1", "--direction", "+x", "--env-wait", "20", "--quiet"},
+  EXPECT_EQ(run_to_end("vpf-eval",
+                       {"--policy", checkpoint(), "--drive-env", "0", "--domain", "182", "--path", path, "--runs", "1",
+                        "--direction", "+x", "--env-wait", "20", "--quiet"},
                        &none_err, nullptr, std::chrono::seconds(60)),
             1);
   EXPECT_NE(none_err.find("before its first observation"), std::string::npos) << none_err;
@@ -213,8 +217,9 @@ TEST_F(RobotLoop, ACheckpointOfOtherConventionsIsRefusedByEvalAndByTheGateway) {
   auto gateway = start_gateway(dds_camera_config("conventions", port, path, ""), 183, (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);
   std::string err;
-  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--drive-env", "0", "--domain", "183", "--path", path,
-                                    "--runs", "1", "--quiet"},
+  EXPECT_EQ(run_to_end("vpf-eval",
+                       {"--policy", checkpoint(), "--drive-env", "0", "--domain", "183", "--path", path, "--runs", "1",
+                        "--quiet"},
                        &err, nullptr, std::chrono::seconds(60)),
             1);
   EXPECT_NE(err.find(checkpoint()), std::string::npos) << err;
@@ -236,7 +241,8 @@ TEST_F(RobotLoop, ACheckpointOfOtherConventionsIsRefusedByEvalAndByTheGateway) {
     commands.write(reset);
     std::string refused;
     for (int i = 0; i < 100 && refused.empty(); ++i)
-      infos.take_each([&](const Sample<msg::EnvInfo>& s) { refused = s.data.refused(); }, std::chrono::milliseconds(50));
+      infos.take_each([&](const Sample<msg::EnvInfo>& s) { refused = s.data.refused(); },
+                      std::chrono::milliseconds(50));
     EXPECT_NE(refused.find("heading follow (policy) vs fixed (env)"), std::string::npos) << refused;
   }
   gateway->signal(SIGTERM);
@@ -248,8 +254,9 @@ TEST_F(RobotLoop, ACheckpointOfOtherConventionsIsRefusedByEvalAndByTheGateway) {
   EXPECT_EQ(summary_value(summary, "episodes"), 0) << summary;
 
   // Eval's own sim under other conventions is refused the same way.
-  EXPECT_EQ(run_to_end("vpf-eval", {"--policy", checkpoint(), "--path", path, "--runs", "1", "--camera-footprint",
-                                    "0.12", "--quiet", "--domain", "180"},
+  EXPECT_EQ(run_to_end("vpf-eval",
+                       {"--policy", checkpoint(), "--path", path, "--runs", "1", "--camera-footprint", "0.12",
+                        "--quiet", "--domain", "180"},
                        &err, nullptr, std::chrono::seconds(60)),
             1);
   EXPECT_NE(err.find("camera footprint 96 mm (policy) vs 120 mm (env)"), std::string::npos) << err;

@@ -43,20 +43,20 @@ TEST(FoxgloveBridge, AFoxgloveClientReceivesTheLiveCameraTransformAndVpfTopicsDe
   const std::string client_script = mcap::prepare_checker();
   ASSERT_FALSE(client_script.empty());
   const std::string script = std::filesystem::path(client_script).parent_path() / "check_bridge.mjs";
-  ChildProcess bridge("vpf-bridge", {"--port", "0", "--address", "127.0.0.1", "--domain", "225",
-                                     "--status-interval", "0"});
+  ChildProcess bridge("vpf-bridge",
+                      {"--port", "0", "--address", "127.0.0.1", "--domain", "225", "--status-interval", "0"});
   const int port = served_port(bridge);
   ASSERT_GT(port, 0) << bridge.stderr_text();
-  ChildProcess client(node_program(), {script, "ws://127.0.0.1:" + std::to_string(port), "--topic",
-                                       "foxglove/env0/camera", "--topic", "foxglove/env0/tf", "--topic",
-                                       "vpf/action", "--count", "40", "--timeout-s", "60"});
+  ChildProcess client(node_program(),
+                      {script, "ws://127.0.0.1:" + std::to_string(port), "--topic", "foxglove/env0/camera", "--topic",
+                       "foxglove/env0/tf", "--topic", "vpf/action", "--count", "40", "--timeout-s", "60"});
   ASSERT_TRUE(client.wait_for_stdout("server vpf bridge, subprotocol foxglove.websocket.v1", std::chrono::seconds(20)))
       << client.stdout_text() << client.stderr_text();
   // Several episodes at a modest rate: the camera channels are advertised at the first
   // observation, and the client subscribes a moment later.
-  ASSERT_EQ(run_to_end("vpf-sim", {"--path", "test", "--episodes", "3", "--rate-hz", "200", "--domain", "225",
-                                   "--quiet"}),
-            0);
+  ASSERT_EQ(
+      run_to_end("vpf-sim", {"--path", "test", "--episodes", "3", "--rate-hz", "200", "--domain", "225", "--quiet"}),
+      0);
   ASSERT_EQ(client.wait(std::chrono::seconds(30)), 0) << client.stdout_text() << client.stderr_text();
   const std::string out = client.stdout_text();
   EXPECT_NE(out.find("topic foxglove/env0/camera schema foxglove::RawImage"), std::string::npos) << out;
@@ -85,25 +85,23 @@ TEST(FoxgloveBridge, BadClientsGetClearErrorsAndABusyPortIsOneErrorLine) {
   const std::string client_script = mcap::prepare_checker();
   ASSERT_FALSE(client_script.empty());
   const std::string script = std::filesystem::path(client_script).parent_path() / "check_bridge.mjs";
-  ChildProcess bridge("vpf-bridge", {"--port", "0", "--address", "127.0.0.1", "--domain", "226",
-                                     "--status-interval", "0"});
+  ChildProcess bridge("vpf-bridge",
+                      {"--port", "0", "--address", "127.0.0.1", "--domain", "226", "--status-interval", "0"});
   const int port = served_port(bridge);
   ASSERT_GT(port, 0) << bridge.stderr_text();
   // Refused without the subprotocol; not JSON, an unknown channel, a malformed subscribe
   // and an unsupported op each get a status; the connection survives them all.
   std::string err, out;
-  ASSERT_EQ(run_to_end(node_program(), {script, "ws://127.0.0.1:" + std::to_string(port), "--probe-errors"}, &err,
-                       &out),
-            0)
+  ASSERT_EQ(
+      run_to_end(node_program(), {script, "ws://127.0.0.1:" + std::to_string(port), "--probe-errors"}, &err, &out), 0)
       << out << err;
   EXPECT_NE(out.find("without the subprotocol: HTTP 400"), std::string::npos) << out;
   EXPECT_NE(out.find("no channel 999999"), std::string::npos) << out;
   EXPECT_TRUE(bridge.running()) << bridge.stderr_text();
 
   // A second bridge on the same port: one clear line, exit 1.
-  EXPECT_EQ(run_to_end("vpf-bridge", {"--port", std::to_string(port), "--address", "127.0.0.1", "--domain", "226"},
-                       &err),
-            1);
+  EXPECT_EQ(
+      run_to_end("vpf-bridge", {"--port", std::to_string(port), "--address", "127.0.0.1", "--domain", "226"}, &err), 1);
   EXPECT_NE(err.find("cannot serve WebSocket clients at 127.0.0.1:" + std::to_string(port)), std::string::npos) << err;
   EXPECT_EQ(run_to_end("vpf-bridge", {"--port", "70000"}, &err), 2);
   EXPECT_NE(err.find("--port"), std::string::npos) << err;

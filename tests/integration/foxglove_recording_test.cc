@@ -62,7 +62,8 @@ TEST(FoxgloveRecording, EveryObservationIsACameraImageAndATcpTransformThatFoxglo
                                       "' --first-json foxglove/env0/camera --first-json foxglove/env0/tf");
   ASSERT_EQ(check.exit_code, 0) << check.output;
   EXPECT_NE(check.output.find("channel foxglove/env0/camera schema foxglove::RawImage: 145 messages decoded"),
-            std::string::npos) << check.output;
+            std::string::npos)
+      << check.output;
 
   recorder::ObservationDecoder decoder;
   const msg::Observation* first = decoder.decode(observations[0].data(), observations[0].size());
@@ -99,7 +100,8 @@ TEST(FoxgloveRecording, NoFoxgloveKeepsOnlyTheVpfTopicsAndReplaySkipsTheViewsQui
   record_one_test_path_episode(with_views, "224", {"--topics", "vpf/observation"});
   std::string err;
   ASSERT_EQ(run_to_end("vpf-replay", {with_views, "--max-speed", "--domain", "224", "--wait-subscribers", "0"}, &err),
-            0) << err;
+            0)
+      << err;
   EXPECT_EQ(err.find("skipping channel"), std::string::npos) << err;
 
   std::string out;

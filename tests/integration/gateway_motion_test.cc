@@ -6,9 +6,9 @@
 // step as vpf sim turns its camera. DDS domains 150-155, 157, 158.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
-#include <cmath>
 
 #include "tests/integration/gateway_test_support.h"
 
@@ -74,7 +74,8 @@ TEST(GatewayMotion, ActionsMoveTheTcpByWhatTheyAskWithinTheSpeedLimit) {
   // vpf/robot_state carries the pose RSI reports. This reader never took a sample while
   // the robot moved, so it holds the oldest ones: the stream waited for it, the episode did not.
   std::vector<Sample<msg::RobotState>> states;
-  collect(robot_states, states, [] { return false; }, std::chrono::milliseconds(500));
+  collect(
+      robot_states, states, [] { return false; }, std::chrono::milliseconds(500));
   ASSERT_GT(states.size(), 100u);
   for (size_t i = 1; i < states.size(); ++i) {
     EXPECT_GE(states[i].data.tcp().x_m(), states[i - 1].data.tcp().x_m() - 1e-9);
@@ -109,9 +110,8 @@ TEST(GatewayMotion, CameraFrameActionsAreTurnedByTheToolAngle) {
 
 TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
   const int port = 49658;
-  auto gateway = start_gateway(
-      write_gateway_config("follow", port, camera_section() + "env:\n  heading: follow\n"), 157,
-      gateway_temp_file("follow.json"));
+  auto gateway = start_gateway(write_gateway_config("follow", port, camera_section() + "env:\n  heading: follow\n"),
+                               157, gateway_temp_file("follow.json"));
   gateway::EmulatorConfig ec = emulator_for(port);  // A = 0: image up = +x
   EmulatorThread emulator(ec, 2500);
   Participant trainer(test_dds(157));
@@ -155,9 +155,10 @@ TEST(GatewayMotion, WorkspaceBoxStopsTheTcpAtItsWall) {
 
 TEST(GatewayMotion, WatchdogBringsTheTcpToRestWhenActionsStop) {
   const int port = 49653;
-  auto gateway = start_gateway(
-      write_gateway_config("watchdog", port, camera_section() + "limits:\n  watchdog_s: 0.2\nenv:\n  step_timeout_s: 30\n"),
-      153, gateway_temp_file("watchdog.json"));
+  auto gateway =
+      start_gateway(write_gateway_config("watchdog", port,
+                                         camera_section() + "limits:\n  watchdog_s: 0.2\nenv:\n  step_timeout_s: 30\n"),
+                    153, gateway_temp_file("watchdog.json"));
   EmulatorThread emulator(emulator_for(port), 100000);
   Participant trainer(test_dds(153));
   EnvDriver driver(trainer);
@@ -180,7 +181,9 @@ TEST(GatewayMotion, ShutdownBringsTheTcpToRestBeforeExiting) {
   const int port = 49654;
   const std::string summary = gateway_temp_file("shutdown.json");
   auto gateway = start_gateway(
-      write_gateway_config("shutdown", port, camera_section() + "limits:\n  watchdog_s: 5\n  max_accel_m_s2: 1.0\nenv:\n  step_timeout_s: 30\n"),
+      write_gateway_config(
+          "shutdown", port,
+          camera_section() + "limits:\n  watchdog_s: 5\n  max_accel_m_s2: 1.0\nenv:\n  step_timeout_s: 30\n"),
       154, summary);
   gateway::EmulatorConfig ec = emulator_for(port);
   ec.timeout_cycles = 25;  // after the gateway exits the emulator stops like RSI does
@@ -206,7 +209,7 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   auto gateway = start_gateway(write_gateway_config("fuzz", port, camera_section()), 155, summary);
   gateway::EmulatorConfig ec = emulator_for(port);
   ec.fuzz = true;
-  ec.fuzz_every = 2;  // a malformed datagram before every second valid one
+  ec.fuzz_every = 2;                    // a malformed datagram before every second valid one
   EmulatorThread emulator(ec, 100000);  // stopped once the last step has settled
   Participant trainer(test_dds(155));
   EnvDriver driver(trainer);
@@ -222,7 +225,8 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   const std::string json = read_text(summary);
   EXPECT_GE(stats.fuzz_sent, 300u);  // 10 steps take ~1.5 s or more: >= 375 cycles, a fuzz every second
   EXPECT_NEAR(static_cast<double>(stats.fuzz_sent), static_cast<double>(stats.cycles) / 2.0, 1.0);
-  EXPECT_EQ(summary_value(json, "dropped.malformed") + summary_value(json, "dropped.oversized"), stats.fuzz_sent) << json;
+  EXPECT_EQ(summary_value(json, "dropped.malformed") + summary_value(json, "dropped.oversized"), stats.fuzz_sent)
+      << json;
   EXPECT_EQ(summary_value(json, "answered"), stats.cycles) << json;
   EXPECT_GE(stats.replies, stats.cycles * 95 / 100);  // shared CI cores may delay a few replies
   EXPECT_EQ(stats.wrong_ipoc, 0u);
@@ -230,7 +234,10 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   EXPECT_LE(stats.max_abs_correction_mm, 0.25 * kCycleS * 1e3 + 1e-9);
   // A late reply's correction is never applied (RSI), and each carries at most 1 mm.
   const double lost_mm = 1.0 * static_cast<double>(stats.late);
-  EXPECT_NEAR(emulator.tcp().x_mm, 700.0, 0.6 + lost_mm) << "late " << stats.late << " stale " << stats.stale_replies << " cycles " << stats.cycles << " replies " << stats.replies << "\n" << json;
+  EXPECT_NEAR(emulator.tcp().x_mm, 700.0, 0.6 + lost_mm)
+      << "late " << stats.late << " stale " << stats.stale_replies << " cycles " << stats.cycles << " replies "
+      << stats.replies << "\n"
+      << json;
   EXPECT_NEAR(emulator.tcp().y_mm, -100.0, 0.6 + lost_mm);
 }
 
@@ -248,8 +255,8 @@ TEST(GatewayBuild, LinksWithoutLibtorch) {
 // filled its reader (256) and then blocked the trainer's reliable writer for every env.
 TEST(GatewayMotion, ActionsForOtherEnvsNeverBlockTheTrainer) {
   const int port = 49657;
-  auto gateway = start_gateway(write_gateway_config("drain", port, camera_section()), 158,
-                               gateway_temp_file("drain.json"));
+  auto gateway =
+      start_gateway(write_gateway_config("drain", port, camera_section()), 158, gateway_temp_file("drain.json"));
   EmulatorThread emulator(emulator_for(port), 100000);
   Participant trainer(test_dds(158));
   EnvDriver driver(trainer);

@@ -73,8 +73,8 @@ constexpr const char* kRsiOpen = "RSI on udp";
 inline std::unique_ptr<ChildProcess> start_gateway(const std::string& config, uint32_t domain,
                                                    const std::string& summary_json,
                                                    std::vector<std::string> extra = {}) {
-  std::vector<std::string> args = {"--config", config, "--domain", std::to_string(domain), "--quiet",
-                                   "--summary-json", summary_json};
+  std::vector<std::string> args = {"--config", config,           "--domain",  std::to_string(domain),
+                                   "--quiet",  "--summary-json", summary_json};
   args.insert(args.end(), extra.begin(), extra.end());
   auto gateway = std::make_unique<ChildProcess>("vpf-gateway", args);
   EXPECT_TRUE(gateway->wait_for_stderr(kRsiOpen, std::chrono::seconds(5))) << gateway->stderr_text();

@@ -17,8 +17,8 @@ TEST(GatewayTiming, TenThousandCyclesAnsweredOnTimeWhileDdsIsFlooded) {
   const std::string summary = gateway_temp_file("timing.json");
   auto gateway = start_gateway(write_gateway_config("timing", port, "  realtime_priority: 60\n"), domain, summary);
   // ~20 k observations/s (240 MB/s) through shared memory for longer than the 40 s below.
-  ChildProcess flood("vpf_bench_observation_delivery",
-                     {"--role", "pair", "--profile", "stream", "--count", "2000000", "--domain", std::to_string(domain)});
+  ChildProcess flood("vpf_bench_observation_delivery", {"--role", "pair", "--profile", "stream", "--count", "2000000",
+                                                        "--domain", std::to_string(domain)});
   std::this_thread::sleep_for(std::chrono::seconds(1));
   ASSERT_TRUE(flood.running()) << flood.stderr_text();
 
@@ -27,7 +27,8 @@ TEST(GatewayTiming, TenThousandCyclesAnsweredOnTimeWhileDdsIsFlooded) {
   flood.signal(SIGKILL);
   gateway->signal(SIGTERM);
   ASSERT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
-  const bool realtime = gateway->stderr_text().find("SCHED_FIFO") == std::string::npos && stats.scheduling_warning.empty();
+  const bool realtime =
+      gateway->stderr_text().find("SCHED_FIFO") == std::string::npos && stats.scheduling_warning.empty();
   std::printf("10000 cycles: late %llu, p50 %.0f us, p99 %.0f us, max %.0f us (%s)\n",
               static_cast<unsigned long long>(stats.late), stats.latency_p50_us, stats.latency_p99_us,
               stats.latency_max_us, realtime ? "SCHED_FIFO" : "no real-time priority available");

@@ -44,9 +44,11 @@ TEST(NetworkFaults, LossAndAPartitionLoseNoReliableSample) {
   hosts.drop_received_percent(1, 5);  // the monitor's host loses 5 % of what it receives
   const std::string file = temp_file("faults.mcap");
   auto recorder = hosts.start(2, "vpf-record", {"-o", file, "--domain", "196", "--quiet"});
-  auto monitor = hosts.start(1, "vpf-monitor", {"--json", "--reliable", "--episodes", "1", "--duration", "90", "--domain", "196"});
+  auto monitor =
+      hosts.start(1, "vpf-monitor", {"--json", "--reliable", "--episodes", "1", "--duration", "90", "--domain", "196"});
   // 10 steps a second: the episode lasts 14.5 s, and the recorder's host is cut off for 10 s of it.
-  auto sim = hosts.start(0, "vpf-sim", {"--path", "test", "--rate-hz", "10", "--wait-subscribers", "2", "--domain", "196", "--quiet"});
+  auto sim = hosts.start(
+      0, "vpf-sim", {"--path", "test", "--rate-hz", "10", "--wait-subscribers", "2", "--domain", "196", "--quiet"});
   std::this_thread::sleep_for(seconds(4));  // discovery (~1-2 s), then the episode runs
   hosts.set_link_up(2, false);
   std::this_thread::sleep_for(seconds(10));
@@ -69,7 +71,6 @@ TEST(NetworkFaults, LossAndAPartitionLoseNoReliableSample) {
   fs::remove(file);
 }
 
-
 // What an env said of each episode it ended: "vpf sim [env K]: episode E ended (REASON) after
 // N steps: mean distance D mm, reward R (...)", by episode.
 struct EnvEpisode {
@@ -78,7 +79,8 @@ struct EnvEpisode {
 };
 std::map<int, EnvEpisode> episodes_in_env_log(const fs::path& log) {
   std::ifstream in(log);
-  const std::regex line(R"(episode ([0-9]+) ended \([a-z_]+\) after ([0-9]+) steps: mean distance ([-0-9.]+) mm, reward ([-0-9.]+))");
+  const std::regex line(
+      R"(episode ([0-9]+) ended \([a-z_]+\) after ([0-9]+) steps: mean distance ([-0-9.]+) mm, reward ([-0-9.]+))");
   std::map<int, EnvEpisode> episodes;
   for (std::string text; std::getline(in, text);) {
     std::smatch m;
@@ -100,13 +102,16 @@ TEST(NetworkFaults, PpoUnderPacketLossPairsEveryObservationWithItsOwnResult) {
   EmulatedHosts hosts(2);
   hosts.drop_received_percent(0, 5);  // both ways: the envs' host and the trainer's
   hosts.drop_received_percent(1, 5);
-  auto farm = hosts.start(0, "vpf-farm", {"--envs", "2", "--log-dir", (dir / "farm").string(), "--path", path,
-                                          "--max-steps", "20", "--off-track", "0.3", "--domain", "197"});
+  auto farm = hosts.start(0, "vpf-farm",
+                          {"--envs", "2", "--log-dir", (dir / "farm").string(), "--path", path, "--max-steps", "20",
+                           "--off-track", "0.3", "--domain", "197"});
   const fs::path out = dir / "ppo";
-  auto trainer = hosts.start(1, "vpf-train", {"ppo", "--init", checkpoint, "--env-ids", "0,1", "--epochs", "16",
-                                              "--buffer-size", "64", "--minibatch-size", "32", "--update-epochs", "1",
-                                              "--critic-epochs", "1", "--path", path, "--max-steps", "20", "--threads",
-                                              "2", "--domain", "197", "--out", out.string(), "--close-envs"});
+  auto trainer = hosts.start(1, "vpf-train",
+                             {"ppo",        "--init",          checkpoint, "--env-ids",        "0,1", "--epochs",
+                              "16",         "--buffer-size",   "64",       "--minibatch-size", "32",  "--update-epochs",
+                              "1",          "--critic-epochs", "1",        "--path",           path,  "--max-steps",
+                              "20",         "--threads",       "2",        "--domain",         "197", "--out",
+                              out.string(), "--close-envs"});
   ASSERT_EQ(trainer->wait(seconds(180)), 0) << trainer->stderr_text();
   ASSERT_EQ(farm->wait(seconds(30)), 0) << farm->stderr_text();
   EXPECT_GT(hosts.dropped_received(0) + hosts.dropped_received(1), 10u) << "the loss rules dropped nothing";

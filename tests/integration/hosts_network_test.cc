@@ -31,7 +31,9 @@ constexpr size_t kTestPathSteps = 145;  // one expert episode of the built-in te
 constexpr const char* kDiscoveryServer = "/usr/bin/fast-discovery-server";  // fastdds-tools
 
 enum class Discovery { multicast, servers };
-void PrintTo(Discovery d, std::ostream* out) { *out << (d == Discovery::multicast ? "multicast" : "discovery servers"); }
+void PrintTo(Discovery d, std::ostream* out) {
+  *out << (d == Discovery::multicast ? "multicast" : "discovery servers");
+}
 
 std::string discovery_name(const ::testing::TestParamInfo<Discovery>& info) {
   return info.param == Discovery::multicast ? "Multicast" : "DiscoveryServers";
@@ -78,7 +80,8 @@ TEST_P(SeveralHosts, SimMonitorAndRecorderOnThreeHostsEachSeeEveryObservation) {
   if (IsSkipped() || HasFatalFailure()) return;
   const std::string file = temp_file("three_hosts.mcap");
   auto recorder = start(2, "vpf-record", {"-o", file, "--domain", "187", "--quiet"});
-  auto monitor = start(1, "vpf-monitor", {"--json", "--reliable", "--episodes", "1", "--duration", "90", "--domain", "187"});
+  auto monitor =
+      start(1, "vpf-monitor", {"--json", "--reliable", "--episodes", "1", "--duration", "90", "--domain", "187"});
   std::this_thread::sleep_for(seconds(2));  // both have met the servers
   lose_first_server();
   // The sim waits until both observation readers are matched across the bridge.
@@ -125,8 +128,9 @@ TEST_P(SeveralHosts, ReplayOnOneHostFeedsSlTrainingOnAnother) {
   }
   const fs::path out = fs::path(temp_file("replay_hosts_run"));
   fs::remove_all(out);
-  auto trainer = start(1, "vpf-train", {"sl", "--domain", "187", "--episodes", "1", "--epochs", "1", "--threads", "2",
-                                        "--out", out.string(), "--wait-timeout", "60"});
+  auto trainer = start(1, "vpf-train",
+                       {"sl", "--domain", "187", "--episodes", "1", "--epochs", "1", "--threads", "2", "--out",
+                        out.string(), "--wait-timeout", "60"});
   std::this_thread::sleep_for(seconds(2));
   lose_first_server();
   auto replay = start(0, "vpf-replay", {file, "--max-speed", "--wait-subscribers", "1", "--domain", "187", "--quiet"});

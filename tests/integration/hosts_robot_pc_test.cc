@@ -38,13 +38,16 @@ TEST(RobotPcAcrossHosts, ALostNetworkBrakesTheArmAndTheTrainerDrivesAgainAfterTh
   EmulatedHosts hosts(2);  // 0: the robot PC, 1: the trainer's machine
   const int port = 49670;  // on the robot PC's own loopback
   const std::string summary = gateway_temp_file("hosts_robot_pc.json");
-  const std::string config = write_gateway_config(
-      "hosts_robot_pc", port,
-      "camera:\n  source: " + write_camera_image() + "\n  fps: 100\nlimits:\n  watchdog_s: 0.2\nenv:\n  step_timeout_s: 60\n");
-  auto gateway = hosts.start(0, "vpf-gateway", {"--config", config, "--domain", "210", "--quiet", "--summary-json", summary});
+  const std::string config =
+      write_gateway_config("hosts_robot_pc", port,
+                           "camera:\n  source: " + write_camera_image() +
+                               "\n  fps: 100\nlimits:\n  watchdog_s: 0.2\nenv:\n  step_timeout_s: 60\n");
+  auto gateway =
+      hosts.start(0, "vpf-gateway", {"--config", config, "--domain", "210", "--quiet", "--summary-json", summary});
   ASSERT_TRUE(gateway->wait_for_stderr(kRsiOpen, seconds(5))) << gateway->stderr_text();
-  auto controller = hosts.start(0, "vpf-rsi-emulator", {"--port", std::to_string(port), "--start", "500,0,800,0,90,0",
-                                                        "--seconds", "120", "--timeout-cycles", "100"});
+  auto controller = hosts.start(
+      0, "vpf-rsi-emulator",
+      {"--port", std::to_string(port), "--start", "500,0,800,0,90,0", "--seconds", "120", "--timeout-cycles", "100"});
   // Half a metre: 2 s at the default 0.25 m/s, ten times what the 0.2 s watchdog allows.
   auto trainer = hosts.start(1, VPF_TEST_ENV_DRIVER, {"--domain", "210", "--dx-m", "0.5", "--hold-s", "12"});
   ASSERT_TRUE(trainer->wait_for_stdout("action sent", seconds(60))) << trainer->stderr_text() << gateway->stderr_text();
@@ -65,7 +68,8 @@ TEST(RobotPcAcrossHosts, ALostNetworkBrakesTheArmAndTheTrainerDrivesAgainAfterTh
   ASSERT_EQ(gateway->wait(seconds(15)), 0) << gateway->stderr_text();
   EXPECT_EQ(controller->wait(seconds(15)), 0) << controller->stdout_text();  // its RSI timeout stop
   // The arm is where the trainer saw it after the heal: it never moved again.
-  EXPECT_NEAR(number_after(controller->stdout_text(), "TCP now X") * 1e-3, rest_x_m, 0.5e-3) << controller->stdout_text();
+  EXPECT_NEAR(number_after(controller->stdout_text(), "TCP now X") * 1e-3, rest_x_m, 0.5e-3)
+      << controller->stdout_text();
   EXPECT_NE(controller->stdout_text().find(" 0 wrong IPOC"), std::string::npos) << controller->stdout_text();
   const std::string json = read_text(summary);
   EXPECT_GE(summary_value(json, "watchdog_stops"), 1) << json;
@@ -79,8 +83,8 @@ TEST(RecorderAcrossHosts, AKilledRemoteRecorderIsRecoveredUpToTheLastFlush) {
   const std::string cut = temp_file("hosts_killed.mcap"), fixed = temp_file("hosts_recovered.mcap");
   auto recorder = hosts.start(1, "vpf-record", {"-o", cut, "--domain", "211", "--flush-interval", "0.5", "--quiet"});
   // Unpaced, for longer than the recorder lives; from the first observation, once it is matched.
-  auto sim = hosts.start(0, "vpf-sim", {"--path", "train", "--episodes", "200", "--wait-subscribers", "1", "--domain",
-                                        "211", "--quiet"});
+  auto sim = hosts.start(
+      0, "vpf-sim", {"--path", "train", "--episodes", "200", "--wait-subscribers", "1", "--domain", "211", "--quiet"});
   std::this_thread::sleep_for(seconds(6));
   const uint64_t killed_at_ns = static_cast<uint64_t>(wall_clock_ns());
   recorder->signal(SIGKILL);

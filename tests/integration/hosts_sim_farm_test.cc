@@ -71,23 +71,48 @@ TEST(SimFarm, PpoTrainsFromFarmsOnTwoHosts) {
   EmulatedHosts hosts(3);
   const std::vector<std::string> world = {"--path", path, "--max-steps", "20", "--off-track", "0.3", "--domain", "192"};
   auto farm_args = [&](const std::string& envs, const std::string& first) {
-    std::vector<std::string> args = {"--envs", envs, "--first-env-id", first, "--log-dir", (dir / ("farm" + first)).string()};
+    std::vector<std::string> args = {"--envs", envs,        "--first-env-id",
+                                     first,    "--log-dir", (dir / ("farm" + first)).string()};
     args.insert(args.end(), world.begin(), world.end());
     return args;
   };
   auto farm0 = hosts.start(0, "vpf-farm", farm_args("2", "0"));
   auto farm1 = hosts.start(1, "vpf-farm", farm_args("1", "2"));
   const fs::path out = dir / "ppo";
-  auto trainer = hosts.start(2, "vpf-train", {"ppo", "--init", checkpoint, "--env-ids", "0,1,2", "--epochs", "6",
-                                              "--buffer-size", "48", "--minibatch-size", "16", "--update-epochs", "1",
-                                              "--path", path, "--max-steps", "20", "--threads", "2", "--domain", "192",
-                                              "--out", out.string(), "--close-envs", "--wait-timeout", "60"});
+  auto trainer = hosts.start(2, "vpf-train",
+                             {"ppo",
+                              "--init",
+                              checkpoint,
+                              "--env-ids",
+                              "0,1,2",
+                              "--epochs",
+                              "6",
+                              "--buffer-size",
+                              "48",
+                              "--minibatch-size",
+                              "16",
+                              "--update-epochs",
+                              "1",
+                              "--path",
+                              path,
+                              "--max-steps",
+                              "20",
+                              "--threads",
+                              "2",
+                              "--domain",
+                              "192",
+                              "--out",
+                              out.string(),
+                              "--close-envs",
+                              "--wait-timeout",
+                              "60"});
   ASSERT_EQ(trainer->wait(seconds(180)), 0) << trainer->stderr_text();
   EXPECT_EQ(env_ids_in_episodes_csv(out / "ppo_episodes.csv"), (std::set<std::string>{"0", "1", "2"}));
   // --close-envs closed every env, so each farm ended by itself, without failures.
   ASSERT_EQ(farm0->wait(seconds(20)), 0) << farm0->stderr_text();
   ASSERT_EQ(farm1->wait(seconds(20)), 0) << farm1->stderr_text();
-  EXPECT_NE(farm0->stdout_text().find("2 env(s), 0 restart(s), 0 failure(s)"), std::string::npos) << farm0->stdout_text();
+  EXPECT_NE(farm0->stdout_text().find("2 env(s), 0 restart(s), 0 failure(s)"), std::string::npos)
+      << farm0->stdout_text();
   EXPECT_NE(farm0->stderr_text().find("ready: --env-ids 0,1"), std::string::npos) << farm0->stderr_text();
   fs::remove_all(dir);
 }
@@ -100,14 +125,39 @@ TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
   const std::string checkpoint = make_sl_start(dir, path, "193");
   ASSERT_FALSE(checkpoint.empty());
   EmulatedHosts hosts(2);
-  auto farm = hosts.start(0, "vpf-farm", {"--envs", "2", "--first-env-id", "0", "--restart", "--log-dir",
-                                          (dir / "farm").string(), "--path", path, "--max-steps", "20", "--off-track",
-                                          "0.3", "--domain", "195"});
+  auto farm = hosts.start(0, "vpf-farm",
+                          {"--envs", "2", "--first-env-id", "0", "--restart", "--log-dir", (dir / "farm").string(),
+                           "--path", path, "--max-steps", "20", "--off-track", "0.3", "--domain", "195"});
   const fs::path out = dir / "ppo";
-  auto trainer = hosts.start(1, "vpf-train", {"ppo", "--init", checkpoint, "--env-ids", "0,1", "--epochs", "40", "--critic-epochs", "2",
-                                              "--buffer-size", "64", "--minibatch-size", "32", "--update-epochs", "1",
-                                              "--path", path, "--max-steps", "20", "--threads", "2", "--domain", "195",
-                                              "--out", out.string(), "--close-envs", "--wait-timeout", "4"});
+  auto trainer = hosts.start(1, "vpf-train",
+                             {"ppo",
+                              "--init",
+                              checkpoint,
+                              "--env-ids",
+                              "0,1",
+                              "--epochs",
+                              "40",
+                              "--critic-epochs",
+                              "2",
+                              "--buffer-size",
+                              "64",
+                              "--minibatch-size",
+                              "32",
+                              "--update-epochs",
+                              "1",
+                              "--path",
+                              path,
+                              "--max-steps",
+                              "20",
+                              "--threads",
+                              "2",
+                              "--domain",
+                              "195",
+                              "--out",
+                              out.string(),
+                              "--close-envs",
+                              "--wait-timeout",
+                              "4"});
   // Once training runs, env 1's process dies.
   const auto deadline = std::chrono::steady_clock::now() + seconds(60);
   while (lines_in(out / "ppo_episodes.csv") < 5 && trainer->running() && std::chrono::steady_clock::now() < deadline)
@@ -125,7 +175,6 @@ TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
   EXPECT_NE(farm->stderr_text().find("restarting env 1"), std::string::npos) << farm->stderr_text();
   fs::remove_all(dir);
 }
-
 
 // The rows of ppo_episodes.csv: their ppo_episode numbers, in order.
 std::vector<int> ppo_episode_numbers(const fs::path& file) {
@@ -145,13 +194,16 @@ TEST(SimFarm, AKilledTrainerResumesOnAnotherHostFromItsLastCheckpoint) {
   const std::string checkpoint = make_sl_start(dir, path, "193");
   ASSERT_FALSE(checkpoint.empty());
   EmulatedHosts hosts(3);
-  auto farm = hosts.start(0, "vpf-farm", {"--envs", "2", "--log-dir", (dir / "farm").string(), "--path", path,
-                                          "--max-steps", "20", "--off-track", "0.3", "--domain", "199"});
+  auto farm = hosts.start(0, "vpf-farm",
+                          {"--envs", "2", "--log-dir", (dir / "farm").string(), "--path", path, "--max-steps", "20",
+                           "--off-track", "0.3", "--domain", "199"});
   const fs::path out = dir / "ppo";
-  const std::vector<std::string> budget = {"--env-ids", "0,1", "--epochs", "24", "--path", path, "--max-steps", "20",
-                                           "--threads", "2", "--domain", "199", "--out", out.string()};
-  std::vector<std::string> first = {"ppo", "--init", checkpoint, "--buffer-size", "32", "--minibatch-size", "16",
-                                    "--update-epochs", "1", "--critic-epochs", "1", "--checkpoint-every", "4"};
+  const std::vector<std::string> budget = {"--env-ids", "0,1",         "--epochs", "24",        "--path",
+                                           path,        "--max-steps", "20",       "--threads", "2",
+                                           "--domain",  "199",         "--out",    out.string()};
+  std::vector<std::string> first = {"ppo", "--init",          checkpoint, "--buffer-size",   "32", "--minibatch-size",
+                                    "16",  "--update-epochs", "1",        "--critic-epochs", "1",  "--checkpoint-every",
+                                    "4"};
   first.insert(first.end(), budget.begin(), budget.end());
   auto killed = hosts.start(1, "vpf-train", first);
   // Killed once it has saved a checkpoint (`--checkpoint-every 4`) and run on past it.
@@ -200,8 +252,9 @@ TEST(SimFarm, BadOptionsFailOnceAndABadPathIsReportedPerEnv) {
 
   const fs::path dir = temp_dir("bad_path");
   std::string out;
-  EXPECT_EQ(run_to_end("vpf-farm", {"--envs", "2", "--first-env-id", "7", "--restart", "--path",
-                                    (dir / "missing.csv").string(), "--domain", "194", "--log-dir", dir.string()},
+  EXPECT_EQ(run_to_end("vpf-farm",
+                       {"--envs", "2", "--first-env-id", "7", "--restart", "--path", (dir / "missing.csv").string(),
+                        "--domain", "194", "--log-dir", dir.string()},
                        &err, &out, seconds(60)),
             1)
       << err;

@@ -22,9 +22,10 @@ TEST(Install, TheGatewayComponentRunsFromItsPrefix) {
   const std::string install = std::string(VPF_CMAKE_COMMAND) + " --install " + VPF_BUILD_DIR + " --prefix " +
                               prefix.string() + " --component gateway > " + (prefix.string() + ".log") + " 2>&1";
   ASSERT_EQ(std::system(install.c_str()), 0) << read_text(prefix.string() + ".log");
-  for (const char* file : {"bin/vpf-gateway", "bin/vpf", "bin/vpf-rsi-emulator", "share/vpf/profiles/vpf_dds_profiles.xml",
-                           "share/vpf/config/gateway.yaml", "share/vpf/kuka/vpf_rsi.src",
-                           "share/vpf/security/make_dds_security.sh", "lib/systemd/system/vpf-gateway.service"})
+  for (const char* file :
+       {"bin/vpf-gateway", "bin/vpf", "bin/vpf-rsi-emulator", "share/vpf/profiles/vpf_dds_profiles.xml",
+        "share/vpf/config/gateway.yaml", "share/vpf/kuka/vpf_rsi.src", "share/vpf/security/make_dds_security.sh",
+        "lib/systemd/system/vpf-gateway.service"})
     EXPECT_TRUE(fs::exists(prefix / file)) << file;
   EXPECT_FALSE(fs::exists(prefix / "bin/vpf-train")) << "the trainer belongs to the other component";
   const std::string listing = prefix.string() + ".ldd";
@@ -37,8 +38,7 @@ TEST(Install, TheGatewayComponentRunsFromItsPrefix) {
   std::ofstream(yaml) << "rsi:\n  listen_address: 127.0.0.1\n  port: 49659\ncamera:\n  source: " << write_camera_image()
                       << "\n  fps: 100\n";
   ASSERT_NE(config.find("env:"), std::string::npos) << "the shipped example is the documented one";
-  ChildProcess gateway((prefix / "bin/vpf-gateway").string(),
-                       {"--config", yaml, "--domain", "159", "--quiet"});
+  ChildProcess gateway((prefix / "bin/vpf-gateway").string(), {"--config", yaml, "--domain", "159", "--quiet"});
   ASSERT_TRUE(gateway.wait_for_stderr(kRsiOpen, std::chrono::seconds(5))) << gateway.stderr_text();
   ChildProcess emulator((prefix / "bin/vpf-rsi-emulator").string(),
                         {"--port", "49659", "--start", "500,0,800,0,90,0", "--seconds", "60"});

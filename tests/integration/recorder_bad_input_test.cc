@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 
 #include <thread>
@@ -25,9 +25,9 @@ TEST(RecorderBadInput, UnreadableRecordingsGiveOneErrorLine) {
   write_bytes(empty, "");
   write_bytes(text, "x_m,y_m\n0,0\n");
   for (const auto& file : {empty, text, std::string("/nonexistent/run.mcap")}) {
-    for (const std::vector<std::string>& command :
-         {std::vector<std::string>{"vpf-bag", "info", file}, {"vpf-replay", file, "--domain", "123"},
-          {"vpf-bag", "recover", file, file + ".fixed"}}) {
+    for (const std::vector<std::string>& command : {std::vector<std::string>{"vpf-bag", "info", file},
+                                                    {"vpf-replay", file, "--domain", "123"},
+                                                    {"vpf-bag", "recover", file, file + ".fixed"}}) {
       std::string err;
       const int code = run_to_end(command[0], {command.begin() + 1, command.end()}, &err);
       EXPECT_EQ(code, 1) << command[0] << " " << file << "\n" << err;

@@ -9,16 +9,16 @@
 #include <thread>
 
 #include "pipeline/writer.h"
+#include "recorder/record_session.h"
 #include "tests/integration/child_process.h"
 #include "tests/integration/dds_test_support.h"
-#include "recorder/record_session.h"
 #include "tests/integration/recording_test_support.h"
 
 namespace vpf::testing {
 namespace {
 
-std::string record_sim_episodes(const std::string& file, const std::string& domain, const std::vector<std::string>& extra,
-                                const std::vector<std::string>& sim_args) {
+std::string record_sim_episodes(const std::string& file, const std::string& domain,
+                                const std::vector<std::string>& extra, const std::vector<std::string>& sim_args) {
   std::vector<std::string> args = {"-o", file, "--domain", domain, "--quiet"};
   args.insert(args.end(), extra.begin(), extra.end());
   ChildProcess recorder("vpf-record", args);
@@ -75,7 +75,8 @@ TEST(RecorderControl, ReplayPausesResumesAndStopsOnCommand) {
   ASSERT_TRUE(paused);
   // While paused, nothing more arrives.
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  while (observations->take_each([](const auto&) {}, std::chrono::milliseconds(50))) {}
+  while (observations->take_each([](const auto&) {}, std::chrono::milliseconds(50))) {
+  }
   size_t during_pause = 0;
   observations->take_each([&](const auto&) { ++during_pause; }, std::chrono::milliseconds(700));
   EXPECT_EQ(during_pause, 0u);

@@ -16,8 +16,8 @@
 namespace vpf::testing {
 namespace {
 
-const std::vector<std::string> kDataTopics = {"vpf/observation", "vpf/action", "vpf/step_result",
-                                              "vpf/robot_state", "vpf/episode"};
+const std::vector<std::string> kDataTopics = {"vpf/observation", "vpf/action", "vpf/step_result", "vpf/robot_state",
+                                              "vpf/episode"};
 
 void record_while(const std::string& file, const std::string& domain, const std::vector<std::string>& extra,
                   const std::function<void()>& publish) {
@@ -34,8 +34,8 @@ void record_while(const std::string& file, const std::string& domain, const std:
 TEST(RecorderRoundTrip, RecordReplayRecordIsByteIdentical) {
   const std::string first = temp_file("first.mcap"), second = temp_file("second.mcap");
   record_while(first, "120", {"--compression", "zstd"}, [] {
-    ASSERT_EQ(run_to_end("vpf-sim", {"--path", "test", "--episodes", "2", "--direction", "both", "--domain", "120",
-                                     "--quiet"}),
+    ASSERT_EQ(run_to_end("vpf-sim",
+                         {"--path", "test", "--episodes", "2", "--direction", "both", "--domain", "120", "--quiet"}),
               0);
   });
   record_while(second, "121", {}, [&] {
@@ -79,9 +79,9 @@ TEST(RecorderRoundTrip, RecordReplayRecordIsByteIdentical) {
   ASSERT_FALSE(checker.empty());
   // Every data topic of the catalogue, written to or not, and the two Foxglove channels of env 0.
   const size_t channels = 12, messages = a.size();
-  const mcap::Shell check = mcap::run("node '" + checker + "' '" + first + "' --expect-messages " +
-                                      std::to_string(messages) + " --expect-channels " + std::to_string(channels) +
-                                      " --expect-schemas " + std::to_string(channels));
+  const mcap::Shell check =
+      mcap::run("node '" + checker + "' '" + first + "' --expect-messages " + std::to_string(messages) +
+                " --expect-channels " + std::to_string(channels) + " --expect-schemas " + std::to_string(channels));
   EXPECT_EQ(check.exit_code, 0) << check.output;
   std::filesystem::remove(first);
   std::filesystem::remove(second);
@@ -94,10 +94,11 @@ TEST(RecorderRoundTrip, ReplayOfOneEpisodeAndOneTopic) {
   });
   record_while(part, "125", {}, [&] {
     std::string err;
-    ASSERT_EQ(run_to_end("vpf-replay", {file, "--max-speed", "--episode", "1", "--topics", "vpf/observation",
-                                        "--domain", "125", "--quiet"},
-                         &err),
-              0)
+    ASSERT_EQ(
+        run_to_end("vpf-replay",
+                   {file, "--max-speed", "--episode", "1", "--topics", "vpf/observation", "--domain", "125", "--quiet"},
+                   &err),
+        0)
         << err;
   });
   const auto all = payloads(read_recording(file), "vpf/observation");

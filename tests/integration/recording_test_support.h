@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <unistd.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "recorder/mcap/mcap_reader.h"
 
@@ -31,7 +31,8 @@ inline std::vector<RecordedSample> read_recording(const std::string& file) {
 }
 
 // The payloads of one topic, in recorded order.
-inline std::vector<std::vector<uint8_t>> payloads(const std::vector<RecordedSample>& samples, const std::string& topic) {
+inline std::vector<std::vector<uint8_t>> payloads(const std::vector<RecordedSample>& samples,
+                                                  const std::string& topic) {
   std::vector<std::vector<uint8_t>> out;
   for (const auto& s : samples)
     if (s.topic == topic) out.push_back(s.cdr);

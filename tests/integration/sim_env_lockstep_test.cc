@@ -37,8 +37,10 @@ std::optional<T> next_for_env(Reader<T>& reader, uint32_t env_id, std::vector<ui
   while (!found && std::chrono::steady_clock::now() < deadline) {
     reader.take_each(
         [&](const Sample<T>& s) {
-          if (s.data.key().env_id() == env_id && !found) found = s.data;
-          else if (s.data.key().env_id() != env_id) other_envs.push_back(s.data.key().env_id());
+          if (s.data.key().env_id() == env_id && !found)
+            found = s.data;
+          else if (s.data.key().env_id() != env_id)
+            other_envs.push_back(s.data.key().env_id());
         },
         std::chrono::milliseconds(20), 1);
   }
@@ -103,7 +105,8 @@ TEST(SimEnvLockstep, DrivenStepByStepToThePathEnd) {
   EXPECT_TRUE(other_envs.empty()) << "env 1 published although only env 2 was reset";
 
   std::vector<Sample<msg::Episode>> eps;
-  collect<msg::Episode>(episodes, eps, [&] { return eps.size() >= 2; }, std::chrono::seconds(10));
+  collect<msg::Episode>(
+      episodes, eps, [&] { return eps.size() >= 2; }, std::chrono::seconds(10));
   ASSERT_EQ(eps.size(), 2u);
   EXPECT_EQ(eps[1].data.event(), msg::EPISODE_END);
   EXPECT_EQ(eps[1].data.env_id(), 2u);

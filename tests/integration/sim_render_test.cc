@@ -15,8 +15,9 @@ namespace {
 TEST(SimRender, OnePngPerObservationWithTheLineInTheMiddle) {
   const auto dir = std::filesystem::temp_directory_path() / ("vpf_render_" + std::to_string(getpid()));
   std::string err;
-  ASSERT_EQ(run_to_end("vpf-sim", {"--path", "test", "--render-to", dir.string(), "--wait-subscribers", "0",
-                                   "--domain", "119", "--quiet"},
+  ASSERT_EQ(run_to_end("vpf-sim",
+                       {"--path", "test", "--render-to", dir.string(), "--wait-subscribers", "0", "--domain", "119",
+                        "--quiet"},
                        &err),
             0)
       << err;

@@ -70,15 +70,16 @@ class TrainPpoDds : public ::testing::Test {
   // The critic tests' short run: one env on the test's path, 12 episodes of at most 20 steps,
   // buffers of 32, one actor pass per update.
   static std::vector<std::string> short_env_args(const std::string& domain, const std::string& env_id) {
-    return {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track", "0.3",
-            "--domain", domain, "--quiet", "--env-id", env_id};
+    return {"--mode", "env",      "--path", path_,     "--max-steps", "20",  "--off-track",
+            "0.3",    "--domain", domain,   "--quiet", "--env-id",    env_id};
   }
   static std::vector<std::string> short_ppo_args(const std::string& domain, const std::string& env_id,
                                                  const fs::path& out, const std::vector<std::string>& extra) {
-    std::vector<std::string> args = {"train", "ppo", "--init", checkpoint_, "--env-ids", env_id, "--epochs", "12",
-                                     "--buffer-size", "32", "--minibatch-size", "16", "--update-epochs", "1", "--path",
-                                     path_, "--max-steps", "20", "--threads", "2", "--domain", domain, "--out",
-                                     out.string(), "--close-envs"};
+    std::vector<std::string> args = {
+        "train",         "ppo", "--init",           checkpoint_, "--env-ids",       env_id, "--epochs", "12",
+        "--buffer-size", "32",  "--minibatch-size", "16",        "--update-epochs", "1",    "--path",   path_,
+        "--max-steps",   "20",  "--threads",        "2",         "--domain",        domain, "--out",    out.string(),
+        "--close-envs"};
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   }
@@ -89,18 +90,44 @@ class TrainPpoDds : public ::testing::Test {
 };
 
 TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
-  const std::vector<std::string> env_args = {"--mode", "env", "--path", path_, "--max-steps", "20", "--off-track",
-                                             "0.3", "--domain", "161", "--quiet"};
+  const std::vector<std::string> env_args = {"--mode",      "env", "--path",   path_, "--max-steps", "20",
+                                             "--off-track", "0.3", "--domain", "161", "--quiet"};
   std::vector<std::string> a1 = env_args, a2 = env_args;
   a1.insert(a1.end(), {"--env-id", "1"});
   a2.insert(a2.end(), {"--env-id", "2"});
   ChildProcess env1("vpf-sim", a1), env2("vpf-sim", a2);
   const fs::path out = dir_ / "ppo";
   std::string err, stdout_text;
-  const int code = run_to_end("vpf", {"train", "ppo", "--init", checkpoint_, "--env-ids", "1,2", "--epochs", "4",
-                                      "--buffer-size", "64", "--minibatch-size", "16", "--path", path_, "--max-steps",
-                                      "20", "--critic-warmup", "0", "--checkpoint-every", "2", "--threads", "2", "--domain", "161", "--out",
-                                      out.string(), "--close-envs", "--wait-timeout", "30"},
+  const int code = run_to_end("vpf",
+                              {"train",
+                               "ppo",
+                               "--init",
+                               checkpoint_,
+                               "--env-ids",
+                               "1,2",
+                               "--epochs",
+                               "4",
+                               "--buffer-size",
+                               "64",
+                               "--minibatch-size",
+                               "16",
+                               "--path",
+                               path_,
+                               "--max-steps",
+                               "20",
+                               "--critic-warmup",
+                               "0",
+                               "--checkpoint-every",
+                               "2",
+                               "--threads",
+                               "2",
+                               "--domain",
+                               "161",
+                               "--out",
+                               out.string(),
+                               "--close-envs",
+                               "--wait-timeout",
+                               "30"},
                               &err, &stdout_text, std::chrono::seconds(150));
   ASSERT_EQ(code, 0) << err;
   EXPECT_EQ(env1.wait(std::chrono::seconds(20)), 0) << env1.stderr_text();  // --close-envs ended them
@@ -146,9 +173,9 @@ TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {
 
   // Resume from the final checkpoint to 5 episodes: the logs continue, not restart.
   ChildProcess env3("vpf-sim", a1);
-  ASSERT_EQ(run_to_end("vpf-train", {"ppo", "--resume", (out / "actor_hybrid_final.ckpt").string(), "--env-ids", "1",
-                                     "--epochs", "5", "--threads", "2", "--domain", "161", "--out", out.string(),
-                                     "--close-envs", "--quiet"},
+  ASSERT_EQ(run_to_end("vpf-train",
+                       {"ppo", "--resume", (out / "actor_hybrid_final.ckpt").string(), "--env-ids", "1", "--epochs",
+                        "5", "--threads", "2", "--domain", "161", "--out", out.string(), "--close-envs", "--quiet"},
                        &err, nullptr, std::chrono::seconds(120)),
             0)
       << err;
@@ -165,9 +192,7 @@ TEST_F(TrainPpoDds, TheCriticLearnsWithinAFewUpdates) {
   ChildProcess env("vpf-sim", short_env_args("163", "3"));
   const fs::path out = dir_ / "critic";
   std::string err;
-  ASSERT_EQ(run_to_end("vpf", short_ppo_args("163", "3", out, {}), &err, nullptr, std::chrono::seconds(200)),
-            0)
-      << err;
+  ASSERT_EQ(run_to_end("vpf", short_ppo_args("163", "3", out, {}), &err, nullptr, std::chrono::seconds(200)), 0) << err;
   EXPECT_NE(err.find("critic warm-up, actor frozen"), std::string::npos) << err;
   EXPECT_NE(err.find("explained variance"), std::string::npos) << err;
   const std::vector<std::string> rows = lines_of(out / "ppo_log.csv");
@@ -200,9 +225,10 @@ TEST_F(TrainPpoDds, TheAsymmetricCriticSeesThePathState) {
   ChildProcess env("vpf-sim", short_env_args("164", "4"));
   const fs::path out = dir_ / "asymmetric";
   std::string err;
-  ASSERT_EQ(run_to_end("vpf", short_ppo_args("164", "4", out, {"--critic-input", "image+state", "--wait-timeout", "20"}),
-                       &err, nullptr, std::chrono::seconds(200)),
-            0)
+  ASSERT_EQ(
+      run_to_end("vpf", short_ppo_args("164", "4", out, {"--critic-input", "image+state", "--wait-timeout", "20"}),
+                 &err, nullptr, std::chrono::seconds(200)),
+      0)
       << err;
   EXPECT_NE(err.find("fresh critic (sees image+state)"), std::string::npos) << err;
   const std::vector<std::string> rows = lines_of(out / "ppo_log.csv");
@@ -214,8 +240,9 @@ TEST_F(TrainPpoDds, TheAsymmetricCriticSeesThePathState) {
   EXPECT_GT(std::stod(fields_of(rows.back())[ev]), 0.5) << rows.back();
   EXPECT_EQ(env.wait(std::chrono::seconds(20)), 0) << env.stderr_text();
 
-  EXPECT_EQ(run_to_end("vpf-train", {"ppo", "--init", (out / "actor_hybrid_final.ckpt").string(), "--env-ids", "4",
-                                     "--domain", "164", "--out", (dir_ / "mismatch").string(), "--quiet"},
+  EXPECT_EQ(run_to_end("vpf-train",
+                       {"ppo", "--init", (out / "actor_hybrid_final.ckpt").string(), "--env-ids", "4", "--domain",
+                        "164", "--out", (dir_ / "mismatch").string(), "--quiet"},
                        &err, nullptr, std::chrono::seconds(60)),
             1);
   EXPECT_NE(err.find("its critic sees 'image+state', not 'image' (--critic-input)"), std::string::npos) << err;
@@ -223,8 +250,9 @@ TEST_F(TrainPpoDds, TheAsymmetricCriticSeesThePathState) {
 
 TEST_F(TrainPpoDds, NoEnvAnsweringNamesTheEnvsAndTheDomain) {
   std::string err;
-  EXPECT_EQ(run_to_end("vpf-train", {"ppo", "--init", checkpoint_, "--env-ids", "7,8", "--domain", "162",
-                                     "--wait-timeout", "2", "--out", (dir_ / "none").string(), "--quiet"},
+  EXPECT_EQ(run_to_end("vpf-train",
+                       {"ppo", "--init", checkpoint_, "--env-ids", "7,8", "--domain", "162", "--wait-timeout", "2",
+                        "--out", (dir_ / "none").string(), "--quiet"},
                        &err, nullptr, std::chrono::seconds(60)),
             1);
   EXPECT_NE(err.find("env id(s) 7, 8"), std::string::npos) << err;
@@ -240,14 +268,14 @@ TEST_F(TrainPpoDds, BadCheckpointAndBadUsage) {
   const fs::path bad = dir_ / "broken.ckpt";
   std::ofstream(bad) << "VPFCKPT\nnope";
   std::string err;
-  EXPECT_EQ(run_to_end("vpf-train", {"ppo", "--init", bad.string(), "--domain", "162", "--out", (dir_ / "b").string()},
-                       &err),
-            1);
+  EXPECT_EQ(
+      run_to_end("vpf-train", {"ppo", "--init", bad.string(), "--domain", "162", "--out", (dir_ / "b").string()}, &err),
+      1);
   EXPECT_NE(err.find(bad.string()), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_EQ(run_to_end("vpf-train", {"ppo", "--init", checkpoint_, "--minibatch-size", "99", "--buffer-size", "64"},
-                       &err),
-            2);
+  EXPECT_EQ(
+      run_to_end("vpf-train", {"ppo", "--init", checkpoint_, "--minibatch-size", "99", "--buffer-size", "64"}, &err),
+      2);
   EXPECT_NE(err.find("--minibatch-size"), std::string::npos) << err;
   EXPECT_EQ(run_to_end("vpf-train", {"ppo", "--env-ids", "0"}, &err), 2);  // neither --init nor --resume
   EXPECT_EQ(run_to_end("vpf-train", {"hybrid", "--epochs", "3"}, &err), 2);

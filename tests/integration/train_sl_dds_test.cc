@@ -59,8 +59,8 @@ TEST(TrainSlDds, LiveExpertEpisodesTrainAndCheckpoint) {
   // waits for its observation reader (expert mode default) before publishing.
   ChildProcess trainer("vpf", {"train", "sl", "--domain", "140", "--episodes", "2", "--epochs", "2", "--checkpoint-at",
                                "1", "--threads", "2", "--out", out.string(), "--wait-timeout", "60"});
-  ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
-                               "--domain", "140", "--quiet"});
+  ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both", "--domain",
+                               "140", "--quiet"});
   ASSERT_EQ(sim.wait(std::chrono::seconds(60)), 0) << sim.stderr_text();
   ASSERT_EQ(trainer.wait(std::chrono::seconds(90)), 0) << trainer.stderr_text();
 

@@ -21,8 +21,8 @@ namespace {
 class CountingMatAllocator : public cv::MatAllocator {
  public:
   explicit CountingMatAllocator(cv::MatAllocator* inner) : inner_(inner) {}
-  cv::UMatData* allocate(int dims, const int* sizes, int type, void* data, size_t* step,
-                         cv::AccessFlag flags, cv::UMatUsageFlags usage) const override {
+  cv::UMatData* allocate(int dims, const int* sizes, int type, void* data, size_t* step, cv::AccessFlag flags,
+                         cv::UMatUsageFlags usage) const override {
     if (type == CV_8UC3 || type == CV_32FC3) ++count;
     return inner_->allocate(dims, sizes, type, data, step, flags, usage);
   }
@@ -31,12 +31,15 @@ class CountingMatAllocator : public cv::MatAllocator {
   }
   void deallocate(cv::UMatData* data) const override { inner_->deallocate(data); }
   mutable long count = 0;
+
  private:
   cv::MatAllocator* inner_;
 };
 
 // A pose sequence like closed-loop following: small steps along a wavy line, turning.
-struct Pose { double x, y, yaw; };
+struct Pose {
+  double x, y, yaw;
+};
 std::vector<Pose> trajectory(int n) {
   std::vector<Pose> poses;
   for (int i = 0; i < n; ++i) {
@@ -56,11 +59,15 @@ TEST(CameraBuffers, RenderReusesItsBuffersAfterWarmUp) {
   std::mt19937 rng(1);
   WorkbenchRandomisation random;
   random.enabled = true;
-  const WorkbenchTexture texture = randomised_workbench(
-      task::Path{"wave", {{-0.5, 0.0}, {0.0, 0.2}, {0.5, -0.2}}}, WorkbenchStyle{}, random, rng);
+  const WorkbenchTexture texture =
+      randomised_workbench(task::Path{"wave", {{-0.5, 0.0}, {0.0, 0.2}, {0.5, -0.2}}}, WorkbenchStyle{}, random, rng);
   const std::vector<Pose> poses = trajectory(200);
 
-  struct Case { const char* name; int supersample; double gain, noise; };
+  struct Case {
+    const char* name;
+    int supersample;
+    double gain, noise;
+  };
   for (const Case& c : {Case{"supersample 2", 2, 1.0, 0.0}, Case{"supersample 1", 1, 1.0, 0.0},
                         Case{"supersample 2 + gain + noise", 2, 1.1, 3.0}}) {
     CameraConfig config;

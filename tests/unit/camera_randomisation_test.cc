@@ -22,8 +22,7 @@ WorkbenchRandomisation on() {
 }
 
 bool identical(const cv::Mat& a, const cv::Mat& b) {
-  return a.size() == b.size() && a.type() == b.type() &&
-         cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
+  return a.size() == b.size() && a.type() == b.type() && cv::countNonZero(a.reshape(1) != b.reshape(1)) == 0;
 }
 
 TEST(CameraRandomisation, DisabledIsThePlainDrawing) {

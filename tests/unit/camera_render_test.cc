@@ -33,7 +33,9 @@ double line_weight(const Frame& f, int col, int row) {
 
 // Line-weighted centroid in EDGE coordinates (pixel i spans [i, i+1], image centre = 32),
 // and the total line weight.
-struct Blob { double col_edge, row_edge, weight; };
+struct Blob {
+  double col_edge, row_edge, weight;
+};
 Blob blob(const Frame& f) {
   Blob b{0, 0, 0};
   for (int r = 0; r < kN; ++r) {
@@ -60,13 +62,16 @@ TEST(CameraRender, VerticalLineWithYawHalfPiIsVerticalAtGeometricColumn) {
   const TcpCamera camera(draw_workbench(vertical_line(0.01), kStyle), kConfig);
   const Frame f = render(camera, 0.0, 0.0, kPi / 2);  // image up = +y, right = +x
   const Blob b = blob(f);
-  EXPECT_NEAR(b.col_edge, 32 + 0.01 * kPxPerM, 0.05);  // 38.67: +x is to the right
-  EXPECT_NEAR(b.row_edge, 32, 0.05);                   // spans all rows evenly
+  EXPECT_NEAR(b.col_edge, 32 + 0.01 * kPxPerM, 0.05);               // 38.67: +x is to the right
+  EXPECT_NEAR(b.row_edge, 32, 0.05);                                // spans all rows evenly
   EXPECT_NEAR(b.weight / kN, kStyle.line_width_m * kPxPerM, 0.05);  // 5.33 px wide
   // Vertical: every row has the same centroid.
   for (int r = 0; r < kN; r += 9) {
     double sum = 0, wsum = 0;
-    for (int c = 0; c < kN; ++c) { sum += line_weight(f, c, r) * (c + 0.5); wsum += line_weight(f, c, r); }
+    for (int c = 0; c < kN; ++c) {
+      sum += line_weight(f, c, r) * (c + 0.5);
+      wsum += line_weight(f, c, r);
+    }
     EXPECT_NEAR(sum / wsum, 32 + 0.01 * kPxPerM, 0.05) << "row " << r;
   }
 }
@@ -82,9 +87,11 @@ TEST(CameraRender, SameLineWithYawZeroIsHorizontalAboveCentre) {
 TEST(CameraRender, EveryQuarterTurnPutsTheLineWhereTheConventionSays) {
   const TcpCamera camera(draw_workbench(vertical_line(0.01), kStyle), kConfig);
   const double d = 0.01 * kPxPerM;
-  struct Case { double yaw, col, row; };
-  for (const Case& c : {Case{kPi / 2, 32 + d, 32}, Case{0, 32, 32 - d},
-                        Case{-kPi / 2, 32 - d, 32}, Case{kPi, 32, 32 + d}}) {
+  struct Case {
+    double yaw, col, row;
+  };
+  for (const Case& c :
+       {Case{kPi / 2, 32 + d, 32}, Case{0, 32, 32 - d}, Case{-kPi / 2, 32 - d, 32}, Case{kPi, 32, 32 + d}}) {
     const Blob b = blob(render(camera, 0.0, 0.0, c.yaw));
     EXPECT_NEAR(b.col_edge, c.col, 0.05) << "yaw " << c.yaw;
     EXPECT_NEAR(b.row_edge, c.row, 0.05) << "yaw " << c.yaw;
@@ -97,7 +104,7 @@ TEST(CameraRender, LineAlongXIsHorizontalAtYawHalfPiAndVerticalAtYawZero) {
   EXPECT_NEAR(seen_north.row_edge, 32 + 0.005 * kPxPerM, 0.05);  // y < 0 is below centre
   EXPECT_NEAR(seen_north.col_edge, 32, 0.05);
   const Blob seen_east = blob(render(camera, 0.0, 0.0, 0.0));
-  EXPECT_NEAR(seen_east.col_edge, 32 + 0.005 * kPxPerM, 0.05);   // image right = −y
+  EXPECT_NEAR(seen_east.col_edge, 32 + 0.005 * kPxPerM, 0.05);  // image right = −y
   EXPECT_NEAR(seen_east.row_edge, 32, 0.05);
 }
 
@@ -156,7 +163,7 @@ TEST(CameraRender, FineTextureIsPreShrunkWithoutMovingTheLine) {
   WorkbenchStyle fine = kStyle;
   fine.pixels_per_m = 4000;  // 4 px/mm, more than the camera's 2 × 64 / 0.096 = 1333 px/m
   fine.width_m = 0.31;
-  fine.height_m = 0.29;      // odd sizes so the shrink factor rounds differently in x and y
+  fine.height_m = 0.29;  // odd sizes so the shrink factor rounds differently in x and y
   const TcpCamera camera(draw_workbench(straight({0.01, -0.2}, {0.013, 0.2}), fine), kConfig);
   EXPECT_LT(camera.sampled_pixels_per_m().x(), 1400);
   const TcpCamera coarse(draw_workbench(straight({0.01, -0.2}, {0.013, 0.2}), kStyle), kConfig);
@@ -182,7 +189,10 @@ TEST(CameraRender, BrightnessGainScalesTheMean) {
   const Frame plain = render(TcpCamera(texture, kConfig), 0.0, 0.0, kPi / 2);
   const Frame lit = render(TcpCamera(texture, bright), 0.0, 0.0, kPi / 2);
   double sum_plain = 0, sum_lit = 0;
-  for (std::size_t i = 0; i < plain.size(); ++i) { sum_plain += plain[i]; sum_lit += lit[i]; }
+  for (std::size_t i = 0; i < plain.size(); ++i) {
+    sum_plain += plain[i];
+    sum_lit += lit[i];
+  }
   EXPECT_NEAR(sum_lit / sum_plain, 1.2, 0.005);
 
   bright.brightness_gain = 3.0;  // saturates instead of wrapping around

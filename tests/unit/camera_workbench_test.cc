@@ -23,12 +23,12 @@ constexpr double kPi = std::numbers::pi;
 // A fresh folder per test, removed afterwards.
 class TempDir {
  public:
-  TempDir() : path_(fs::temp_directory_path() /
-                    ("vpf_camera_test_" + std::to_string(std::random_device{}()))) {
+  TempDir() : path_(fs::temp_directory_path() / ("vpf_camera_test_" + std::to_string(std::random_device{}()))) {
     fs::create_directories(path_);
   }
   ~TempDir() { fs::remove_all(path_); }
   std::string file(const std::string& name) const { return (path_ / name).string(); }
+
  private:
   fs::path path_;
 };
@@ -42,8 +42,8 @@ TEST(CameraWorkbench, DrawnTextureIsCentredAndScaled) {
   EXPECT_TRUE(t.to_pixel({0.1, 0.2}).isApprox(Eigen::Vector2d{699.5, 319.5}));  // y up = row down
   ASSERT_TRUE(t.outside_rgb.has_value());
   EXPECT_EQ(*t.outside_rgb, (cv::Vec3b{0x8C, 0x99, 0xAA}));
-  EXPECT_EQ(cv::countNonZero(t.rgb.reshape(1) != cv::Mat(t.rgb.size(), CV_8UC3,
-                                                          cv::Scalar(0x8C, 0x99, 0xAA)).reshape(1)), 0);
+  EXPECT_EQ(
+      cv::countNonZero(t.rgb.reshape(1) != cv::Mat(t.rgb.size(), CV_8UC3, cv::Scalar(0x8C, 0x99, 0xAA)).reshape(1)), 0);
 }
 
 TEST(CameraWorkbench, LineHasExactWidthColourAndRoundCaps) {
@@ -51,9 +51,7 @@ TEST(CameraWorkbench, LineHasExactWidthColourAndRoundCaps) {
   style.line_width_m = 0.0045;  // 4.5 px: not a whole number of pixels
   const WorkbenchTexture t = draw_workbench(task::Path{"l", {{-0.1, 0.0}, {0.1, 0.0}, {0.1, 0.1}}}, style);
   const cv::Vec3b line = style.line_rgb, bg = style.background_rgb;
-  auto weight = [&](int col, int row) {
-    return (bg[1] - t.rgb.at<cv::Vec3b>(row, col)[1]) / double(bg[1] - line[1]);
-  };
+  auto weight = [&](int col, int row) { return (bg[1] - t.rgb.at<cv::Vec3b>(row, col)[1]) / double(bg[1] - line[1]); };
   // Across the horizontal leg: total coverage = width; centre texel = line colour.
   const int col = static_cast<int>(t.to_pixel({0.0, 0.0}).x());
   double sum = 0;
@@ -157,10 +155,10 @@ TEST(CameraWorkbench, CommittedFixtureLoadsUnmirrored) {
     const uint8_t* p = &f[(std::lround(px.y()) * 64 + std::lround(px.x())) * 3];
     return p[0] < 140 && p[1] < 80;  // dark red line, not gray background
   };
-  EXPECT_TRUE(red({-0.02, 0.0}));   // vertical leg at x = −0.02
-  EXPECT_TRUE(red({0.01, 0.03}));   // horizontal leg at y = +0.03, to the right
-  EXPECT_FALSE(red({0.02, 0.0}));   // the mirror image of the vertical leg
-  EXPECT_FALSE(red({0.01, -0.03})); // the mirror image of the horizontal leg
+  EXPECT_TRUE(red({-0.02, 0.0}));    // vertical leg at x = −0.02
+  EXPECT_TRUE(red({0.01, 0.03}));    // horizontal leg at y = +0.03, to the right
+  EXPECT_FALSE(red({0.02, 0.0}));    // the mirror image of the vertical leg
+  EXPECT_FALSE(red({0.01, -0.03}));  // the mirror image of the horizontal leg
 }
 
 TEST(CameraPngWriter, WritesRgbInTheRightOrderAndNamesFailingFiles) {

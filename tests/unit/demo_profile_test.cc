@@ -61,7 +61,7 @@ TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
   ASSERT_GE(smoke.ppo_extra_args.size(), 4u);
   const std::vector<std::string> tail(smoke.ppo_extra_args.end() - 4, smoke.ppo_extra_args.end());
   EXPECT_EQ(tail, (std::vector<std::string>{"--noise-m", "0.005", "--actor-lr", "1e-5"}));  // after the profile's
-  EXPECT_THROW(add_ppo_args(smoke, "--epochs 3"), UsageError);  // the demo sets it
+  EXPECT_THROW(add_ppo_args(smoke, "--epochs 3"), UsageError);                              // the demo sets it
   EXPECT_THROW(add_ppo_args(smoke, "--seed=4"), UsageError);
 }
 

@@ -43,7 +43,9 @@ EvalOptions line_options(int runs = 2) {
 }
 
 Policy oracle(const EvalRunner& runner) {
-  return [&runner](const uint8_t*, const Eigen::Vector2d&) { return runner.world().expert_step(runner.options().sim.camera_frame_actions); };
+  return [&runner](const uint8_t*, const Eigen::Vector2d&) {
+    return runner.world().expert_step(runner.options().sim.camera_frame_actions);
+  };
 }
 
 TEST(EvalRunner, OracleFollowsAStraightLineInBothDirections) {
@@ -84,7 +86,8 @@ TEST(EvalRunner, StandingStillNeverCompletes) {
   EvalOptions options = line_options(1);
   options.max_steps = 40;
   EvalRunner runner(options);
-  const RunTrace t = runner.run_one([](const uint8_t*, const Eigen::Vector2d&) { return Eigen::Vector2d::Zero(); }, +1, 1);
+  const RunTrace t =
+      runner.run_one([](const uint8_t*, const Eigen::Vector2d&) { return Eigen::Vector2d::Zero(); }, +1, 1);
   EXPECT_FALSE(t.run.completed);
   EXPECT_EQ(t.run.end_reason, "step_limit");
   EXPECT_EQ(t.run.steps, 40u);
@@ -169,8 +172,8 @@ TEST(EvalRunner, WorkbenchImageIsPassedThrough) {
   const std::string photo = ::testing::TempDir() + "/vpf_eval_bench.png";
   ASSERT_TRUE(cv::imwrite(photo, bgr));
   EvalOptions options = line_options(1);
-  options.sim.workbench_image = sim::WorkbenchImage{photo, texture.pixels_per_m, texture.origin_px.x(),
-                                                    texture.origin_px.y()};
+  options.sim.workbench_image =
+      sim::WorkbenchImage{photo, texture.pixels_per_m, texture.origin_px.x(), texture.origin_px.y()};
   EvalRunner runner(options);
   uint8_t centre_seen[3] = {0, 0, 0};
   const RunTrace t = runner.run_one(
@@ -219,7 +222,8 @@ TEST(EvalRunner, BadInputFailsBeforeAnyRunNamingTheFile) {
   EXPECT_NE(construction_error(turning).find("--heading action"), std::string::npos);
 
   EvalRunner runner(line_options(1));
-  EXPECT_THROW(runner.run_one([](const uint8_t*, const Eigen::Vector2d&) { return Eigen::Vector2d(NAN, 0); }, +1, 1), InputError);
+  EXPECT_THROW(runner.run_one([](const uint8_t*, const Eigen::Vector2d&) { return Eigen::Vector2d(NAN, 0); }, +1, 1),
+               InputError);
 }
 
 }  // namespace

@@ -2,9 +2,9 @@
 // protocol's messages, without sockets: what the recorder and vpf bridge send.
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
+#include <Eigen/Geometry>
 
 #include <numeric>
 #include <stdexcept>
@@ -92,8 +92,8 @@ TEST(FoxgloveProtocol, ServerMessagesCarryTheSpecsFields) {
   EXPECT_EQ(info["name"], "vpf bridge");
   EXPECT_TRUE(info["capabilities"].is_array());
   EXPECT_EQ(info["sessionId"], "42");
-  const Json advertise =
-      Json::parse(advertise_json({{7, "foxglove/env0/camera", "cdr", kRawImageSchema, "module foxglove {};", "omgidl"}}));
+  const Json advertise = Json::parse(
+      advertise_json({{7, "foxglove/env0/camera", "cdr", kRawImageSchema, "module foxglove {};", "omgidl"}}));
   EXPECT_EQ(advertise["op"], "advertise");
   ASSERT_EQ(advertise["channels"].size(), 1u);
   EXPECT_EQ(advertise["channels"][0]["id"], 7);

@@ -17,8 +17,8 @@ namespace vpf {
 namespace {
 
 struct Recorded {
-  std::vector<Eigen::Vector2d> tcp_m;        // after each step, as the sim measured it
-  std::vector<task::StepOutcome> outcomes;   // what the sim scored
+  std::vector<Eigen::Vector2d> tcp_m;       // after each step, as the sim measured it
+  std::vector<task::StepOutcome> outcomes;  // what the sim scored
   Eigen::Vector2d start_m;
   uint32_t max_steps = 0;
 };
@@ -45,7 +45,8 @@ void expect_gateway_scores_the_same(const Recorded& r, const std::string& path, 
   config.env.off_track_m = off_track_m;
   task::EpisodeTracker tracker;
   const task::Path travel = gateway::load_gateway_path(path, direction);
-  tracker.begin(travel, gateway::gateway_episode_rules(config, gateway::gateway_max_steps(config, r.max_steps, &travel)),
+  tracker.begin(travel,
+                gateway::gateway_episode_rules(config, gateway::gateway_max_steps(config, r.max_steps, &travel)),
                 r.start_m);
   ASSERT_FALSE(r.outcomes.empty());
   for (size_t i = 0; i < r.tcp_m.size(); ++i) {

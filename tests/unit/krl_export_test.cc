@@ -29,7 +29,8 @@ ParsedKrl parse(const std::string& src) {
   ParsedKrl k;
   const std::regex def(R"(^DEF ([A-Za-z][A-Za-z0-9_]*)\( \)$)");
   const std::regex vel(R"(^\s*\$VEL\.CP = ([0-9.]+)$)");
-  const std::regex move(R"(^\s*(PTP|LIN) \{X (-?[0-9.]+), Y (-?[0-9.]+), Z (-?[0-9.]+), A (-?[0-9.]+), B (-?[0-9.]+), C (-?[0-9.]+)\}( C_DIS)?$)");
+  const std::regex move(
+      R"(^\s*(PTP|LIN) \{X (-?[0-9.]+), Y (-?[0-9.]+), Z (-?[0-9.]+), A (-?[0-9.]+), B (-?[0-9.]+), C (-?[0-9.]+)\}( C_DIS)?$)");
   std::istringstream in(src);
   std::string line;
   std::smatch m;

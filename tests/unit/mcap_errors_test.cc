@@ -64,8 +64,7 @@ TEST(McapErrors, RandomBytesAndTextAreNotMcap) {
 
 TEST(McapErrors, MissingFileAndDirectory) {
   testing::ScratchDir dir("missing");
-  EXPECT_EQ(read_error(dir.file("nope.mcap")),
-            dir.file("nope.mcap") + ": cannot open: No such file or directory");
+  EXPECT_EQ(read_error(dir.file("nope.mcap")), dir.file("nope.mcap") + ": cannot open: No such file or directory");
   EXPECT_NE(read_error(dir.file("")).find("is a directory"), std::string::npos);
   try {
     McapWriter writer(dir.file("no/such/dir/out.mcap"), {});
@@ -90,8 +89,7 @@ TEST(McapErrors, TruncatedFileIsRefusedWithItsNameAtEveryLength) {
     }
   }
   testing::write_bytes(cut, bytes.data(), bytes.size() - 1);
-  EXPECT_EQ(read_error(cut), cut + ": incomplete: no closing magic at offset " +
-                                 std::to_string(bytes.size() - 9) +
+  EXPECT_EQ(read_error(cut), cut + ": incomplete: no closing magic at offset " + std::to_string(bytes.size() - 9) +
                                  " (the recording was cut short; recover() can repair it)");
 }
 
@@ -107,8 +105,7 @@ TEST(McapErrors, ChunkCrcMismatchIsDetected) {
     std::string error = read_error(bad);
     EXPECT_EQ(error.rfind(bad + ": ", 0), 0u) << error;
     if (c == Compression::none) {
-      EXPECT_NE(error.find("CRC mismatch in Chunk record at offset " + std::to_string(chunk.offset)),
-                std::string::npos)
+      EXPECT_NE(error.find("CRC mismatch in Chunk record at offset " + std::to_string(chunk.offset)), std::string::npos)
           << error;
     } else {  // a flipped compressed byte breaks decompression or the CRC
       EXPECT_TRUE(error.find("CRC mismatch") != std::string::npos ||
@@ -132,8 +129,7 @@ TEST(McapErrors, RandomCorruptionIsAnErrorNeverACrash) {
   testing::ScratchDir dir("fuzz");
   std::mt19937_64 rng(20261214);
   for (Compression c : {Compression::none, Compression::zstd, Compression::lz4}) {
-    const std::vector<uint8_t> good =
-        testing::read_bytes(small_recording(dir.file("good.mcap"), c));
+    const std::vector<uint8_t> good = testing::read_bytes(small_recording(dir.file("good.mcap"), c));
     const std::string bad = dir.file("bad.mcap");
     for (int trial = 0; trial < 150; ++trial) {
       std::vector<uint8_t> bytes = good;

@@ -60,7 +60,7 @@ TEST(McapJsReader, ReferenceTypeScriptReaderReadsEveryCompression) {
     const std::string file = dir.file("run_" + (name.empty() ? std::string("none") : name) + ".mcap");
     write_recording(file, c);
     Shell check = run("node '" + checker + "' '" + file +
-                    "' --expect-messages 606 --expect-channels 3 --expect-schemas 2 --no-decode");
+                      "' --expect-messages 606 --expect-channels 3 --expect-schemas 2 --no-decode");
     EXPECT_EQ(check.exit_code, 0) << check.output;
     std::printf("%s", check.output.c_str());
   }
@@ -99,8 +99,8 @@ TEST(McapJsReader, RecoveredFileIsValidForTheReferenceReader) {
   const std::string fixed = dir.file("fixed.mcap");
   RecoverResult result = recover(cut, fixed);
   ASSERT_GT(result.messages, 100u);
-  Shell check = run("node '" + checker + "' '" + fixed + "' --expect-messages " +
-                    std::to_string(result.messages) + " --expect-channels 3 --expect-schemas 2 --no-decode");
+  Shell check = run("node '" + checker + "' '" + fixed + "' --expect-messages " + std::to_string(result.messages) +
+                    " --expect-channels 3 --expect-schemas 2 --no-decode");
   EXPECT_EQ(check.exit_code, 0) << check.output;
 }
 

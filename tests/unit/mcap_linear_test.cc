@@ -15,9 +15,7 @@ namespace {
 
 using testing::OwnedMessage;
 
-void append(std::vector<uint8_t>& out, const ByteBuffer& b) {
-  out.insert(out.end(), b.data(), b.data() + b.size());
-}
+void append(std::vector<uint8_t>& out, const ByteBuffer& b) { out.insert(out.end(), b.data(), b.data() + b.size()); }
 
 // Ends `bytes` (a data section, DataEnd included) with a Footer that announces no summary.
 void append_footer_without_summary(std::vector<uint8_t>& bytes) {

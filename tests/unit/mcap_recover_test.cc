@@ -24,18 +24,15 @@ constexpr uint32_t kPerFlush = 5;
 
 OwnedMessage make_message(uint32_t i) {
   uint16_t channel = static_cast<uint16_t>(1 + i % 2);
-  return OwnedMessage{channel, i, 1000ull * i, 1000ull * i - 7,
-                      testing::payload(i, i % 2 ? 3000 : 700)};
+  return OwnedMessage{channel, i, 1000ull * i, 1000ull * i - 7, testing::payload(i, i % 2 ? 3000 : 700)};
 }
 
 void write(McapWriter& writer, const OwnedMessage& m) {
-  writer.write_message(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data.data(),
-                       m.data.size());
+  writer.write_message(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data.data(), m.data.size());
 }
 
 // Two channels; every kPerFlush messages a flush, so chunk k holds messages [5k, 5k + 5).
-std::vector<OwnedMessage> write_flushed(const std::string& file, Compression compression,
-                                        uint32_t count) {
+std::vector<OwnedMessage> write_flushed(const std::string& file, Compression compression, uint32_t count) {
   WriterOptions options;
   options.compression = compression;
   McapWriter writer(file, options);
@@ -84,8 +81,7 @@ TEST_P(RecoverTruncated, EveryKilobyteBoundaryGivesExactlyTheCompleteChunks) {
     EXPECT_EQ(result.channels, 2u) << "the channels precede the first chunk";
     EXPECT_LE(result.bytes_dropped, size);
     if (size < summary_start) {
-      EXPECT_NE(result.stopped_because.find("truncated at offset " + std::to_string(size)),
-                std::string::npos)
+      EXPECT_NE(result.stopped_because.find("truncated at offset " + std::to_string(size)), std::string::npos)
           << result.stopped_because;
     } else {
       EXPECT_NE(result.stopped_because.find("the file was complete"), std::string::npos);

@@ -28,10 +28,9 @@ std::vector<OwnedMessage> write_sample(const std::string& file, Compression comp
   McapWriter writer(file, options);
   uint16_t obs = writer.add_schema("vpf::Observation", "omgidl", kIdl);
   uint16_t act = writer.add_schema("vpf::Action", "omgidl", "module vpf { struct Action {}; };");
-  uint16_t channels[3] = {
-      writer.add_channel(obs, "vpf/observation", "cdr", {{"qos", "reliable"}}),
-      writer.add_channel(act, "vpf/action", "cdr"),
-      writer.add_channel(act, "vpf/action_explore", "cdr", {{"source", "explore"}})};
+  uint16_t channels[3] = {writer.add_channel(obs, "vpf/observation", "cdr", {{"qos", "reliable"}}),
+                          writer.add_channel(act, "vpf/action", "cdr"),
+                          writer.add_channel(act, "vpf/action_explore", "cdr", {{"source", "explore"}})};
   const size_t sizes[] = {0, 1, 17, 12344, 100000, 300};
   std::vector<OwnedMessage> written;
   for (uint32_t i = 0; i < 600; ++i) {
@@ -41,8 +40,7 @@ std::vector<OwnedMessage> write_sample(const std::string& file, Compression comp
     m.log_time_ns = 1'000'000'000ull + 1000ull * i;  // increasing, shared by the three topics
     m.publish_time_ns = m.log_time_ns - 250 - i % 7;
     m.data = testing::payload(i, sizes[i % 6]);
-    writer.write_message(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns,
-                         m.data.data(), m.data.size());
+    writer.write_message(m.channel_id, m.sequence, m.log_time_ns, m.publish_time_ns, m.data.data(), m.data.size());
     written.push_back(std::move(m));
     if (i == 100) writer.write_metadata("run", {{"seed", "42"}, {"robot", "irb4600"}});
   }
@@ -85,8 +83,7 @@ TEST_P(RoundTrip, EveryByteSequenceAndTimeComesBack) {
   EXPECT_EQ(stats.end_ns, written.back().log_time_ns);
   EXPECT_GT(stats.chunk_count, 10u);
   EXPECT_EQ(stats.chunk_count, reader.chunks().size());
-  EXPECT_EQ(stats.chunks_by_compression.at(std::string(compression_name(GetParam()))),
-            stats.chunk_count);
+  EXPECT_EQ(stats.chunks_by_compression.at(std::string(compression_name(GetParam()))), stats.chunk_count);
   EXPECT_EQ(stats.metadata_count, 2u);
 
   std::vector<Metadata> metadata = reader.metadata();
@@ -207,8 +204,8 @@ TEST(Crc32, MatchesTheStandardCheckValueAndCombines) {
     uint32_t a = crc32(bytes.data(), split);
     uint32_t b = crc32(bytes.data() + split, bytes.size() - split);
     EXPECT_EQ(crc32_combine(a, b, bytes.size() - split), crc32(bytes.data(), bytes.size()));
-    uint32_t streamed = crc32_update(crc32_update(kCrc32Init, bytes.data(), split),
-                                     bytes.data() + split, bytes.size() - split);
+    uint32_t streamed =
+        crc32_update(crc32_update(kCrc32Init, bytes.data(), split), bytes.data() + split, bytes.size() - split);
     EXPECT_EQ(crc32_final(streamed), crc32(bytes.data(), bytes.size()));
   }
 }

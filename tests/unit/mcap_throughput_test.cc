@@ -40,8 +40,8 @@ struct Figures {
   double ratio;  // uncompressed / compressed chunk bytes
 };
 
-Figures measure(const std::string& file, Compression compression,
-                const std::vector<std::vector<uint8_t>>& frames, uint32_t messages = kMessages) {
+Figures measure(const std::string& file, Compression compression, const std::vector<std::vector<uint8_t>>& frames,
+                uint32_t messages = kMessages) {
   WriterOptions options;
   options.compression = compression;
   const double megabytes = static_cast<double>(kMessageBytes) * messages / 1e6;
@@ -49,8 +49,7 @@ Figures measure(const std::string& file, Compression compression,
   auto start = std::chrono::steady_clock::now();
   {
     McapWriter writer(file, options);
-    uint16_t ch = writer.add_channel(writer.add_schema("vpf::Observation", "omgidl", "..."),
-                                     "vpf/observation", "cdr");
+    uint16_t ch = writer.add_channel(writer.add_schema("vpf::Observation", "omgidl", "..."), "vpf/observation", "cdr");
     for (uint32_t i = 0; i < messages; ++i) {
       const std::vector<uint8_t>& frame = frames[i % frames.size()];
       writer.write_message(ch, i, 1000ull * i, 1000ull * i, frame.data(), frame.size());
@@ -73,9 +72,9 @@ Figures measure(const std::string& file, Compression compression,
   EXPECT_GT(checksum, 0u);
 
   Statistics stats = reader.statistics();
-  return Figures{megabytes / write_s, megabytes / read_s,
-                 static_cast<double>(stats.chunk_uncompressed_bytes) /
-                     static_cast<double>(stats.chunk_compressed_bytes)};
+  return Figures{
+      megabytes / write_s, megabytes / read_s,
+      static_cast<double>(stats.chunk_uncompressed_bytes) / static_cast<double>(stats.chunk_compressed_bytes)};
 }
 
 TEST(McapThroughput, TwelveKilobyteObservations) {
@@ -83,8 +82,8 @@ TEST(McapThroughput, TwelveKilobyteObservations) {
   std::vector<std::vector<uint8_t>> frames;
   for (uint64_t f = 0; f < 256; ++f) frames.push_back(testing::image_like_payload(f, kMessageBytes));
 
-  std::printf("%-6s %12s %12s %10s   (%u messages of %zu bytes: 64x64 RGB frames, noise +-3)\n",
-              "codec", "write MB/s", "read MB/s", "ratio", kMessages, kMessageBytes);
+  std::printf("%-6s %12s %12s %10s   (%u messages of %zu bytes: 64x64 RGB frames, noise +-3)\n", "codec", "write MB/s",
+              "read MB/s", "ratio", kMessages, kMessageBytes);
   for (Compression c : {Compression::none, Compression::lz4, Compression::zstd}) {
     std::string name(compression_name(c));
     if (name.empty()) name = "none";
@@ -130,8 +129,8 @@ TEST(McapThroughput, CompressionRatioOfLowNoiseRenders) {
   for (Compression c : {Compression::lz4, Compression::zstd}) {
     std::string name(compression_name(c));
     Figures f = measure(dir.file(name + ".mcap"), c, frames, 2048);
-    std::printf("%-6s ratio %.2f on low-noise 64x64 renders (write %.0f MB/s, read %.0f MB/s)\n",
-                name.c_str(), f.ratio, f.write_mb_s, f.read_mb_s);
+    std::printf("%-6s ratio %.2f on low-noise 64x64 renders (write %.0f MB/s, read %.0f MB/s)\n", name.c_str(), f.ratio,
+                f.write_mb_s, f.read_mb_s);
     RecordProperty(name + "_ratio_low_noise", std::to_string(f.ratio));
     EXPECT_GT(f.ratio, 1.5);
   }

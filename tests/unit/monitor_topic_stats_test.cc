@@ -27,10 +27,10 @@ TEST(TopicStats, ContiguousSequenceHasNoLoss) {
 TEST(TopicStats, GapsAreCountedPerWriter) {
   TopicStats stats;
   stats.on_sample(from_writer(1, 1, 0), {});
-  stats.on_sample(from_writer(2, 10, 1), {});   // another writer starts anywhere
-  stats.on_sample(from_writer(1, 4, 2), {});    // 2 and 3 missed
+  stats.on_sample(from_writer(2, 10, 1), {});  // another writer starts anywhere
+  stats.on_sample(from_writer(1, 4, 2), {});   // 2 and 3 missed
   stats.on_sample(from_writer(2, 11, 3), {});
-  stats.on_sample(from_writer(2, 15, 4), {});   // 12..14 missed
+  stats.on_sample(from_writer(2, 15, 4), {});  // 12..14 missed
   EXPECT_EQ(stats.lost(), 5u);
   EXPECT_EQ(stats.writers(), 2u);
 }

@@ -103,8 +103,8 @@ TEST(PathGeometry, PoseRelativeToThePath) {
   EXPECT_NEAR(r.progress, 0.3, 1e-12);
   r = relative_to_path(line, {0.3, -0.005}, 2 * M_PI - 0.1, 0.25, 0.1);
   EXPECT_NEAR(r.lateral_offset_m, -0.005, 1e-12);  // right
-  EXPECT_NEAR(r.heading_error_rad, -0.1, 1e-12);     // wrapped
-  EXPECT_NEAR(r.to_go_m, 0.75, 1e-12);               // from the arc length reached, not the nearest point
+  EXPECT_NEAR(r.heading_error_rad, -0.1, 1e-12);   // wrapped
+  EXPECT_NEAR(r.to_go_m, 0.75, 1e-12);             // from the arc length reached, not the nearest point
   EXPECT_NEAR(relative_to_path(line, {0.5, 0}, -M_PI, 0.5, 0.1).heading_error_rad, M_PI, 1e-12);  // (-pi, pi]
   EXPECT_NEAR(relative_to_path(line, {2, 0}, 0, 5.0, 0.1).to_go_m, 0.0, 1e-12);  // reached clamped to the length
   // Reversed travel: left of -x is -y.

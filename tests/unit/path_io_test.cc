@@ -1,9 +1,9 @@
 // Path CSV files: what loads, exactly; what does not, with one message naming file and line.
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
-#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -106,8 +106,8 @@ TEST_F(PathIoTest, EachProblemGivesOneMessageWithFileAndLine) {
       {"one_point.csv", "x_m,y_m\n0,0\n\n", ":2:", "1 waypoint(s), needs at least 2"},
       {"duplicate.csv", "x_m,y_m\n0,0\n0.01,0\n0.01,0.0005\n", ":4:", "duplicate point"},
       {"gap.csv", "x_m,y_m\n0,0\n0.01,0\n0.1,0\n", ":4:", "further than the maximum spacing 0.05 m"},
-      {"outside.csv", "x_m,y_m\n0.49,0\n0.51,0\n", ":3:",
-       "waypoint 1 (x_m=0.51, y_m=0) is outside the workbench area x in [-0.5, 0.5]"},
+      {"outside.csv", "x_m,y_m\n0.49,0\n0.51,0\n",
+       ":3:", "waypoint 1 (x_m=0.51, y_m=0) is outside the workbench area x in [-0.5, 0.5]"},
       {"outside_y.csv", "x_m,y_m\n0,-0.41\n0,-0.43\n", ":3:", "y in [-0.42, 0.42] m"},
   };
   for (const BadFile& c : cases) {

@@ -13,21 +13,17 @@ TEST(StepReward, PaperBands) {
     double distance_m;
     double reward;
   } cases[] = {
-      {0.0, 10.0},   {0.0099, 10.0}, {0.01, 5.0},  {0.0199, 5.0}, {0.02, -1.0},
-      {0.0499, -1.0}, {0.05, -2.0},  {0.0999, -2.0}, {0.1, -5.0}, {3.0, -5.0},
-      {INFINITY, -5.0},
+      {0.0, 10.0},  {0.0099, 10.0}, {0.01, 5.0}, {0.0199, 5.0}, {0.02, -1.0},     {0.0499, -1.0},
+      {0.05, -2.0}, {0.0999, -2.0}, {0.1, -5.0}, {3.0, -5.0},   {INFINITY, -5.0},
   };
   for (const auto& c : cases) EXPECT_EQ(step_reward(c.distance_m), c.reward) << c.distance_m;
 }
 
 TEST(StepReward, ThresholdsAreStrict) {
   const RewardTable table;
-  const double thresholds[] = {table.on_path_below_m, table.close_below_m, table.near_below_m,
-                               table.off_below_m};
-  const double above[] = {table.close_reward, table.near_reward, table.off_reward,
-                          table.lost_reward};
-  const double below[] = {table.on_path_reward, table.close_reward, table.near_reward,
-                          table.off_reward};
+  const double thresholds[] = {table.on_path_below_m, table.close_below_m, table.near_below_m, table.off_below_m};
+  const double above[] = {table.close_reward, table.near_reward, table.off_reward, table.lost_reward};
+  const double below[] = {table.on_path_reward, table.close_reward, table.near_reward, table.off_reward};
   for (int k = 0; k < 4; ++k) {
     EXPECT_EQ(step_reward(thresholds[k]), above[k]);
     EXPECT_EQ(step_reward(std::nextafter(thresholds[k], 0.0)), below[k]);

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <random>
 
-#include <Eigen/Dense>
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 
 #include "task/path/path_geometry.h"
 #include "task/path/path_smoothing.h"
@@ -134,8 +134,7 @@ TEST(SmoothPath, TrivialCasesAndBadWeights) {
   const Path noisy = noisy_sine(30, 0.002, 5, nullptr);
   EXPECT_EQ(smooth_path(noisy, 0.0).waypoints_m, noisy.waypoints_m);
   // One unknown: (1 + 4 w) p_1 = w_1 + 2 w (w_0 + w_2), here with w = 1.
-  const Eigen::Vector2d middle =
-      smooth_path(Path{"three", {{0, 0}, {0.01, 0.01}, {0.02, 0}}}, 1.0).waypoints_m[1];
+  const Eigen::Vector2d middle = smooth_path(Path{"three", {{0, 0}, {0.01, 0.01}, {0.02, 0}}}, 1.0).waypoints_m[1];
   EXPECT_NEAR(middle.x(), 0.01, 1e-15);
   EXPECT_NEAR(middle.y(), 0.002, 1e-15);
   EXPECT_THROW(smooth_path(noisy, -1.0), std::invalid_argument);

@@ -1,6 +1,7 @@
 // One wait on several readers (pipeline/reader.h AnyReaderWait): it wakes for data on any
 // of them, the readers' own waits keep working beside it, and it times out when none has
-// data. Real DDS in one process (shared memory, intra-process delivery). DDS domains 212, 213 (ctest runs the cases side by side).
+// data. Real DDS in one process (shared memory, intra-process delivery). DDS domains 212, 213 (ctest runs the cases
+// side by side).
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -71,7 +71,8 @@ std::string write_config(const std::string& name, const std::string& text) {
 }
 
 TEST(CliArgs, ConfigFileGivesOptionsAndTheCommandLineWins) {
-  const std::string file = write_config("good", "# a comment\nrate = 3.5\njson = true\n\n--label=from file\nbatch_size = 16\n");
+  const std::string file =
+      write_config("good", "# a comment\nrate = 3.5\njson = true\n\n--label=from file\nbatch_size = 16\n");
   CliArgs args = make_args();
   args.add_option("label", "TEXT", "label");
   args.add_option("batch-size", "N", "batch", "32");
@@ -90,9 +91,12 @@ TEST(CliArgs, ConfigFileGivesOptionsAndTheCommandLineWins) {
 }
 
 TEST(CliArgs, ABadConfigFileIsOneErrorNamingFileAndLine) {
-  const std::vector<std::pair<std::string, std::string>> bad = {
-      {"unknown", "rate = 1\nspeed = 2\n"}, {"twice", "rate = 1\nrate = 2\n"}, {"novalue", "rate =\n"},
-      {"noequals", "rate 1\n"},          {"switch", "json = maybe\n"},         {"nested", "config = other.conf\n"}};
+  const std::vector<std::pair<std::string, std::string>> bad = {{"unknown", "rate = 1\nspeed = 2\n"},
+                                                                {"twice", "rate = 1\nrate = 2\n"},
+                                                                {"novalue", "rate =\n"},
+                                                                {"noequals", "rate 1\n"},
+                                                                {"switch", "json = maybe\n"},
+                                                                {"nested", "config = other.conf\n"}};
   for (const auto& [name, text] : bad) {
     const std::string file = write_config(name, text);
     CliArgs args = make_args();

@@ -3,10 +3,10 @@
 // error naming where it came from and which entry. A client needs a UDP transport.
 #include <gtest/gtest.h>
 
-#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
-#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include "pipeline/discovery_servers.h"
 #include "pipeline/errors.h"
@@ -28,7 +28,8 @@ TEST(DiscoveryServers, ParsesAddressesWithAndWithoutPorts) {
 }
 
 TEST(DiscoveryServers, BadEntriesNameWhereAndWhich) {
-  for (const char* bad : {"robot-pc:11811", "10.0.0.5:0", "10.0.0.5:70000", "10.0.0.5:", "10.0.0.5,,10.0.0.6", "1.2.3"}) {
+  for (const char* bad :
+       {"robot-pc:11811", "10.0.0.5:0", "10.0.0.5:70000", "10.0.0.5:", "10.0.0.5,,10.0.0.6", "1.2.3"}) {
     try {
       parse_discovery_servers(bad, "VPF_DISCOVERY_SERVERS");
       ADD_FAILURE() << bad << " was accepted";

@@ -42,7 +42,8 @@ TEST(ObservationBatchCdr, EachObservationIsTheBytesOfItsOwnSample) {
   ASSERT_TRUE(view) << error;
   EXPECT_EQ(view->first_sequence, 41u);
   EXPECT_EQ(view->count, 3u);
-  for (uint32_t i = 0; i < 3; ++i) EXPECT_EQ(view->observation_cdr(i), serialized(observation(i))) << "observation " << i;
+  for (uint32_t i = 0; i < 3; ++i)
+    EXPECT_EQ(view->observation_cdr(i), serialized(observation(i))) << "observation " << i;
 }
 
 TEST(ObservationBatchCdr, MalformedBatchesAreRefusedWithAReason) {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "trainer/report/eval_json.h"
 #include "pipeline/json.h"
+#include "trainer/report/eval_json.h"
 
 namespace vpf::report {
 namespace {
@@ -79,8 +79,10 @@ EvalResult sample_result() {
 TEST(EvalJson, WritesTheDocumentedFormat) {
   const Json doc = to_json(sample_result());
   const std::string text = doc.dump();
-  EXPECT_NE(text.find(R"("runs":[{"direction":"+x","mean_error_mm":30.5,"duration_s":31.7,"completed":true,"energy_j":812.25)"),
-            std::string::npos)
+  EXPECT_NE(
+      text.find(
+          R"("runs":[{"direction":"+x","mean_error_mm":30.5,"duration_s":31.7,"completed":true,"energy_j":812.25)"),
+      std::string::npos)
       << text;
   const Json& summary = doc["summary"];
   // error over all 3 runs; duration and energy over the 2 completed runs.
@@ -149,10 +151,14 @@ TEST(EvalJson, ShapeErrorsNameFileAndPlace) {
   };
   EXPECT_EQ(error_for(R"({"runs": [{"direction": "+x", "duration_s": 1, "completed": true, "energy_j": 2}]})"),
             file + ": runs[0]: missing \"mean_error_mm\"");
-  EXPECT_EQ(error_for(R"({"runs": [{"direction": "up", "mean_error_mm": 1, "duration_s": 1, "completed": true, "energy_j": 2}]})"),
-            file + ": runs[0]: \"direction\" must be \"+x\" or \"-x\"");
-  EXPECT_EQ(error_for(R"({"runs": [{"direction": "+x", "mean_error_mm": "1", "duration_s": 1, "completed": true, "energy_j": 2}]})"),
-            file + ": runs[0]: \"mean_error_mm\": expected a number, found string");
+  EXPECT_EQ(
+      error_for(
+          R"({"runs": [{"direction": "up", "mean_error_mm": 1, "duration_s": 1, "completed": true, "energy_j": 2}]})"),
+      file + ": runs[0]: \"direction\" must be \"+x\" or \"-x\"");
+  EXPECT_EQ(
+      error_for(
+          R"({"runs": [{"direction": "+x", "mean_error_mm": "1", "duration_s": 1, "completed": true, "energy_j": 2}]})"),
+      file + ": runs[0]: \"mean_error_mm\": expected a number, found string");
   EXPECT_EQ(error_for(R"({"summary": {}})"), file + ": missing \"runs\"");
   EXPECT_EQ(error_for(R"({"runs": [], "summary": {"error_mm": 3, "duration_s": {}}})"),
             file + ": summary.error_mm: expected an object, found number");

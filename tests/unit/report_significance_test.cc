@@ -15,10 +15,10 @@ namespace {
 
 TEST(IncompleteBeta, ClosedForms) {
   for (double x : {0.0, 1e-6, 0.1, 0.37, 0.5, 0.8, 0.999, 1.0}) {
-    EXPECT_NEAR(regularised_incomplete_beta(1, 1, x), x, 1e-14);                               // uniform
-    EXPECT_NEAR(regularised_incomplete_beta(3.5, 1, x), std::pow(x, 3.5), 1e-13);              // I_x(a,1) = x^a
-    EXPECT_NEAR(regularised_incomplete_beta(1, 4, x), 1 - std::pow(1 - x, 4), 1e-13);          // 1-(1-x)^b
-    EXPECT_NEAR(regularised_incomplete_beta(2, 2, x), 3 * x * x - 2 * x * x * x, 1e-13);       // 3x²-2x³
+    EXPECT_NEAR(regularised_incomplete_beta(1, 1, x), x, 1e-14);                          // uniform
+    EXPECT_NEAR(regularised_incomplete_beta(3.5, 1, x), std::pow(x, 3.5), 1e-13);         // I_x(a,1) = x^a
+    EXPECT_NEAR(regularised_incomplete_beta(1, 4, x), 1 - std::pow(1 - x, 4), 1e-13);     // 1-(1-x)^b
+    EXPECT_NEAR(regularised_incomplete_beta(2, 2, x), 3 * x * x - 2 * x * x * x, 1e-13);  // 3x²-2x³
   }
   EXPECT_NEAR(regularised_incomplete_beta(50, 50, 0.5), 0.5, 1e-12);  // symmetry
   // Symmetry relation on both sides of the continued fraction's switch point.
@@ -30,7 +30,7 @@ TEST(IncompleteBeta, ClosedForms) {
 
 TEST(StudentT, ClosedFormsForOneAndTwoDegreesOfFreedom) {
   for (double t : {-30.0, -2.0, -0.3, 0.0, 0.7, 1.5, 12.0}) {
-    EXPECT_NEAR(student_t_cdf(t, 1), 0.5 + std::atan(t) / M_PI, 1e-13) << t;           // Cauchy
+    EXPECT_NEAR(student_t_cdf(t, 1), 0.5 + std::atan(t) / M_PI, 1e-13) << t;  // Cauchy
     EXPECT_NEAR(student_t_cdf(t, 2), 0.5 + t / (2 * std::sqrt(2 + t * t)), 1e-13) << t;
   }
 }

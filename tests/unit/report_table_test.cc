@@ -19,8 +19,8 @@ EvalResult ten_runs(double error_base_mm, double duration_base_s, double energy_
   EvalResult r;
   r.path = "test";
   for (int i = 0; i < 10; ++i)
-    r.runs.push_back({i % 2 ? "-x" : "+x", error_base_mm + 0.5 * i, duration_base_s + 0.03 * i, true,
-                      energy_j + i, static_cast<uint64_t>(i + 1), 1000, "path_complete"});
+    r.runs.push_back({i % 2 ? "-x" : "+x", error_base_mm + 0.5 * i, duration_base_s + 0.03 * i, true, energy_j + i,
+                      static_cast<uint64_t>(i + 1), 1000, "path_complete"});
   return r;
 }
 

@@ -15,16 +15,16 @@ EvalResult runs(double base_mm, double step_mm, int n = 10, int failed = 0) {
   EvalResult r;
   r.path = "test";
   for (int i = 0; i < n; ++i)
-    r.runs.push_back({i % 2 ? "-x" : "+x", base_mm + step_mm * i, 3.0, i < n - failed, 900, static_cast<uint64_t>(i + 1),
-                      100, i < n - failed ? "path_complete" : "off_track"});
+    r.runs.push_back({i % 2 ? "-x" : "+x", base_mm + step_mm * i, 3.0, i < n - failed, 900,
+                      static_cast<uint64_t>(i + 1), 100, i < n - failed ? "path_complete" : "off_track"});
   return r;
 }
 
 TEST(VariantsTable, GridOfMediansMeansCompletionAndStars) {
   const std::vector<TableCell> cells = {
-      {"SL", "test", runs(1.0, 0.1)},            // 1.0 .. 1.9: median 1.45
+      {"SL", "test", runs(1.0, 0.1)},  // 1.0 .. 1.9: median 1.45
       {"SL", "uturn", runs(2.0, 0.0)},
-      {"Hybrid", "test", runs(0.1, 0.1)},        // 0.1 .. 1.0: separated from SL -> star
+      {"Hybrid", "test", runs(0.1, 0.1)},          // 0.1 .. 1.0: separated from SL -> star
       {"Hybrid", "uturn", runs(2.0, 0.0, 10, 3)},  // same errors as SL: no star, 7/10 completed
   };
   const std::string table = format_variants_table(cells, "SL");

@@ -73,8 +73,7 @@ TEST_P(Bullet, TracksALineAtTwoCentimetresPerStep) {
   // travel; started from rest, so the first step is also a velocity jump.
   const double y = 0.1;
   double x = -0.45;
-  JointVector q = solve_tool_down(model_, placement_, x, y, 0.0,
-                                  ik_seed_for(model_, placement_, x, y, 0.0)).q;
+  JointVector q = solve_tool_down(model_, placement_, x, y, 0.0, ik_seed_for(model_, placement_, x, y, 0.0)).q;
   robot_.reset(q);
   double worst_m = 0.0;
   for (; x < 0.45; x += 0.02) {

@@ -115,15 +115,14 @@ TEST_P(Kinematics, WarmStartedIkIsContinuousAlongASpiral) {
   for (double radius = 0.1; angle < 1.5 * kPi; radius += 0.001) {
     angle += 0.02 / radius;
     const double heading = angle + kPi / 2;  // tangent of the circle
-    targets.push_back(tool_down_pose(centre.x() + radius * std::cos(angle),
-                                     centre.y() + radius * std::sin(angle), centre.z(), heading));
+    targets.push_back(tool_down_pose(centre.x() + radius * std::cos(angle), centre.y() + radius * std::sin(angle),
+                                     centre.z(), heading));
   }
   for (int i = int(targets.size()) - 2; i >= 0; --i) targets.push_back(targets[i]);
   for (std::size_t step = 0; step < targets.size(); ++step) {
     const IkResult r = solve_ik(model_, targets[step], q);
-    ASSERT_TRUE(r.converged) << "step " << step << " of " << targets.size() << ": "
-                             << r.position_error_m << " m, " << r.orientation_error_rad
-                             << " rad after " << r.iterations << " iterations, q "
+    ASSERT_TRUE(r.converged) << "step " << step << " of " << targets.size() << ": " << r.position_error_m << " m, "
+                             << r.orientation_error_rad << " rad after " << r.iterations << " iterations, q "
                              << r.q.transpose();
     // Continuity: a 2 cm, ≤ 11.5° move turns no joint by more than 20° (a flip would be ~180°).
     ASSERT_LT((r.q - q).cwiseAbs().maxCoeff(), 0.35) << "step " << step;
@@ -139,9 +138,9 @@ TEST(ToolDownPose, FollowsTheCameraConvention) {
     const Eigen::Matrix3d r = pose.linear();
     EXPECT_TRUE(r.isUnitary(1e-12));
     EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
-    EXPECT_TRUE(r.col(2).isApprox(Eigen::Vector3d(0, 0, -1)));                       // looks down
-    EXPECT_TRUE(r.col(0).isApprox(Eigen::Vector3d(std::sin(yaw), -std::cos(yaw), 0)));  // right
-    EXPECT_TRUE((-r.col(1)).isApprox(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0))); // up
+    EXPECT_TRUE(r.col(2).isApprox(Eigen::Vector3d(0, 0, -1)));                            // looks down
+    EXPECT_TRUE(r.col(0).isApprox(Eigen::Vector3d(std::sin(yaw), -std::cos(yaw), 0)));    // right
+    EXPECT_TRUE((-r.col(1)).isApprox(Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0)));  // up
     EXPECT_NEAR(std::remainder(tool_yaw_rad(pose) - yaw, 2 * kPi), 0.0, 1e-12);
     EXPECT_TRUE(pose.translation().isApprox(Eigen::Vector3d(0.1, -0.2, 0.3)));
   }

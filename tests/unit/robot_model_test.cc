@@ -41,13 +41,13 @@ std::string chain_urdf(int revolute, bool with_tcp = true) {
   std::string xml = "<robot name=\"toy\"><link name=\"l0\"/>";
   for (int i = 1; i <= revolute; ++i) {
     xml += "<link name=\"l" + std::to_string(i) + "\"/>";
-    xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" +
-           std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+    xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" + std::to_string(i - 1) +
+           "\"/><child link=\"l" + std::to_string(i) +
            "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"1\"/></joint>";
   }
   if (with_tcp)
-    xml += "<link name=\"tcp\"/><joint name=\"tool\" type=\"fixed\"><parent link=\"l" +
-           std::to_string(revolute) + "\"/><child link=\"tcp\"/></joint>";
+    xml += "<link name=\"tcp\"/><joint name=\"tool\" type=\"fixed\"><parent link=\"l" + std::to_string(revolute) +
+           "\"/><child link=\"tcp\"/></joint>";
   return xml + "</robot>";
 }
 
@@ -118,9 +118,7 @@ TEST(RobotModel, MissingTcpLinkNamesTheFile) {
   expect_load_error(write_temp("no_tcp.urdf", chain_urdf(6, false)), "no link named 'tcp'");
 }
 
-TEST(RobotModel, WrongJointCountNamesTheFile) {
-  expect_load_error(write_temp("five.urdf", chain_urdf(5)), "found 5");
-}
+TEST(RobotModel, WrongJointCountNamesTheFile) { expect_load_error(write_temp("five.urdf", chain_urdf(5)), "found 5"); }
 
 TEST(RobotModel, PrismaticJointIsRejected) {
   std::string xml = chain_urdf(6);

@@ -60,8 +60,7 @@ TEST_P(Placement, SeedKeepsHomesElbowAndWristBranch) {
   const Eigen::Vector2d half = placement_.reachable_half_extent_m;
   for (double x : {-half.x(), 0.0, half.x()}) {
     for (double y : {-half.y(), half.y()}) {
-      const IkResult r = solve_tool_down(model_, placement_, x, y, 0.3,
-                                         ik_seed_for(model_, placement_, x, y, 0.3));
+      const IkResult r = solve_tool_down(model_, placement_, x, y, 0.3, ik_seed_for(model_, placement_, x, y, 0.3));
       ASSERT_TRUE(r.converged);
       EXPECT_GT(r.q[4] * placement_.home_q[4], 0.0) << "A5 changed sign at " << x << ", " << y;
       EXPECT_LT(std::abs(r.q[3] - placement_.home_q[3]), 0.3) << "A4 turned at " << x << ", " << y;
@@ -92,9 +91,7 @@ TEST(DefaultPlacement, Kr6r900CoversTheFullWidthButCannotReachTheFarCorners) {
   EXPECT_FALSE(reachable(model, p, 0.5, 0.42, 0.0, p.home_q));  // out of its 901.5 mm reach
 }
 
-TEST(DefaultPlacement, UnknownRobotThrows) {
-  EXPECT_THROW(default_placement("ur5"), std::runtime_error);
-}
+TEST(DefaultPlacement, UnknownRobotThrows) { EXPECT_THROW(default_placement("ur5"), std::runtime_error); }
 
 }  // namespace
 }  // namespace vpf::sim

@@ -95,7 +95,7 @@ TEST(RsiEmulator, TwoThousandCyclesAnsweredWithTheRightIpoc) {
   EXPECT_EQ(s.cycles, 2000u);
   EXPECT_EQ(s.wrong_ipoc, 0u);
   EXPECT_EQ(s.bad_replies, 0u);
-  EXPECT_EQ(s.replies + s.late, s.cycles);   // every cycle accounted for
+  EXPECT_EQ(s.replies + s.late, s.cycles);  // every cycle accounted for
   // Counts, not timing: a 2-core CI machine running other tests beside this one may make
   // a few replies miss their 4 ms cycle (1 run in 5 had 4 of 2000 here); never many.
   EXPECT_LE(s.late, s.cycles / 10);
@@ -103,8 +103,8 @@ TEST(RsiEmulator, TwoThousandCyclesAnsweredWithTheRightIpoc) {
   EXPECT_LE(s.max_abs_correction_mm, 0.25 * 0.004 * 1e3 + 1e-6);
   EXPECT_NEAR(emulator.tcp().x_mm, 550, 1.0);  // the corrections moved the simulated TCP
   EXPECT_NEAR(emulator.tcp().z_mm, 800, 1e-9);
-  std::printf("latency p50 %.0f us, p99 %.0f us, max %.0f us, late %llu\n", s.latency_p50_us,
-              s.latency_p99_us, s.latency_max_us, static_cast<unsigned long long>(s.late));
+  std::printf("latency p50 %.0f us, p99 %.0f us, max %.0f us, late %llu\n", s.latency_p50_us, s.latency_p99_us,
+              s.latency_max_us, static_cast<unsigned long long>(s.late));
 }
 
 TEST(RsiEmulator, CountsMissedRepliesAndStopsAfterTheTimeout) {
@@ -121,7 +121,7 @@ TEST(RsiEmulator, CountsMissedRepliesAndStopsAfterTheTimeout) {
   // 100 cycles, then 20 missed in a row: 120 (fewer only if load made the last ones late too)
   EXPECT_LE(s.cycles, 120u);
   EXPECT_GE(s.cycles, 100u);
-  EXPECT_GE(s.late, 30u);         // 10 skipped + the 20 of the silence (+ any the load adds)
+  EXPECT_GE(s.late, 30u);  // 10 skipped + the 20 of the silence (+ any the load adds)
   EXPECT_EQ(s.replies + s.late, s.cycles);
   EXPECT_EQ(s.wrong_ipoc, 0u);
 }
@@ -138,7 +138,8 @@ TEST(RsiEmulator, FuzzModeMalformedDatagramsAreRefusedAndValidOnesStillAnswered)
   EXPECT_EQ(s.replies + s.late, s.cycles);
   EXPECT_LE(s.late, s.cycles / 10);  // see above: counts, with room for a loaded machine
   // Give the gateway a moment for the last datagrams, then every fuzz datagram was refused.
-  for (int i = 0; i < 100 && gateway.rejected() < s.fuzz_sent; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  for (int i = 0; i < 100 && gateway.rejected() < s.fuzz_sent; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   EXPECT_EQ(gateway.rejected(), s.fuzz_sent);
   EXPECT_EQ(s.max_abs_correction_mm, 0.0);  // no target: the gateway never moved the TCP
 }

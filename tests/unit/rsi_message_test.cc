@@ -59,10 +59,16 @@ TEST(RsiParse, ToleratesCaseWhitespaceQuotesOrderAndExtras) {
 }
 
 TEST(RsiParse, IdenticalRepeatsAreAccepted) {
-  EXPECT_TRUE(parse_robot_frame("<Rob><RIst X='1' X='1' Y='0' Z='0' A='0' B='0' C='0'/><IPOC>5</IPOC><IPOC>5</IPOC></Rob>").ok());
+  EXPECT_TRUE(
+      parse_robot_frame("<Rob><RIst X='1' X='1' Y='0' Z='0' A='0' B='0' C='0'/><IPOC>5</IPOC><IPOC>5</IPOC></Rob>")
+          .ok());
 }
 
-struct Bad { const char* name; std::string datagram; ParseError expected; };
+struct Bad {
+  const char* name;
+  std::string datagram;
+  ParseError expected;
+};
 
 TEST(RsiParse, RefusesEveryMalformedKind) {
   const std::string ok_rist = "<RIst X='1' Y='2' Z='3' A='4' B='5' C='6'/>";
@@ -70,7 +76,8 @@ TEST(RsiParse, RefusesEveryMalformedKind) {
   ASSERT_TRUE(parse_robot_frame(good).ok());
   const std::vector<Bad> cases = {
       {"empty", "", ParseError::kEmpty},
-      {"over 8 KB", "<Rob>" + ok_rist + "<P>" + std::string(9000, 'x') + "</P><IPOC>9</IPOC></Rob>", ParseError::kTooLarge},
+      {"over 8 KB", "<Rob>" + ok_rist + "<P>" + std::string(9000, 'x') + "</P><IPOC>9</IPOC></Rob>",
+       ParseError::kTooLarge},
       {"truncated", good.substr(0, good.size() - 3), ParseError::kMalformed},
       {"truncated in a tag", good.substr(0, 20), ParseError::kMalformed},
       {"unclosed quote", "<Rob><RIst X='1/><IPOC>9</IPOC></Rob>", ParseError::kMalformed},
@@ -86,17 +93,23 @@ TEST(RsiParse, RefusesEveryMalformedKind) {
       {"NaN", "<Rob><RIst X='NaN' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
       {"nan lower", "<Rob><RIst X='nan' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
       {"inf", "<Rob><RIst X='1' Y='inf' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
-      {"overflowing double", "<Rob><RIst X='1e999' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
+      {"overflowing double", "<Rob><RIst X='1e999' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>",
+       ParseError::kBadNumber},
       {"non-numeric", "<Rob><RIst X='1' Y='2' Z='abc' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
-      {"number with junk", "<Rob><RIst X='1.0mm' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
+      {"number with junk", "<Rob><RIst X='1.0mm' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>",
+       ParseError::kBadNumber},
       {"hex", "<Rob><RIst X='0x10' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
       {"bad delay", "<Rob>" + ok_rist + "<Delay D='1.5'/><IPOC>9</IPOC></Rob>", ParseError::kBadNumber},
       {"wrong root", "<Sen Type='ImFree'>" + ok_rist + "<IPOC>9</IPOC></Sen>", ParseError::kWrongRoot},
       {"no RIst", "<Rob><IPOC>9</IPOC></Rob>", ParseError::kMissingField},
       {"RIst lacks C", "<Rob><RIst X='1' Y='2' Z='3' A='4' B='5'/><IPOC>9</IPOC></Rob>", ParseError::kMissingField},
-      {"duplicate attribute", "<Rob><RIst X='1' x='2' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kDuplicateConflict},
-      {"duplicate RIst", "<Rob>" + ok_rist + "<RIst X='9' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>", ParseError::kDuplicateConflict},
-      {"too deep", "<Rob>" + ok_rist + "<a><b><c><d><e><f><g><h><i/></h></g></f></e></d></c></b></a><IPOC>9</IPOC></Rob>", ParseError::kTooDeep},
+      {"duplicate attribute", "<Rob><RIst X='1' x='2' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>",
+       ParseError::kDuplicateConflict},
+      {"duplicate RIst", "<Rob>" + ok_rist + "<RIst X='9' Y='2' Z='3' A='4' B='5' C='6'/><IPOC>9</IPOC></Rob>",
+       ParseError::kDuplicateConflict},
+      {"too deep",
+       "<Rob>" + ok_rist + "<a><b><c><d><e><f><g><h><i/></h></g></f></e></d></c></b></a><IPOC>9</IPOC></Rob>",
+       ParseError::kTooDeep},
       {"doctype", "<!DOCTYPE x><Rob>" + ok_rist + "<IPOC>9</IPOC></Rob>", ParseError::kMalformed},
       {"random bytes", std::string("\x01\xff<\x80=\"\0\0", 8), ParseError::kMalformed},
   };
@@ -123,7 +136,9 @@ TEST(RsiParse, TenThousandMutatedDatagramsNeverCrashOrAcceptNonFinite) {
   for (int i = 0; i < 10000; ++i) {
     std::string d;
     switch (i % 4) {
-      case 0: d = make_fuzz_datagram(static_cast<FuzzKind>(i % kFuzzKindCount), valid, rng); break;
+      case 0:
+        d = make_fuzz_datagram(static_cast<FuzzKind>(i % kFuzzKindCount), valid, rng);
+        break;
       case 1: {  // flip a few bytes
         d = valid;
         for (int k = 0; k < 1 + i % 5; ++k) d[rng() % d.size()] = static_cast<char>(rng() % 256);

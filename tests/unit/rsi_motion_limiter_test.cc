@@ -243,7 +243,9 @@ TEST(MotionLimiter, PropertyNoCorrectionEverExceedsTheLimits) {
       const Correction c = rig.step();
       const Eigen::Vector2d v(c.x_mm * 1e-3 / l.cycle_s, c.y_mm * 1e-3 / l.cycle_s);
       ASSERT_LE(std::hypot(c.x_mm, c.y_mm), max_step_mm + kTol) << trial << " " << i;
-      ASSERT_LE((v - previous).norm(), l.max_accel_m_s2 * l.cycle_s + 1e-7) << trial << " " << i << " dv " << (v - previous).transpose() << " x " << rig.frame.actual.x_mm << " y " << rig.frame.actual.y_mm;
+      ASSERT_LE((v - previous).norm(), l.max_accel_m_s2 * l.cycle_s + 1e-7)
+          << trial << " " << i << " dv " << (v - previous).transpose() << " x " << rig.frame.actual.x_mm << " y "
+          << rig.frame.actual.y_mm;
       ASSERT_EQ(c.z_mm, 0);
       const CartesianPose& p = rig.frame.actual;
       ASSERT_TRUE(p.x_mm >= -300 - kTol && p.x_mm <= 300 + kTol && p.y_mm >= -200 - kTol && p.y_mm <= 200 + kTol)

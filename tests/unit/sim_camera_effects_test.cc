@@ -70,7 +70,7 @@ TEST(Lighting, DrawnGainStaysInTheProfilesRange) {
   }
   EXPECT_GE(lowest, 0.9 * 0.95 - 1e-12);
   EXPECT_LE(highest, 1.1 * 1.05 + 1e-12);
-  EXPECT_LT(lowest, 0.9);   // the range is used, not just allowed
+  EXPECT_LT(lowest, 0.9);  // the range is used, not just allowed
   EXPECT_GT(highest, 1.1);
 }
 

@@ -62,7 +62,7 @@ TEST(ServoModel, AStepLongerThanAControlStepCarriesOverAndStopsOnTheGoal) {
 }
 
 TEST(ServoModel, BrakingSpeedIsExactInDiscreteTime) {
-  const double a = 10, dt = 0.004;  // a dt = 0.04 m/s, a dt^2 = 0.16 mm
+  const double a = 10, dt = 0.004;                              // a dt = 0.04 m/s, a dt^2 = 0.16 mm
   EXPECT_NEAR(braking_speed_m_s(0.0001, a, dt), 0.025, 1e-12);  // under 0.16 mm: land in one cycle
   EXPECT_NEAR(braking_speed_m_s(0.00048, a, dt), 0.08, 1e-12);  // 0.08 then 0.04 m/s: 0.48 mm
   const double v = braking_speed_m_s(0.05, a, dt);
@@ -113,7 +113,9 @@ TEST(ServoModel, AGoalThatTurnsBendsTheVelocityWithinTheAccelerationBound) {
   }
 }
 
-TEST(ServoModel, RefusesANonPositiveCycle) { EXPECT_THROW(ServoModel(ServoParams{0, 0, 0, 0, 0}), std::invalid_argument); }
+TEST(ServoModel, RefusesANonPositiveCycle) {
+  EXPECT_THROW(ServoModel(ServoParams{0, 0, 0, 0, 0}), std::invalid_argument);
+}
 
 }  // namespace
 }  // namespace vpf::sim

@@ -47,8 +47,8 @@ TEST(TcpMotion, YawStaysContinuousAcrossPi) {
   const MotionLimits limits{0.032, 1.0};
   // Heading +179 deg, travel toward -179 deg: a 2 degree turn, not 358.
   const double yaw = M_PI - 0.0175;
-  const PlanarPose pose = advance({0, 0, yaw}, {std::cos(-M_PI + 0.0175), std::sin(-M_PI + 0.0175)}, 0.0,
-                                  HeadingMode::follow, limits);
+  const PlanarPose pose =
+      advance({0, 0, yaw}, {std::cos(-M_PI + 0.0175), std::sin(-M_PI + 0.0175)}, 0.0, HeadingMode::follow, limits);
   EXPECT_NEAR(pose.yaw_rad, M_PI + 0.0175, 1e-9);
 }
 

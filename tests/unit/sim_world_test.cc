@@ -132,7 +132,8 @@ TEST(SimWorld, UnknownRobotAndBadPathAreRefused) {
     SimWorld world{too_wide};
     ADD_FAILURE() << "the KR6 was given a path it cannot reach";
   } catch (const InputError& e) {  // bad input, one message naming the path, robot and waypoint
-    EXPECT_NE(std::string(e.what()).find("built-in path 'test' for robot kr6r900: waypoint"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("built-in path 'test' for robot kr6r900: waypoint"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -154,7 +155,7 @@ TEST(SimWorldCorrective, PerturbedPoseIsLabelledBackToThePath) {
   EXPECT_NEAR(left.y_m - on_path.y_m, 0.01, 1e-9);  // the normal of a +x path is +y
   const Eigen::Vector2d back = world.expert_step_from(left, false);
   const Eigen::Vector2d ahead = world.expert_step(false);
-  EXPECT_NEAR(back.y(), ahead.y() - 0.01, 1e-9);    // steers 10 mm back towards the line
+  EXPECT_NEAR(back.y(), ahead.y() - 0.01, 1e-9);  // steers 10 mm back towards the line
   EXPECT_NEAR(back.x(), ahead.x(), 1e-9);
   // The line (dark red) moves from the image centre column towards the right half.
   std::vector<uint8_t> centred(64 * 64 * 3), shifted(64 * 64 * 3);

@@ -22,7 +22,7 @@ std::string temp_file(const std::string& name) { return ::testing::TempDir() + "
 SlData tiny_data() {
   torch::manual_seed(11);
   SlDataset all{torch::randint(0, 256, {24, 64, 64, 3}, torch::kUInt8), torch::rand({24, 2}, torch::kFloat64) * 0.02,
-                 torch::Tensor()};
+                torch::Tensor()};
   const auto [train, test] = split_dataset(all, 0.25, 5);
   return SlData(train, test, fit_output_scaling(train));
 }
@@ -92,7 +92,8 @@ TEST_P(TrainerCheckpointResume, ResumeContinuesExactlyAtTheStoredEpoch) {
   const SlData data = tiny_data();
   SlState straight(config(4), fit_output_scaling(data.train));
   std::vector<double> straight_losses;
-  train_supervised(straight, data, {[&](const SlEpochStats& s, SlState&) { straight_losses.push_back(s.test_loss); }, {}});
+  train_supervised(straight, data,
+                   {[&](const SlEpochStats& s, SlState&) { straight_losses.push_back(s.test_loss); }, {}});
 
   SlState first(config(2), fit_output_scaling(data.train));
   train_supervised(first, data);
@@ -104,10 +105,12 @@ TEST_P(TrainerCheckpointResume, ResumeContinuesExactlyAtTheStoredEpoch) {
   resumed->config.epochs = 4;
   std::vector<int64_t> epochs_run;
   std::vector<double> resumed_losses;
-  train_supervised(*resumed, data, {[&](const SlEpochStats& s, SlState&) {
-                                      epochs_run.push_back(s.epoch);
-                                      resumed_losses.push_back(s.test_loss);
-                                    }, {}});
+  train_supervised(*resumed, data,
+                   {[&](const SlEpochStats& s, SlState&) {
+                      epochs_run.push_back(s.epoch);
+                      resumed_losses.push_back(s.test_loss);
+                    },
+                    {}});
   EXPECT_EQ(epochs_run, (std::vector<int64_t>{2, 3}));
   EXPECT_EQ(resumed->epochs_done, 4);
   expect_same_weights(straight.actor, resumed->actor);

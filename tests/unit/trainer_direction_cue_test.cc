@@ -72,9 +72,9 @@ ExpertSamples two_episodes() {
 TEST(TrainerDirectionCue, EverySampleGetsTheStepBeforeIt) {
   const std::vector<DirectionCue> cues = previous_step_cues(two_episodes());
   const std::vector<DirectionCue> expected = {
-      {0, 0}, {1, 0}, {0, 1},                  // on-path: nothing before step 0, then the last step's way
+      {0, 0}, {1, 0}, {0, 1},                          // on-path: nothing before step 0, then the last step's way
       {0, 0}, {0, 0}, {1, 0}, {1, 0}, {0, 1}, {0, 1},  // corrective: that of the step they were drawn beside
-      {0, 0}, {0, -1}};                         // a new episode starts without one
+      {0, 0}, {0, -1}};                                // a new episode starts without one
   ASSERT_EQ(cues.size(), expected.size());
   for (size_t i = 0; i < cues.size(); ++i) {
     EXPECT_FLOAT_EQ(cues[i][0], expected[i][0]) << "sample " << i;

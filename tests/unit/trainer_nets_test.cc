@@ -5,12 +5,12 @@
 #include <torch/torch.h>
 
 #include "pipeline/cpu_features.h"
+#include "pipeline/errors.h"
 #include "trainer/nets/actor_net.h"
 #include "trainer/nets/critic_net.h"
 #include "trainer/nets/image_input.h"
 #include "trainer/nets/network_summary.h"
 #include "trainer/nets/precision.h"
-#include "pipeline/errors.h"
 
 namespace vpf::trainer {
 namespace {
@@ -39,22 +39,22 @@ void expect_layers(const NetworkSummary& s, const std::vector<Expected>& expecte
 
 TEST(TrainerNets, ActorMatchesTableOne) {
   const NetworkSummary s = summarise_actor();
-  expect_layers(s, {{"conv1", {32, 60, 60}, conv(3, 5, 32)},      // 2 432
+  expect_layers(s, {{"conv1", {32, 60, 60}, conv(3, 5, 32)},  // 2 432
                     {"relu1", {32, 60, 60}, 0},
-                    {"conv2", {128, 56, 56}, conv(32, 5, 128)},   // 102 528
+                    {"conv2", {128, 56, 56}, conv(32, 5, 128)},  // 102 528
                     {"relu2", {128, 56, 56}, 0},
                     {"pool2", {128, 28, 28}, 0},
                     {"conv3", {128, 24, 24}, conv(128, 5, 128)},  // 409 728
                     {"relu3", {128, 24, 24}, 0},
                     {"pool3", {128, 12, 12}, 0},
-                    {"conv4", {32, 8, 8}, conv(128, 5, 32)},      // 102 432
+                    {"conv4", {32, 8, 8}, conv(128, 5, 32)},  // 102 432
                     {"relu4", {32, 8, 8}, 0},
-                    {"flatten", {2048}, 0},                       // paper: 8 * 8 * 32
-                    {"dense1", {256}, dense(2048, 256)},          // 524 544
+                    {"flatten", {2048}, 0},               // paper: 8 * 8 * 32
+                    {"dense1", {256}, dense(2048, 256)},  // 524 544
                     {"relu5", {256}, 0},
-                    {"dense2", {1024}, dense(256, 1024)},         // 263 168
+                    {"dense2", {1024}, dense(256, 1024)},  // 263 168
                     {"relu6", {1024}, 0},
-                    {"dense3", {2}, dense(1024, 2)},              // 2 050
+                    {"dense3", {2}, dense(1024, 2)},  // 2 050
                     {"tanh", {2}, 0}});
   EXPECT_EQ(s.total_parameters, 1'406'882);
 }
@@ -73,7 +73,7 @@ TEST(TrainerNets, CriticMatchesTableThree) {
                     {"flatten", {1152}, 0},
                     {"dense1", {128}, dense(1152, 128)},  // 147 584
                     {"relu4", {128}, 0},
-                    {"dense2", {1}, dense(128, 1)}});     // 129
+                    {"dense2", {1}, dense(128, 1)}});  // 129
   EXPECT_EQ(s.total_parameters, 167'105);
 }
 

@@ -8,7 +8,7 @@ namespace {
 
 TEST(TrainerPathState, FeaturesAreScaledToOrderOne) {
   msg::PathState s;
-  s.lateral_offset_m(-0.005);   // half of Eq. 9's 10 mm band, right of the path
+  s.lateral_offset_m(-0.005);  // half of Eq. 9's 10 mm band, right of the path
   s.heading_error_rad(0.05);
   s.to_go_m(0.7);
   s.progress(0.3);

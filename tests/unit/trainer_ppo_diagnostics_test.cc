@@ -54,7 +54,7 @@ TEST(RewardShaping, GradedPaysBelowTenMillimetresAndMeetsEquationNineThere) {
   EXPECT_DOUBLE_EQ(learner_reward(RewardKind::graded, 10, 0.0), 10.0);
   EXPECT_DOUBLE_EQ(learner_reward(RewardKind::graded, 10, 0.005), 7.5);
   EXPECT_NEAR(learner_reward(RewardKind::graded, 10, 0.0099), 5.05, 1e-12);
-  EXPECT_EQ(learner_reward(RewardKind::graded, 5, 0.01), 5.0);   // Eq. 9's +5 band from 10 mm
+  EXPECT_EQ(learner_reward(RewardKind::graded, 5, 0.01), 5.0);  // Eq. 9's +5 band from 10 mm
   EXPECT_EQ(learner_reward(RewardKind::graded, -5, 0.3), -5.0);
   EXPECT_THROW(reward_kind_from("linear"), UsageError);
 }

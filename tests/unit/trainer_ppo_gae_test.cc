@@ -35,8 +35,8 @@ TEST(PpoGae, TerminalStepBootstrapsWithZero) {
 TEST(PpoGae, TruncatedAndBufferCutStepsBootstrap) {
   // V_next = 2: delta2 = 3 + 1.8 - 1.5 = 3.3; A1 = 2.35 + 0.72*3.3 = 4.726; A0 = 1.4 + 0.72*4.726.
   for (StepEnd last : {StepEnd::truncated, StepEnd::none}) {
-    const GaeResult g = compute_gae(kRewards, kValues, {StepEnd::none, StepEnd::none, last}, kChain, {0, 0, 2.0f}, 3,
-                                    0.9, 0.8);
+    const GaeResult g =
+        compute_gae(kRewards, kValues, {StepEnd::none, StepEnd::none, last}, kChain, {0, 0, 2.0f}, 3, 0.9, 0.8);
     EXPECT_NEAR(g.advantages[2], 3.3, 1e-5);
     EXPECT_NEAR(g.advantages[1], 4.726, 1e-5);
     EXPECT_NEAR(g.advantages[0], 1.4 + 0.72 * 4.726, 1e-5);
@@ -44,15 +44,16 @@ TEST(PpoGae, TruncatedAndBufferCutStepsBootstrap) {
 }
 
 TEST(PpoGae, LambdaOneGivesTheDiscountedReturn) {
-  const GaeResult g = compute_gae(kRewards, kValues, {StepEnd::none, StepEnd::none, StepEnd::terminal}, kChain,
-                                  {0, 0, 0}, 3, 0.9, 1.0);
+  const GaeResult g =
+      compute_gae(kRewards, kValues, {StepEnd::none, StepEnd::none, StepEnd::terminal}, kChain, {0, 0, 0}, 3, 0.9, 1.0);
   EXPECT_NEAR(g.returns[0], 1 + 0.9 * 2 + 0.81 * 3, 1e-5);  // paper §5: R_t = sum gamma^(i-t) r_i
   EXPECT_NEAR(g.returns[1], 2 + 0.9 * 3, 1e-5);
 }
 
 TEST(PpoGae, EpisodeBoundaryStopsTheSum) {
   // Step 0 ends its episode (terminal): step 1 (a new episode) must not leak into A0.
-  const GaeResult g = compute_gae({1, 5}, {0, 0}, {StepEnd::terminal, StepEnd::terminal}, {-1, -1}, {0, 0}, 2, 0.9, 0.8);
+  const GaeResult g =
+      compute_gae({1, 5}, {0, 0}, {StepEnd::terminal, StepEnd::terminal}, {-1, -1}, {0, 0}, 2, 0.9, 0.8);
   EXPECT_NEAR(g.advantages[0], 1.0, 1e-6);
   EXPECT_NEAR(g.advantages[1], 5.0, 1e-6);
 }
@@ -128,12 +129,14 @@ TEST(PpoConfigText, RoundTripsAndStaysReadableAsAnSlConfig) {
 }
 
 TEST(HybridPlan, RoutesOptionsToEachStage) {
-  const char* argv[] = {"hybrid", "--out", "/tmp/h", "--sl-epochs", "7", "--ppo-epochs", "3", "--episodes", "2",
-                        "--env-ids", "0,1", "--domain", "165", "--quiet", "--buffer-size", "64", "--batch-size", "16"};
+  const char* argv[] = {"hybrid",        "--out", "/tmp/h",       "--sl-epochs", "7",        "--ppo-epochs", "3",
+                        "--episodes",    "2",     "--env-ids",    "0,1",         "--domain", "165",          "--quiet",
+                        "--buffer-size", "64",    "--batch-size", "16"};
   const HybridPlan p = plan_hybrid(18, argv);
   EXPECT_EQ(p.sl_checkpoint, "/tmp/h/sl/actor_sl_epoch0007.ckpt");
-  EXPECT_EQ(p.sl_args, (std::vector<std::string>{"sl", "--out", "/tmp/h/sl", "--epochs", "7", "--checkpoint-at", "7",
-                                                 "--episodes", "2", "--domain", "165", "--quiet", "--batch-size", "16"}));
+  EXPECT_EQ(p.sl_args,
+            (std::vector<std::string>{"sl", "--out", "/tmp/h/sl", "--epochs", "7", "--checkpoint-at", "7", "--episodes",
+                                      "2", "--domain", "165", "--quiet", "--batch-size", "16"}));
   EXPECT_EQ(p.ppo_args, (std::vector<std::string>{"ppo", "--init", "/tmp/h/sl/actor_sl_epoch0007.ckpt", "--out",
                                                   "/tmp/h/ppo", "--epochs", "3", "--env-ids", "0,1", "--domain", "165",
                                                   "--quiet", "--buffer-size", "64"}));

@@ -107,10 +107,12 @@ TEST_F(PpoAgentTest, ActingAndUpdatingAgreeOnTheLogProb) {
   EXPECT_LT(sd, 0.027);
   torch::NoGradGuard no_grad;
   agent.actor->train();  // as the update runs it (no dropout / batch norm: same output)
-  const torch::Tensor recomputed = gaussian_log_prob(u, agent.actor->forward(agent.input(pixels_.data(), kN)), c.noise_sd);
+  const torch::Tensor recomputed =
+      gaussian_log_prob(u, agent.actor->forward(agent.input(pixels_.data(), kN)), c.noise_sd);
   for (int64_t i = 0; i < kN; ++i) {
     EXPECT_NEAR(recomputed[i].item<double>(), a.log_prob[i], 1e-3) << i;  // ratio 1 before any update
-    const OutputScaling::Vec clipped = {std::clamp<double>(a.action[i][0], -1, 1), std::clamp<double>(a.action[i][1], -1, 1)};
+    const OutputScaling::Vec clipped = {std::clamp<double>(a.action[i][0], -1, 1),
+                                        std::clamp<double>(a.action[i][1], -1, 1)};
     const OutputScaling::Vec m = agent.scaling.inverse(clipped);
     EXPECT_NEAR(a.action_m[i][0], m[0], 1e-9);
     EXPECT_NEAR(a.action_m[i][1], m[1], 1e-9);

@@ -11,7 +11,8 @@ namespace vpf::trainer {
 namespace {
 
 // A step of `env` in `episode` whose pixels and reward carry `tag`.
-void add_step(RolloutBuffer& buffer, uint32_t env, uint32_t episode, uint32_t step, float tag, StepEnd end = StepEnd::none) {
+void add_step(RolloutBuffer& buffer, uint32_t env, uint32_t episode, uint32_t step, float tag,
+              StepEnd end = StepEnd::none) {
   Transition t;
   t.env_index = env;
   t.episode = episode;
@@ -28,7 +29,7 @@ TEST(RolloutBuffer, DroppingAnOpenEpisodeKeepsEveryOtherStepAndItsLinks) {
   add_step(buffer, 1, 4, 0, 2);                     // env 1, episode 4 (stays open: dropped)
   add_step(buffer, 0, 0, 1, 3, StepEnd::terminal);  // env 0 ends episode 0
   add_step(buffer, 1, 4, 1, 4);
-  add_step(buffer, 0, 1, 0, 5);                     // env 0, episode 1 (open, kept)
+  add_step(buffer, 0, 1, 0, 5);  // env 0, episode 1 (open, kept)
   ASSERT_EQ(buffer.size(), 5);
 
   EXPECT_EQ(buffer.drop_open_episode(1), 2);

@@ -7,8 +7,8 @@
 #include <ATen/Parallel.h>
 #include <torch/torch.h>
 
-#include "sim_publisher/env/sim_world.h"
 #include "pipeline/errors.h"
+#include "sim_publisher/env/sim_world.h"
 #include "trainer/learning/sl_training.h"
 
 namespace vpf::trainer {

@@ -40,14 +40,16 @@ struct EnvDriver::Impl {
         [&](const Sample<msg::Episode>& s) {
           if (s.data.event() != msg::EPISODE_BEGIN) return;
           const auto it = newest_begin.find(s.data.env_id());
-          if (it == newest_begin.end() || s.data.episode() > it->second.episode()) newest_begin[s.data.env_id()] = s.data;
+          if (it == newest_begin.end() || s.data.episode() > it->second.episode())
+            newest_begin[s.data.env_id()] = s.data;
         },
         std::chrono::nanoseconds(0));
   }
 };
 
 EnvDriver::EnvDriver(Participant& participant, std::vector<uint32_t> env_ids, bool read_path_state)
-    : env_ids_(std::move(env_ids)), domain_id_(participant.options().domain_id),
+    : env_ids_(std::move(env_ids)),
+      domain_id_(participant.options().domain_id),
       impl_(std::make_unique<Impl>(participant, read_path_state)) {}
 
 bool EnvDriver::reads_path_state() const { return impl_->path_states.has_value(); }
@@ -136,8 +138,10 @@ size_t EnvDriver::poll(const std::function<void(size_t, const msg::Observation&)
     return reader.take_each(
         [&](const auto& s) {
           const int i = index_of(s.data.key().env_id());
-          if (i < 0) ++foreign_;
-          else on_sample(static_cast<size_t>(i), s.data);
+          if (i < 0)
+            ++foreign_;
+          else
+            on_sample(static_cast<size_t>(i), s.data);
         },
         std::chrono::nanoseconds(0));
   };

@@ -2,9 +2,9 @@
 // The DDS side of driving envs (env_server/: `vpf sim --mode env`, `vpf gateway`):
 // writes vpf/env_command (RESET / CLOSE) and vpf/action, reads vpf/observation and
 // vpf/step_result, and vpf/path_state when asked to (an asymmetric critic's input: a reader
-// that is never taken from would block the sims' reliable writers). Translation only; the lock-step bookkeeping is RolloutCollector's.
-// Samples of env ids not in the list (another trainer's, an expert sim's) are dropped
-// and counted. Torch-free.
+// that is never taken from would block the sims' reliable writers). Translation only; the lock-step bookkeeping is
+// RolloutCollector's. Samples of env ids not in the list (another trainer's, an expert sim's) are dropped and counted.
+// Torch-free.
 
 #include <chrono>
 #include <cstdint>
@@ -20,12 +20,12 @@
 namespace vpf::trainer {
 
 struct ResetSpec {
-  std::string path;      // "train", "test" or a CSV file
-  int direction = +1;    // +1 / -1
+  std::string path;    // "train", "test" or a CSV file
+  int direction = +1;  // +1 / -1
   uint64_t seed = 0;
-  uint32_t max_steps = 0;  // 0: the env's default
+  uint32_t max_steps = 0;                     // 0: the env's default
   msg::EpisodeMode mode = msg::MODE_ROLLOUT;  // MODE_EVAL: a policy without exploration (vpf eval --drive-env)
-  std::string policy_conventions;  // the policy's (pipeline/conventions.h text): the env refuses a mismatch
+  std::string policy_conventions;             // the policy's (pipeline/conventions.h text): the env refuses a mismatch
 };
 
 class EnvDriver {

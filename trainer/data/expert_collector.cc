@@ -1,6 +1,5 @@
 #include "trainer/data/expert_collector.h"
 
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,8 +9,8 @@
 
 #include "pipeline/conventions.h"
 #include "pipeline/errors.h"
-#include "pipeline/step_ids.h"
 #include "pipeline/reader.h"
+#include "pipeline/step_ids.h"
 #include "pipeline/stop.h"
 
 namespace vpf::trainer {
@@ -107,9 +106,18 @@ ExpertSamples ExpertCollector::collect() {
       std::fprintf(stderr, "vpf train sl: collecting: %zu pairs, %u episode(s) ended (%u complete), %.0f s\n",
                    out.size(), stats_.episodes_ended, stats_.episodes_complete, seconds_since(start));
     }
-    if (options_.max_samples && out.size() >= options_.max_samples) { stats_.stop_reason = "sample limit"; break; }
-    if (options_.episodes && stats_.episodes_complete >= options_.episodes) { stats_.stop_reason = "episodes"; break; }
-    if (any_data && seconds_since(last_data) >= options_.idle_timeout_s) { stats_.stop_reason = "idle timeout"; break; }
+    if (options_.max_samples && out.size() >= options_.max_samples) {
+      stats_.stop_reason = "sample limit";
+      break;
+    }
+    if (options_.episodes && stats_.episodes_complete >= options_.episodes) {
+      stats_.stop_reason = "episodes";
+      break;
+    }
+    if (any_data && seconds_since(last_data) >= options_.idle_timeout_s) {
+      stats_.stop_reason = "idle timeout";
+      break;
+    }
     if (!any_data && seconds_since(start) >= options_.wait_timeout_s)
       throw InputError("no expert data on vpf/observation + vpf/action within " +
                        std::to_string(static_cast<int>(options_.wait_timeout_s)) +

@@ -21,11 +21,11 @@
 namespace vpf::trainer {
 
 struct CollectOptions {
-  uint32_t episodes = 1;         // expert episodes to collect (0: until idle or max_samples)
-  uint64_t max_samples = 0;      // stop at this many pairs (0: no limit)
-  double idle_timeout_s = 5;     // stop when nothing arrives this long, once data flowed
-  double wait_timeout_s = 60;    // how long to wait for the first sample
-  bool quiet = false;            // no progress lines
+  uint32_t episodes = 1;       // expert episodes to collect (0: until idle or max_samples)
+  uint64_t max_samples = 0;    // stop at this many pairs (0: no limit)
+  double idle_timeout_s = 5;   // stop when nothing arrives this long, once data flowed
+  double wait_timeout_s = 60;  // how long to wait for the first sample
+  bool quiet = false;          // no progress lines
 };
 
 struct CollectStats {
@@ -60,7 +60,7 @@ class ExpertCollector {
   std::map<StepId, std::array<double, 2>> pending_actions_;
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> ended_steps_;   // (env, episode) -> steps
   std::map<std::pair<uint32_t, uint32_t>, uint32_t> paired_steps_;  // (env, episode) -> pairs
-  std::map<uint32_t, std::string> env_conventions_;                  // env id -> conventions text
+  std::map<uint32_t, std::string> env_conventions_;                 // env id -> conventions text
 };
 
 }  // namespace vpf::trainer

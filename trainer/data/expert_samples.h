@@ -21,11 +21,11 @@ struct StepId {
 };
 
 struct ExpertSamples {
-  std::vector<uint8_t> pixels;                 // size() * kImageBytes, RGB HWC per image
+  std::vector<uint8_t> pixels;                  // size() * kImageBytes, RGB HWC per image
   std::vector<std::array<double, 2>> action_m;  // (dx_m, dy_m)
   std::vector<StepId> keys;
-  std::string action_frame;                    // "camera" or "workbench" (every action's)
-  std::string conventions;                     // the data's envs' (pipeline/conventions.h); "": unknown
+  std::string action_frame;  // "camera" or "workbench" (every action's)
+  std::string conventions;   // the data's envs' (pipeline/conventions.h); "": unknown
   size_t size() const { return keys.size(); }
 };
 

@@ -14,11 +14,16 @@ namespace {
 
 const char* reason_name(msg::EndReason r) {
   switch (r) {
-    case msg::END_PATH_COMPLETE: return "path_complete";
-    case msg::END_OFF_TRACK: return "off_track";
-    case msg::END_STEP_LIMIT: return "step_limit";
-    case msg::END_STOPPED: return "stopped";
-    default: return "none";
+    case msg::END_PATH_COMPLETE:
+      return "path_complete";
+    case msg::END_OFF_TRACK:
+      return "off_track";
+    case msg::END_STEP_LIMIT:
+      return "step_limit";
+    case msg::END_STOPPED:
+      return "stopped";
+    default:
+      return "none";
   }
 }
 
@@ -27,8 +32,11 @@ double seconds(std::chrono::steady_clock::duration d) { return std::chrono::dura
 }  // namespace
 
 RolloutCollector::RolloutCollector(EnvDriver& driver, const CollectorOptions& options)
-    : driver_(driver), options_(options), slots_(driver.env_ids().size()),
-      episodes_started_(options.episodes_done), episodes_done_(options.episodes_done) {}
+    : driver_(driver),
+      options_(options),
+      slots_(driver.env_ids().size()),
+      episodes_started_(options.episodes_done),
+      episodes_done_(options.episodes_done) {}
 
 int64_t RolloutCollector::in_flight() const {
   int64_t n = 0;
@@ -114,8 +122,8 @@ void RolloutCollector::on_result(size_t i, const msg::StepResult& r, RolloutBuff
   }
   const bool completion_bootstraps = r.reason() == msg::END_PATH_COMPLETE && !options_.completion_terminal;
   const StepEnd end = r.done() && !completion_bootstraps ? StepEnd::terminal
-                      : r.done() || r.truncated()         ? StepEnd::truncated
-                                                          : StepEnd::none;
+                      : r.done() || r.truncated()        ? StepEnd::truncated
+                                                         : StepEnd::none;
   const double reward = learner_reward(options_.reward, r.reward(), r.distance_m());
   buffer.add(s.transition, s.act_pixels.data(), static_cast<float>(reward), static_cast<float>(r.distance_m()), end);
   // Truncated: the env sends no observation after the last step, so V(s_T) is
@@ -166,8 +174,15 @@ void RolloutCollector::act(RolloutBuffer& buffer, const PolicyFn& policy) {
   for (size_t k = 0; k < ready.size(); ++k) {
     Slot& s = slots_[ready[k]];
     const PolicyStep& p = steps[k];
-    s.transition = {static_cast<uint32_t>(ready[k]), s.episode, s.obs_step, p.action, p.mean, p.log_prob, p.value,
-                    batch_states_[k], batch_cues_[k]};
+    s.transition = {static_cast<uint32_t>(ready[k]),
+                    s.episode,
+                    s.obs_step,
+                    p.action,
+                    p.mean,
+                    p.log_prob,
+                    p.value,
+                    batch_states_[k],
+                    batch_cues_[k]};
     s.cue = direction_cue(p.action_m[0], p.action_m[1]);
     s.act_pixels.swap(s.obs_pixels);
     s.has_obs = false;
@@ -204,12 +219,16 @@ void RolloutCollector::check_silence(RolloutBuffer& buffer) {
       continue;
     }
     if ((s.reset_pending || s.in_flight) && seconds(now - s.sent_at) >= options_.resend_s) {
-      if (s.reset_pending && !driver_.reset_begun(i)) driver_.reset(i, s.reset_spec);  // not one begun
-      else if (!s.reset_pending) driver_.send(s.action);
+      if (s.reset_pending && !driver_.reset_begun(i))
+        driver_.reset(i, s.reset_spec);  // not one begun
+      else if (!s.reset_pending)
+        driver_.send(s.action);
       s.sent_at = now;
     }
-    if (seconds(now - s.waiting_since) >= options_.wait_timeout_s) silent.push_back(i);
-    else others_answer = true;
+    if (seconds(now - s.waiting_since) >= options_.wait_timeout_s)
+      silent.push_back(i);
+    else
+      others_answer = true;
   }
   if (!stateless.empty())
     throw InputError("env id(s) " + stateless + " on DDS domain " + std::to_string(driver_.domain_id()) +
@@ -239,7 +258,7 @@ void RolloutCollector::lose(size_t i, RolloutBuffer& buffer) {
   s.lost = true;
   s.known = s.running = s.reset_pending = s.in_flight = s.has_obs = s.has_state = false;
   s.sent_at = Clock::now() - std::chrono::hours(1);  // probe at once
-  driver_.forget(i);  // a restarted env numbers its episodes from 0 again
+  driver_.forget(i);                                 // a restarted env numbers its episodes from 0 again
   ++envs_lost_;
   dropped_steps_ += static_cast<uint64_t>(dropped);
   notice("env " + std::to_string(driver_.env_ids()[i]) + " lost (silent " +
@@ -265,8 +284,10 @@ void RolloutCollector::probe_lost_envs() {
 }
 
 void RolloutCollector::notice(const std::string& text) const {
-  if (options_.on_notice) options_.on_notice(text);
-  else std::fprintf(stderr, "vpf train: %s\n", text.c_str());
+  if (options_.on_notice)
+    options_.on_notice(text);
+  else
+    std::fprintf(stderr, "vpf train: %s\n", text.c_str());
 }
 
 void RolloutCollector::fill(RolloutBuffer& buffer, const PolicyFn& policy, const ValueFn& value,
@@ -323,7 +344,8 @@ void RolloutCollector::bootstrap(RolloutBuffer& buffer, const ValueFn& value) {
     batch_states_[k] = slots_[envs[k]].state;
   }
   const std::vector<float> v = value(batch_pixels_.data(), batch_states_.data(), static_cast<int64_t>(envs.size()));
-  for (size_t k = 0; k < envs.size(); ++k) buffer.set_bootstrap(buffer.last_of_env(static_cast<uint32_t>(envs[k])), v[k]);
+  for (size_t k = 0; k < envs.size(); ++k)
+    buffer.set_bootstrap(buffer.last_of_env(static_cast<uint32_t>(envs[k])), v[k]);
 }
 
 }  // namespace vpf::trainer

@@ -31,8 +31,8 @@
 namespace vpf::trainer {
 
 struct PolicyStep {
-  std::array<float, 2> action{};   // unclipped normalised u (stored, for the log-prob)
-  std::array<float, 2> mean{};     // the policy's mean (stored, for the diagnostics)
+  std::array<float, 2> action{};     // unclipped normalised u (stored, for the log-prob)
+  std::array<float, 2> mean{};       // the policy's mean (stored, for the diagnostics)
   std::array<double, 2> action_m{};  // sent to the env
   float log_prob = 0, value = 0;
 };
@@ -47,8 +47,8 @@ struct EpisodeRecord {
   int64_t ppo_episode = 0;  // 0-based, in the order episodes ended
   uint32_t env_id = 0, env_episode = 0, steps = 0;
   double total_return = 0, mean_distance_m = 0;  // return: the learner's reward (--reward)
-  double env_return = 0;    // the env's own (Eq. 9) return
-  std::string end_reason;   // path_complete, off_track, step_limit
+  double env_return = 0;                         // the env's own (Eq. 9) return
+  std::string end_reason;                        // path_complete, off_track, step_limit
 };
 
 struct CollectorOptions {
@@ -89,8 +89,8 @@ class RolloutCollector {
  private:
   using Clock = std::chrono::steady_clock;
   struct Slot {
-    bool known = false;          // an observation of this env was ever accepted (by this incarnation)
-    bool lost = false;           // silent while others answered; probed with resets
+    bool known = false;  // an observation of this env was ever accepted (by this incarnation)
+    bool lost = false;   // silent while others answered; probed with resets
     bool had_episode_when_lost = false;
     uint32_t episode_when_lost = 0;
     bool running = false;        // an episode is on (reset answered)
@@ -99,17 +99,17 @@ class RolloutCollector {
     bool has_obs = false, in_flight = false;
     uint32_t obs_step = 0;
     std::vector<uint8_t> obs_pixels, act_pixels;
-    CriticState state{};           // the latest vpf/path_state of this env, for (state_episode, state_step);
-                                   // zeros unless the driver reads path states
+    CriticState state{};  // the latest vpf/path_state of this env, for (state_episode, state_step);
+                          // zeros unless the driver reads path states
     bool has_state = false;
-    DirectionCue cue{};            // the direction of the step sent last in this episode
+    DirectionCue cue{};  // the direction of the step sent last in this episode
     uint32_t state_episode = 0, state_step = 0;
     Transition transition;
-    msg::Action action;          // last sent (resent when unanswered)
-    ResetSpec reset_spec;        // last reset sent
+    msg::Action action;    // last sent (resent when unanswered)
+    ResetSpec reset_spec;  // last reset sent
     double ep_return = 0, ep_env_return = 0, distance_sum = 0;
     uint32_t ep_steps = 0;
-    Clock::time_point sent_at;      // last reset or action sent
+    Clock::time_point sent_at;        // last reset or action sent
     Clock::time_point waiting_since;  // first send of what we wait for
   };
 

@@ -35,7 +35,6 @@ sim::SimConfig world_config(const EvalOptions& options) {
 
 }  // namespace
 
-
 EvalRunner::EvalRunner(const EvalOptions& options) : options_(options) {
   check_options(options_);
   try {

@@ -37,21 +37,21 @@ struct EvalOptions {
   // Robot, heading, action frame, camera, workbench style and image, limits. Its `path`
   // is replaced by `path` below. heading must not be `action` (a Policy gives no turn).
   sim::SimConfig sim;
-  std::string path = "test";    // paper §7: the test path; "train" or a CSV file also
-  int runs = 10;                // paper §7: 10 runs
-  int direction = 0;            // 0: alternate +x / -x; +1 or -1: every run that way
-  uint64_t seed = 1;            // run i uses seed + i
-  uint32_t max_steps = 0;       // 0: the sim's limit (3 x the path's length / 15 mm, sim_config.h)
-  std::string policy_name;      // provenance for the eval file ("expert", a checkpoint)
+  std::string path = "test";  // paper §7: the test path; "train" or a CSV file also
+  int runs = 10;              // paper §7: 10 runs
+  int direction = 0;          // 0: alternate +x / -x; +1 or -1: every run that way
+  uint64_t seed = 1;          // run i uses seed + i
+  uint32_t max_steps = 0;     // 0: the sim's limit (3 x the path's length / 15 mm, sim_config.h)
+  std::string policy_name;    // provenance for the eval file ("expert", a checkpoint)
 };
 
 // One run as it happened, for the figures: entry i is after control step i.
 struct RunTrace {
   report::EvalRun run;
-  std::vector<double> x_m, y_m;           // measured TCP on the workbench (Fig. 8a)
-  std::vector<double> error_mm;           // distance to the path (Fig. 8b)
-  std::vector<double> progress;           // arc length reached / path length, in [0, 1]
-  std::vector<double> time_s;             // simulated time
+  std::vector<double> x_m, y_m;                   // measured TCP on the workbench (Fig. 8a)
+  std::vector<double> error_mm;                   // distance to the path (Fig. 8b)
+  std::vector<double> progress;                   // arc length reached / path length, in [0, 1]
+  std::vector<double> time_s;                     // simulated time
   std::vector<std::vector<double>> axis_power_w;  // [axis][step], |torque x speed| (Fig. 9)
 };
 

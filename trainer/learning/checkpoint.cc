@@ -86,7 +86,8 @@ CheckpointInfo read_info(const std::string& file, torch::serialize::InputArchive
   torch::Tensor scaling;
   archive.read("scaling", scaling);
   const torch::Tensor s = scaling.to(torch::kFloat64).contiguous();
-  info.scaling = OutputScaling::from_values(std::vector<double>(s.data_ptr<double>(), s.data_ptr<double>() + s.numel()));
+  info.scaling =
+      OutputScaling::from_values(std::vector<double>(s.data_ptr<double>(), s.data_ptr<double>() + s.numel()));
   archive.read("has_critic", value);
   info.has_critic = value.toBool();
   return info;

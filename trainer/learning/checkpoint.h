@@ -25,7 +25,7 @@ namespace vpf::trainer {
 constexpr uint32_t kCheckpointVersion = 1;
 
 struct CheckpointInfo {
-  int64_t epoch = 0;        // epochs done: training resumes at this 0-based epoch
+  int64_t epoch = 0;  // epochs done: training resumes at this 0-based epoch
   uint64_t seed = 0;
   std::string config_text;  // the effective config of the run that wrote it
   OutputScaling scaling;

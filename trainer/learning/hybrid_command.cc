@@ -23,8 +23,8 @@ bool is_switch(const std::string& name) {
 }
 // Options both trainers take: the DDS and process ones, and every PPO option its table marks
 // shared_with_sl (--seed, --realism, --precision; --epochs is split into --sl/--ppo-epochs).
-const std::set<std::string> kBoth = {"domain", "dds-profile", "dds-profiles", "discovery-servers", "threads", "wait-timeout", "quiet",
-                                     "no-status"};
+const std::set<std::string> kBoth = {"domain",  "dds-profile",  "dds-profiles", "discovery-servers",
+                                     "threads", "wait-timeout", "quiet",        "no-status"};
 bool for_both(const std::string& name) {
   const auto& shared = ppo_shared_option_names();
   return kBoth.count(name) || std::find(shared.begin(), shared.end(), name) != shared.end();
@@ -76,14 +76,21 @@ HybridPlan plan_hybrid(int argc, const char* const* argv) {
       to.push_back("--" + name);
       if (has_value) to.push_back(value);
     };
-    if (name == "out") out = value;
-    else if (name == "sl-epochs") sl_epochs = value;
-    else if (name == "ppo-epochs") ppo_epochs = value;
+    if (name == "out")
+      out = value;
+    else if (name == "sl-epochs")
+      sl_epochs = value;
+    else if (name == "ppo-epochs")
+      ppo_epochs = value;
     else if (name == "epochs" || name == "init" || name == "resume" || name == "checkpoint-at")
       throw UsageError("option '--" + name + "' is set by the hybrid command: use --sl-epochs / --ppo-epochs");
-    else if (for_both(name)) { add(sl); add(ppo); }
-    else if (std::find(ppo_only.begin(), ppo_only.end(), name) != ppo_only.end()) add(ppo);
-    else add(sl);
+    else if (for_both(name)) {
+      add(sl);
+      add(ppo);
+    } else if (std::find(ppo_only.begin(), ppo_only.end(), name) != ppo_only.end())
+      add(ppo);
+    else
+      add(sl);
   }
   int64_t sl_n = 0;
   try {

@@ -20,7 +20,8 @@ OutputScaling OutputScaling::fit(const std::vector<Vec>& labels_m) {
   for (int d = 0; d < kDims; ++d) {
     double sum = 0;
     for (const Vec& y : labels_m) {
-      if (!std::isfinite(y[d])) throw InputError(std::string("output scaling (Eq. 1-2): non-finite label ") + kNames[d]);
+      if (!std::isfinite(y[d]))
+        throw InputError(std::string("output scaling (Eq. 1-2): non-finite label ") + kNames[d]);
       sum += y[d];
     }
     s.mean_m_[d] = sum / n;
@@ -91,8 +92,8 @@ std::string OutputScaling::describe() const {
   std::string out;
   char line[160];
   for (int d = 0; d < kDims; ++d) {
-    std::snprintf(line, sizeof line, "%s%s: mean %.6g m, sd %.6g m, standardised range [%.4f, %.4f]",
-                  d ? "; " : "", kNames[d], mean_m_[d], sd_m_[d], s_min_[d], s_max_[d]);
+    std::snprintf(line, sizeof line, "%s%s: mean %.6g m, sd %.6g m, standardised range [%.4f, %.4f]", d ? "; " : "",
+                  kNames[d], mean_m_[d], sd_m_[d], s_min_[d], s_max_[d]);
     out += line;
   }
   return out;

@@ -49,12 +49,13 @@ PpoAgent::PpoAgent(const std::string& file, bool resume, const PpoConfig& config
     if (!info.has_critic) throw InputError("checkpoint '" + file + "': holds no critic, so it is not a PPO checkpoint");
   }
   const PpoConfig& c = resume ? resumed_config : config;
-  torch::manual_seed(c.seed);  // a fresh critic's weights follow from the seed
+  torch::manual_seed(c.seed);        // a fresh critic's weights follow from the seed
   if (info.has_critic && !resume) {  // a PPO checkpoint as the start of a new run
     const PpoConfig held = ppo_config_from_text(info.config_text, file + " (config)");
     if (held.critic_input != c.critic_input)
       throw InputError("checkpoint '" + file + "': its critic sees '" + held.critic_input + "', not '" +
-                       c.critic_input + "' (--critic-input): start from an SL checkpoint for a fresh critic, or use --critic-input " +
+                       c.critic_input +
+                       "' (--critic-input): start from an SL checkpoint for a fresh critic, or use --critic-input " +
                        held.critic_input);
   }
   actor = Actor(actor_cue_dims(sl_config));
@@ -109,8 +110,8 @@ double PpoAgent::actor_distance_to(const std::vector<torch::Tensor>& snapshot) c
 }
 
 torch::Tensor PpoAgent::input(const uint8_t* pixels, int64_t n) const {
-  const torch::Tensor raw = torch::from_blob(const_cast<uint8_t*>(pixels), {n, kImageSidePx, kImageSidePx, kImageChannels},
-                                             torch::kUInt8);
+  const torch::Tensor raw =
+      torch::from_blob(const_cast<uint8_t*>(pixels), {n, kImageSidePx, kImageSidePx, kImageChannels}, torch::kUInt8);
   return images_to_input(raw, sl_config.channels_last);
 }
 
@@ -120,7 +121,8 @@ ActBatch PpoAgent::act(const uint8_t* pixels, const DirectionCue* cues, const Cr
   const torch::Tensor x = input(pixels, n);
   const torch::Tensor cue = cue_input(cues ? cues->data() : nullptr, n);
   const torch::Tensor mean = actor->forward(x, cue).to(torch::kFloat32).contiguous();
-  const torch::Tensor value = value_of(x, state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
+  const torch::Tensor value =
+      value_of(x, state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
   // Exploration (paper §5): u = pi(s) + N(0, sd_d), normalised space; seeded host RNG.
   std::normal_distribution<float> noise(0.0f, 1.0f);
   torch::Tensor u = mean.clone();
@@ -143,7 +145,8 @@ ActBatch PpoAgent::act(const uint8_t* pixels, const DirectionCue* cues, const Cr
 
 std::vector<float> PpoAgent::values(const uint8_t* pixels, const CriticState* states, int64_t n) {
   torch::NoGradGuard no_grad;
-  const torch::Tensor v = value_of(input(pixels, n), state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
+  const torch::Tensor v =
+      value_of(input(pixels, n), state_input(states ? states->data() : nullptr, n)).to(torch::kFloat32).contiguous();
   return std::vector<float>(v.data_ptr<float>(), v.data_ptr<float>() + n);
 }
 

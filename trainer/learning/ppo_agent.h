@@ -48,8 +48,8 @@ class PpoAgent {
   using Sd = std::array<double, 2>;
   ActBatch act(const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n,
                const Sd& noise_sd, std::mt19937_64& rng);
-  ActBatch act(const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n,
-               double noise_sd, std::mt19937_64& rng) {
+  ActBatch act(const uint8_t* pixels, const DirectionCue* cues, const CriticState* states, int64_t n, double noise_sd,
+               std::mt19937_64& rng) {
     return act(pixels, cues, states, n, Sd{noise_sd, noise_sd}, rng);
   }
   std::vector<float> values(const uint8_t* pixels, const CriticState* states, int64_t n);
@@ -79,12 +79,12 @@ class PpoAgent {
   std::unique_ptr<torch::optim::Adam> actor_optimizer, critic_optimizer;
   OutputScaling scaling;
   SlConfig sl_config;
-  std::string sl_config_text;        // as the checkpoint had it, minus "# ppo." lines
-  ReturnNormaliser value_stats;      // running return statistics (used when value_norm)
-  bool value_norm = false;           // the critic's output is standardised (PpoConfig::value_norm)
-  bool critic_loaded = false;        // false: a fresh critic (an SL checkpoint)
-  int64_t episodes_done = 0;         // from a resumed checkpoint
-  PpoConfig resumed_config;          // from a resumed checkpoint
+  std::string sl_config_text;    // as the checkpoint had it, minus "# ppo." lines
+  ReturnNormaliser value_stats;  // running return statistics (used when value_norm)
+  bool value_norm = false;       // the critic's output is standardised (PpoConfig::value_norm)
+  bool critic_loaded = false;    // false: a fresh critic (an SL checkpoint)
+  int64_t episodes_done = 0;     // from a resumed checkpoint
+  PpoConfig resumed_config;      // from a resumed checkpoint
 };
 
 }  // namespace vpf::trainer

@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "pipeline/duration_text.h"
 #include "pipeline/command_main.h"
+#include "pipeline/duration_text.h"
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
@@ -126,7 +126,8 @@ int run_ppo_command(int argc, const char* const* argv) {
   std::string config_line = ppo_config_text(c);
   for (char& ch : config_line) ch = ch == '\n' ? ';' : ch;
   const PpoAgent::Sd noise_sd = agent.exploration_sd(c);
-  std::fprintf(stderr, "vpf train ppo: %s %s: %s-frame actor, %s critic (sees %s), episodes %lld..%lld, %d thread(s)\n  %s\n"
+  std::fprintf(stderr,
+               "vpf train ppo: %s %s: %s-frame actor, %s critic (sees %s), episodes %lld..%lld, %d thread(s)\n  %s\n"
                "  exploration sd %.4g / %.4g normalised = %.2f / %.2f mm per step\n  config: %s\n",
                resume ? "resuming" : "starting from", start_file.c_str(), agent.sl_config.action_frame.c_str(),
                agent.critic_loaded ? "its" : "a fresh", c.critic_input.c_str(), static_cast<long long>(first_episode),
@@ -221,9 +222,9 @@ int run_ppo_command(int argc, const char* const* argv) {
     buffer.clear();
 
     // Logs: CSV row, vpf/trainer_status, progress line with ETA.
-    const UpdateRow row = update_row(u, agent, update++, collector, episodes_in_update, returns_in_update,
-                                     logs.average_of_last(100), agent.actor_distance_to(initial_actor), lrs, collect_s,
-                                     collector.env_steps() - steps_before);
+    const UpdateRow row =
+        update_row(u, agent, update++, collector, episodes_in_update, returns_in_update, logs.average_of_last(100),
+                   agent.actor_distance_to(initial_actor), lrs, collect_s, collector.env_steps() - steps_before);
     logs.update(row);
     report::plot_ppo_diagnostics(logs.updates_file(), diagnostics_png);
     const int64_t done_now = collector.episodes_done() - first_episode;
@@ -235,7 +236,8 @@ int run_ppo_command(int argc, const char* const* argv) {
     episodes_in_update = 0;
     returns_in_update = 0;
     // Checkpoint when --checkpoint-every episodes passed since the last one.
-    if (o.checkpoint_every > 0 && collector.episodes_done() / o.checkpoint_every > last_checkpoint_episodes / o.checkpoint_every &&
+    if (o.checkpoint_every > 0 &&
+        collector.episodes_done() / o.checkpoint_every > last_checkpoint_episodes / o.checkpoint_every &&
         !collector.budget_spent()) {
       save(checkpoint_name(o.out_dir, collector.episodes_done()));
       last_checkpoint_episodes = collector.episodes_done();
@@ -253,15 +255,15 @@ int run_ppo_command(int argc, const char* const* argv) {
   const bool has_diagnostics = std::filesystem::exists(diagnostics_png);
   if (o.close_envs) driver.close_all();
   const double moved = std::sqrt(agent.actor_distance_to(start_file));
-  std::printf("vpf train ppo summary: %lld episodes (%lld..%lld), %llu env steps, %lld updates in %s, avg100 return %.1f, "
-              "actor weights moved %.6g (L2) from %s, log %s, episodes %s, plot %s, diagnostics %s, checkpoint %s\n",
-              static_cast<long long>(collector.episodes_done() - first_episode), static_cast<long long>(first_episode),
-              static_cast<long long>(collector.episodes_done() - 1), static_cast<unsigned long long>(collector.env_steps()),
-              static_cast<long long>(update - logs.updates_before()), duration_text(since(run_start)).c_str(),
-              logs.average_of_last(100), moved, start_file.c_str(), logs.updates_file().c_str(),
-              logs.episodes_file().c_str(), logs.returns().empty() ? "(none)" : png.c_str(),
-              has_diagnostics ? diagnostics_png.c_str() : "(none)",
-              last_checkpoint.empty() ? "(none)" : last_checkpoint.c_str());
+  std::printf(
+      "vpf train ppo summary: %lld episodes (%lld..%lld), %llu env steps, %lld updates in %s, avg100 return %.1f, "
+      "actor weights moved %.6g (L2) from %s, log %s, episodes %s, plot %s, diagnostics %s, checkpoint %s\n",
+      static_cast<long long>(collector.episodes_done() - first_episode), static_cast<long long>(first_episode),
+      static_cast<long long>(collector.episodes_done() - 1), static_cast<unsigned long long>(collector.env_steps()),
+      static_cast<long long>(update - logs.updates_before()), duration_text(since(run_start)).c_str(),
+      logs.average_of_last(100), moved, start_file.c_str(), logs.updates_file().c_str(), logs.episodes_file().c_str(),
+      logs.returns().empty() ? "(none)" : png.c_str(), has_diagnostics ? diagnostics_png.c_str() : "(none)",
+      last_checkpoint.empty() ? "(none)" : last_checkpoint.c_str());
   if (collector.envs_lost() > 0)
     std::printf("vpf train ppo: %llu env loss(es) during the run, %llu unfinished step(s) dropped\n",
                 static_cast<unsigned long long>(collector.envs_lost()),

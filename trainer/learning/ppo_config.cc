@@ -29,14 +29,14 @@ struct Field {
                               std::string PpoConfig::*>;
   const char* flag;
   const char* key;
-  const char* meta;      // value name in --help ("" for a switch)
+  const char* meta;  // value name in --help ("" for a switch)
   const char* help;
   Member member;
-  double lo = 0, hi = 0;           // numeric range (inclusive)
-  const char* choices = nullptr;   // text: "a|b|c"; nullptr = any text
-  bool when_given = true;          // switches
-  const char* legacy = nullptr;    // value before the key existed (older checkpoints)
-  bool shared_with_sl = false;     // SL has an option of this name too (hybrid routing)
+  double lo = 0, hi = 0;                  // numeric range (inclusive)
+  const char* choices = nullptr;          // text: "a|b|c"; nullptr = any text
+  bool when_given = true;                 // switches
+  const char* legacy = nullptr;           // value before the key existed (older checkpoints)
+  bool shared_with_sl = false;            // SL has an option of this name too (hybrid routing)
   const char* command_default = nullptr;  // the command line's default, where it differs from PpoConfig's
 };
 
@@ -57,8 +57,8 @@ const std::vector<Field>& fields() {
        "0: off]",
        &PpoConfig::noise_m, 0, 1, nullptr, true, "0"},
       {"reward", "reward", "eq9|graded",
-       "eq9: the env's Eq. 9 reward; graded [ours]: 10 - 5 d/10 mm below 10 mm, Eq. 9 beyond", &PpoConfig::reward, 0,
-       0, "eq9|graded", true, "eq9"},
+       "eq9: the env's Eq. 9 reward; graded [ours]: 10 - 5 d/10 mm below 10 mm, Eq. 9 beyond", &PpoConfig::reward, 0, 0,
+       "eq9|graded", true, "eq9"},
       {"completion", "completion", "bootstrap|terminal",
        "a completed path: bootstrap V like a step limit [ours], or terminal (V = 0, the paper's reading)",
        &PpoConfig::completion, 0, 0, "bootstrap|terminal", true, "terminal"},
@@ -122,10 +122,14 @@ std::string text_of(const Field& f, const PpoConfig& c) {
   return std::visit(
       [&](auto member) -> std::string {
         using T = std::decay_t<decltype(c.*member)>;
-        if constexpr (std::is_same_v<T, std::string>) return c.*member;
-        else if constexpr (std::is_same_v<T, bool>) return (c.*member) ? "1" : "0";
-        else if constexpr (std::is_same_v<T, double>) return number(c.*member);
-        else return std::to_string(c.*member);
+        if constexpr (std::is_same_v<T, std::string>)
+          return c.*member;
+        else if constexpr (std::is_same_v<T, bool>)
+          return (c.*member) ? "1" : "0";
+        else if constexpr (std::is_same_v<T, double>)
+          return number(c.*member);
+        else
+          return std::to_string(c.*member);
       },
       f.member);
 }
@@ -156,8 +160,10 @@ void set_from_text(const Field& f, PpoConfig& c, const std::string& value, Fail 
           if (value.empty() || *end != '\0' || !(v >= f.lo && v <= f.hi) || (integral && std::floor(v) != v))
             fail("must be " + std::string(integral ? "an integer" : "a number") + " in [" + number(f.lo) + ", " +
                  number(f.hi) + "]; got '" + value + "'");
-          if constexpr (std::is_same_v<T, uint64_t>) c.*member = std::strtoull(value.c_str(), nullptr, 10);
-          else c.*member = static_cast<T>(v);
+          if constexpr (std::is_same_v<T, uint64_t>)
+            c.*member = std::strtoull(value.c_str(), nullptr, 10);
+          else
+            c.*member = static_cast<T>(v);
         }
       },
       f.member);
@@ -263,13 +269,16 @@ const std::vector<std::string>& ppo_switch_names() {
 
 void add_ppo_options(CliArgs& a) {
   const PpoConfig d;
-  a.add_option("init", "CHECKPOINT", "start from this actor (an SL checkpoint: weights, Eq. 1-2 scaling, action frame)");
+  a.add_option("init", "CHECKPOINT",
+               "start from this actor (an SL checkpoint: weights, Eq. 1-2 scaling, action frame)");
   a.add_option("resume", "CHECKPOINT", "continue a PPO run from one of its checkpoints (actor, critic, Adam, episode)");
   a.add_option("out", "DIR", "folder for checkpoints, CSV logs and the plots", "out/ppo");
   a.add_option("env-ids", "K,K,..", "ids of the running `vpf sim --mode env` processes to drive", "0");
   for (const Field& f : fields()) {
-    if (is_switch(f)) a.add_switch(f.flag, f.help);
-    else a.add_option(f.flag, f.meta, f.help, f.command_default ? f.command_default : text_of(f, d));
+    if (is_switch(f))
+      a.add_switch(f.flag, f.help);
+    else
+      a.add_option(f.flag, f.meta, f.help, f.command_default ? f.command_default : text_of(f, d));
   }
   a.add_option("checkpoint-every", "N", "checkpoint every N PPO episodes (0: only at the end)", "50");
   a.add_option("wait-timeout", "S", "error when an env does not answer within S seconds", "30");
@@ -287,9 +296,8 @@ PpoRunOptions ppo_options_from(const CliArgs& a) {
     if (is_switch(f)) {
       if (a.get_switch(f.flag)) c.*std::get<bool PpoConfig::*>(f.member) = f.when_given;
     } else {
-      set_from_text(f, c, a.get(f.flag), [&](const std::string& why) {
-        throw UsageError(std::string("option '--") + f.flag + "' " + why);
-      });
+      set_from_text(f, c, a.get(f.flag),
+                    [&](const std::string& why) { throw UsageError(std::string("option '--") + f.flag + "' " + why); });
     }
   }
   c.realism = checked_realism(c.realism);
@@ -312,10 +320,12 @@ PpoRunOptions ppo_options_from(const CliArgs& a) {
     return v;
   };
   o.checkpoint_every = a.get_int("checkpoint-every");
-  if (o.checkpoint_every < 0) throw UsageError("option '--checkpoint-every' must be >= 0, got '" + a.get("checkpoint-every") + "'");
+  if (o.checkpoint_every < 0)
+    throw UsageError("option '--checkpoint-every' must be >= 0, got '" + a.get("checkpoint-every") + "'");
   o.wait_timeout_s = positive("wait-timeout", 0.05, 86400);
   o.threads = static_cast<int>(a.get_int("threads"));
-  if (o.threads < 1 || o.threads > 256) throw UsageError("option '--threads' must be in [1, 256], got '" + a.get("threads") + "'");
+  if (o.threads < 1 || o.threads > 256)
+    throw UsageError("option '--threads' must be in [1, 256], got '" + a.get("threads") + "'");
   o.close_envs = a.get_switch("close-envs");
   o.publish_status = !a.get_switch("no-status");
   o.quiet = a.get_switch("quiet");

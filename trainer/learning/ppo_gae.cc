@@ -14,9 +14,11 @@ GaeResult compute_gae(const std::vector<float>& rewards, const std::vector<float
   // Backwards: every step's successor (a larger index) is done before the step itself.
   for (int64_t t = size - 1; t >= 0; --t) {
     const bool continues = ends[t] == StepEnd::none && next[t] >= 0;
-    double v_next = 0;                                     // terminal
-    if (continues) v_next = values[next[t]];
-    else if (ends[t] != StepEnd::terminal) v_next = bootstrap[t];  // cut by the buffer, or truncated
+    double v_next = 0;  // terminal
+    if (continues)
+      v_next = values[next[t]];
+    else if (ends[t] != StepEnd::terminal)
+      v_next = bootstrap[t];  // cut by the buffer, or truncated
     const double delta = rewards[t] + gamma * v_next - values[t];
     const double a = delta + (continues ? gamma * lambda * out.advantages[next[t]] : 0.0);
     out.advantages[t] = static_cast<float>(a);

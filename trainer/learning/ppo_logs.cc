@@ -26,7 +26,8 @@ std::vector<std::string> kept_rows(const std::string& file, int column, int64_t 
   while (std::getline(in, line)) {
     std::stringstream fields(line);
     std::string field;
-    for (int c = 0; c <= column && std::getline(fields, field, ','); ++c) {}
+    for (int c = 0; c <= column && std::getline(fields, field, ','); ++c) {
+    }
     try {
       const int64_t v = std::stoll(field);
       if (v < limit || (keep_equal && v == limit)) rows.push_back(line);
@@ -57,7 +58,8 @@ PpoLogs::PpoLogs(const std::string& dir, int64_t resume_episodes)
     for (const std::string& row : episode_rows) {
       std::stringstream fields(row);
       std::string field;
-      for (int c = 0; c <= 3 && std::getline(fields, field, ','); ++c) {}
+      for (int c = 0; c <= 3 && std::getline(fields, field, ','); ++c) {
+      }
       returns_.push_back(std::stod(field));
     }
     updates_before_ = static_cast<int64_t>(update_rows.size());
@@ -87,7 +89,8 @@ void PpoLogs::episode(const EpisodeRecord& e) {
 }
 
 void PpoLogs::update(const UpdateRow& r) {
-  std::fprintf(updates_, "%lld,%lld,%llu,%lld,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lld,%.6g,%.6g,%.3f,%.3f,%.2f",
+  std::fprintf(updates_,
+               "%lld,%lld,%llu,%lld,%lld,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lld,%.6g,%.6g,%.3f,%.3f,%.2f",
                static_cast<long long>(r.update), static_cast<long long>(r.episodes_done),
                static_cast<unsigned long long>(r.env_steps), static_cast<long long>(r.transitions),
                static_cast<long long>(r.episodes_in_update), r.mean_return, r.avg100_return, r.approx_kl, r.clipfrac,

@@ -47,7 +47,7 @@ class PpoLogs {
   void episode(const EpisodeRecord& e);
   void update(const UpdateRow& row);
   const std::vector<double>& returns() const { return returns_; }  // every episode, in order
-  int64_t updates_before() const { return updates_before_; }        // rows kept on resume
+  int64_t updates_before() const { return updates_before_; }       // rows kept on resume
   double average_of_last(size_t window) const;
   const std::string& episodes_file() const { return episodes_file_; }
   const std::string& updates_file() const { return updates_file_; }

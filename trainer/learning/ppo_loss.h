@@ -15,9 +15,9 @@ torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mea
 torch::Tensor gaussian_log_prob(const torch::Tensor& u, const torch::Tensor& mean, const std::array<double, 2>& sd);
 
 struct PolicyLoss {
-  torch::Tensor loss;     // scalar, to minimise: -mean(min(r A, clip(r, 1-eps, 1+eps) A))
-  double approx_kl = 0;   // mean((r - 1) - log r): the low-variance KL(old || new) estimator
-  double clipfrac = 0;    // share of samples with |r - 1| > eps
+  torch::Tensor loss;    // scalar, to minimise: -mean(min(r A, clip(r, 1-eps, 1+eps) A))
+  double approx_kl = 0;  // mean((r - 1) - log r): the low-variance KL(old || new) estimator
+  double clipfrac = 0;   // share of samples with |r - 1| > eps
 };
 
 // new_log_prob carries the gradient; old_log_prob and advantages are constants.

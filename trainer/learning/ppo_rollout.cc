@@ -27,7 +27,8 @@ RolloutBuffer::RolloutBuffer(int64_t capacity, int64_t env_count)
       episode_of_(capacity) {}
 
 void RolloutBuffer::add(const Transition& t, const uint8_t* pixels, float reward, float distance_m, StepEnd end) {
-  VPF_DEMAND(size_ < capacity_ && t.env_index < last_of_env_.size(), "the collector adds to a buffer with room, for a known env");
+  VPF_DEMAND(size_ < capacity_ && t.env_index < last_of_env_.size(),
+             "the collector adds to a buffer with room, for a known env");
   const int64_t i = size_++;
   std::memcpy(pixels_.data() + i * kImageBytes, pixels, kImageBytes);
   actions_[i * kActionDims + 0] = t.action[0];
@@ -74,7 +75,8 @@ int64_t RolloutBuffer::drop_open_episode(uint32_t env_index) {
         actions_[kept * kActionDims + d] = actions_[i * kActionDims + d];
         means_[kept * kActionDims + d] = means_[i * kActionDims + d];
       }
-      for (int d = 0; d < kCriticStateDims; ++d) states_[kept * kCriticStateDims + d] = states_[i * kCriticStateDims + d];
+      for (int d = 0; d < kCriticStateDims; ++d)
+        states_[kept * kCriticStateDims + d] = states_[i * kCriticStateDims + d];
       for (int d = 0; d < kCueDims; ++d) cues_[kept * kCueDims + d] = cues_[i * kCueDims + d];
       log_probs_[kept] = log_probs_[i];
       values_[kept] = values_[i];

@@ -27,14 +27,14 @@ enum class StepEnd : uint8_t {
   truncated,  // step limit: bootstrap with an estimate of V(next) [see ppo_gae.h]
 };
 
-struct Transition {  // one step as acting saw it, before the env answered
+struct Transition {        // one step as acting saw it, before the env answered
   uint32_t env_index = 0;  // position in --env-ids
   uint32_t episode = 0, step = 0;
   std::array<float, kActionDims> action{};  // unclipped u in normalised space
   std::array<float, kActionDims> mean{};    // the policy's mean mu(s), normalised
   float log_prob = 0, value = 0;
   CriticState state{};  // what the critic saw beside the image (zeros: it sees the image alone)
-  DirectionCue cue{};    // what the actor saw beside the image (zeros: no cue, or no previous step)
+  DirectionCue cue{};   // what the actor saw beside the image (zeros: no cue, or no previous step)
 };
 
 class RolloutBuffer {

@@ -21,7 +21,9 @@ torch::Tensor tensor_of(const float* p, std::vector<int64_t> shape) {
 }
 
 // Rows of a batch input; an absent input (the image-only critic's state) stays absent.
-torch::Tensor rows(const torch::Tensor& t, const torch::Tensor& index) { return t.defined() ? t.index_select(0, index) : t; }
+torch::Tensor rows(const torch::Tensor& t, const torch::Tensor& index) {
+  return t.defined() ? t.index_select(0, index) : t;
+}
 torch::Tensor rows(const torch::Tensor& t, int64_t from, int64_t to) { return t.defined() ? t.slice(0, from, to) : t; }
 
 // The critic's (de-normalised) values of every input, without gradients.
@@ -30,8 +32,8 @@ std::vector<float> critic_values(PpoAgent& agent, const torch::Tensor& images, c
   std::vector<float> out;
   for (int64_t from = 0; from < images.size(0); from += kEvalBatch) {
     const int64_t to = std::min(images.size(0), from + kEvalBatch);
-    const torch::Tensor v = agent.value_of(images.slice(0, from, to), rows(states, from, to))
-                                .to(torch::kFloat32).contiguous();
+    const torch::Tensor v =
+        agent.value_of(images.slice(0, from, to), rows(states, from, to)).to(torch::kFloat32).contiguous();
     out.insert(out.end(), v.data_ptr<float>(), v.data_ptr<float>() + v.numel());
   }
   return out;

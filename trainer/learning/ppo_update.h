@@ -23,16 +23,16 @@ namespace vpf::trainer {
 
 struct PpoUpdateStats {
   int64_t transitions = 0, epochs_run = 0, minibatches = 0;
-  bool actor_trained = false;              // false in the critic's warm-up
-  double policy_loss = 0, value_loss = 0;  // means over every minibatch
-  double approx_kl = 0, clipfrac = 0;      // means over the actor's minibatches (CleanRL's names)
-  double explained_variance = 0;           // of the values acted with vs the GAE returns
-  double explained_variance_after = 0;     // of the updated critic vs the same returns
+  bool actor_trained = false;                            // false in the critic's warm-up
+  double policy_loss = 0, value_loss = 0;                // means over every minibatch
+  double approx_kl = 0, clipfrac = 0;                    // means over the actor's minibatches (CleanRL's names)
+  double explained_variance = 0;                         // of the values acted with vs the GAE returns
+  double explained_variance_after = 0;                   // of the updated critic vs the same returns
   double critic_loss_before = 0, critic_loss_after = 0;  // 0.5 E[(V - R)^2], critic's units
   double mean_advantage = 0, mean_return = 0;
   double actor_grad_norm = 0, critic_grad_norm = 0;  // before clipping, mean over minibatches
-  double actor_step_l2 = 0;                // L2 norm of this update's change of the actor's weights
-  BufferDiagnostics buffer;                // off-best share, advantage spread, corr(A, z)
+  double actor_step_l2 = 0;                          // L2 norm of this update's change of the actor's weights
+  BufferDiagnostics buffer;                          // off-best share, advantage spread, corr(A, z)
   double seconds = 0;
 };
 

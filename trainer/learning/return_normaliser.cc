@@ -31,8 +31,10 @@ double ReturnNormaliser::sd() const {
 
 std::string ReturnNormaliser::to_text() const {
   char text[160];
-  std::snprintf(text, sizeof text, "# ppo_state.return_mean = %.17g\n# ppo_state.return_m2 = %.17g\n"
-                "# ppo_state.return_count = %lld\n", mean_, m2_, static_cast<long long>(count_));
+  std::snprintf(text, sizeof text,
+                "# ppo_state.return_mean = %.17g\n# ppo_state.return_m2 = %.17g\n"
+                "# ppo_state.return_count = %lld\n",
+                mean_, m2_, static_cast<long long>(count_));
   return text;
 }
 
@@ -45,10 +47,14 @@ void ReturnNormaliser::from_text(const std::string& text, const std::string& whe
     const std::string key = eq == std::string::npos ? "" : line.substr(19, eq - 19);
     try {
       const std::string value = line.substr(eq + 3);
-      if (key == "mean") mean_ = std::stod(value);
-      else if (key == "m2") m2_ = std::stod(value);
-      else if (key == "count") count_ = std::stoll(value);
-      else throw std::invalid_argument(key);
+      if (key == "mean")
+        mean_ = std::stod(value);
+      else if (key == "m2")
+        m2_ = std::stod(value);
+      else if (key == "count")
+        count_ = std::stoll(value);
+      else
+        throw std::invalid_argument(key);
     } catch (const std::exception&) {
       throw InputError(where + ":" + std::to_string(line_no) + ": bad return statistics line '" + line + "'");
     }

@@ -12,7 +12,8 @@ namespace {
 int64_t at_least(const CliArgs& args, const std::string& name, int64_t minimum) {
   const int64_t value = args.get_int(name);
   if (value < minimum)
-    throw UsageError("option '--" + name + "' must be >= " + std::to_string(minimum) + ", got '" + args.get(name) + "'");
+    throw UsageError("option '--" + name + "' must be >= " + std::to_string(minimum) + ", got '" + args.get(name) +
+                     "'");
   return value;
 }
 
@@ -56,7 +57,8 @@ void add_sl_options(CliArgs& a) {
                "the --realism of the sim the data comes from, recorded in the checkpoint ('help' lists them)", "ideal");
   a.add_option("direction-cue", "none|previous-step",
                "also give the actor the previous step's direction (for --heading fixed: one image of a line "
-               "does not say which way) [ours]", d.direction_cue);
+               "does not say which way) [ours]",
+               d.direction_cue);
   a.add_option("cue-jitter-deg", "DEG", "turn each training sample's cue by up to +-DEG [ours]",
                std::to_string(static_cast<int>(d.cue_jitter_deg)));
   a.add_option("resume", "CHECKPOINT", "continue training from this checkpoint (its config, scaling, epoch)");

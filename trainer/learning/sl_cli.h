@@ -15,7 +15,7 @@ struct SlRunOptions {
   SlConfig config;
   CollectOptions collect;
   std::string out_dir = "out/sl";
-  std::string resume_file;       // non-empty: continue from this checkpoint
+  std::string resume_file;  // non-empty: continue from this checkpoint
   bool epochs_given = false, checkpoint_at_given = false;
   bool precision_given = false;  // --precision overrides a resumed checkpoint's
   int threads = 1;

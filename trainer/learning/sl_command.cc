@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "pipeline/duration_text.h"
 #include "pipeline/command_main.h"
 #include "pipeline/conventions.h"
+#include "pipeline/duration_text.h"
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
@@ -39,12 +39,11 @@ std::unique_ptr<SlState> make_state(const SlRunOptions& o, const ExpertSamples& 
   if (state->config.action_frame != data_frame)
     throw InputError("checkpoint '" + o.resume_file + "' learnt " + state->config.action_frame +
                      "-frame actions, but the expert now sends " + data_frame + "-frame actions");
-  const std::string mismatch =
-      convention_mismatch(conventions_from_text(state->config.conventions, o.resume_file),
-                          conventions_from_text(samples.conventions, "vpf/env_info"));
+  const std::string mismatch = convention_mismatch(conventions_from_text(state->config.conventions, o.resume_file),
+                                                   conventions_from_text(samples.conventions, "vpf/env_info"));
   if (!mismatch.empty())
-    throw InputError("checkpoint '" + o.resume_file + "' learnt under other conventions than the expert data now: " +
-                     mismatch);
+    throw InputError("checkpoint '" + o.resume_file +
+                     "' learnt under other conventions than the expert data now: " + mismatch);
   if (state->config.conventions.empty()) state->config.conventions = samples.conventions;
   if (o.epochs_given) state->config.epochs = o.config.epochs;
   if (o.checkpoint_at_given) state->config.checkpoint_at = o.config.checkpoint_at;
@@ -85,8 +84,8 @@ int run_sl_command(int argc, const char* const* argv) {
   std::fprintf(stderr,
                "vpf train sl: collected %zu pairs (%s-frame actions) from %u complete episode(s) in %.1f s "
                "(stop: %s; %llu unpaired, %llu non-expert actions ignored)\n",
-               samples.size(), samples.action_frame.empty() ? "no" : samples.action_frame.c_str(),
-               cs.episodes_complete, cs.wall_s, cs.stop_reason.c_str(), static_cast<unsigned long long>(cs.unpaired),
+               samples.size(), samples.action_frame.empty() ? "no" : samples.action_frame.c_str(), cs.episodes_complete,
+               cs.wall_s, cs.stop_reason.c_str(), static_cast<unsigned long long>(cs.unpaired),
                static_cast<unsigned long long>(cs.non_expert_actions));
   if (stop_requested()) return kExitError;
   if (samples.size() < 2)
@@ -100,7 +99,8 @@ int run_sl_command(int argc, const char* const* argv) {
   const auto [train, test] = split_dataset(to_dataset(samples), state->config.test_fraction, state->config.seed);
   if (o.resume_file.empty()) state->scaling = fit_output_scaling(train);
   const SlData data(train, test, state->scaling);
-  std::fprintf(stderr, "vpf train sl: %lld train / %lld test samples, %d thread(s), epochs %lld..%lld\n  %s\n  config: ",
+  std::fprintf(stderr,
+               "vpf train sl: %lld train / %lld test samples, %d thread(s), epochs %lld..%lld\n  %s\n  config: ",
                static_cast<long long>(train.size()), static_cast<long long>(test.size()), o.threads,
                static_cast<long long>(state->epochs_done), static_cast<long long>(state->config.epochs - 1),
                state->scaling.describe().c_str());
@@ -135,7 +135,8 @@ int run_sl_command(int argc, const char* const* argv) {
     }
   };
   train_supervised(*state, data, hooks);
-  if (stop_requested() && state->epochs_done > first_epoch && last_checkpoint != checkpoint_name(o.out_dir, state->epochs_done)) {
+  if (stop_requested() && state->epochs_done > first_epoch &&
+      last_checkpoint != checkpoint_name(o.out_dir, state->epochs_done)) {
     last_checkpoint = checkpoint_name(o.out_dir, state->epochs_done);  // keep the work done before SIGINT
     save_sl_checkpoint(last_checkpoint, *state);
   }

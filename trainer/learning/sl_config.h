@@ -11,20 +11,20 @@
 namespace vpf::trainer {
 
 struct SlConfig {
-  int64_t epochs = 500;            // paper §4: 500 epochs
-  int64_t checkpoint_at = 250;     // paper §4/§6: epochs 0-249 saved as a checkpoint (0: none)
-  int64_t batch_size = 32;         // paper §4
-  double test_fraction = 0.1;      // paper §4: 90 % train, 10 % test
-  double brightness = 0.1;         // paper §4: random brightness change of up to +-10 %
+  int64_t epochs = 500;         // paper §4: 500 epochs
+  int64_t checkpoint_at = 250;  // paper §4/§6: epochs 0-249 saved as a checkpoint (0: none)
+  int64_t batch_size = 32;      // paper §4
+  double test_fraction = 0.1;   // paper §4: 90 % train, 10 % test
+  double brightness = 0.1;      // paper §4: random brightness change of up to +-10 %
   // paper §4: Adam, learning rate by epoch (learning/lr_schedule.h). Betas and epsilon are
   // not given [ours]: PyTorch's defaults.
   double adam_beta1 = 0.9, adam_beta2 = 0.999, adam_eps = 1e-8;
-  uint64_t seed = 1;               // [ours] initial weights, split, shuffling, augmentation
-  bool channels_last = true;       // [ours] measured faster here (bench/trainer_sl_throughput.cc)
+  uint64_t seed = 1;          // [ours] initial weights, split, shuffling, augmentation
+  bool channels_last = true;  // [ours] measured faster here (bench/trainer_sl_throughput.cc)
   // [ours] "fp32" or "bf16" (CPU autocast for the training passes, nets/precision.h); the
   // checkpoint's weights are fp32 either way. Older checkpoints: fp32.
   std::string precision = "fp32";
-  int64_t eval_batch_size = 256;   // [ours] test-set evaluation only; does not change results
+  int64_t eval_batch_size = 256;  // [ours] test-set evaluation only; does not change results
   // The frame of the expert actions learnt ("camera" or "workbench", from vpf/action):
   // the policy must later be run with the same --action-frame.
   std::string action_frame = "camera";

@@ -44,7 +44,7 @@ std::pair<SlDataset, SlDataset> split_dataset(const SlDataset& all, double test_
     std::vector<int64_t> idx(order.begin() + from, order.begin() + from + count);
     std::sort(idx.begin(), idx.end());
     const torch::Tensor t = torch::tensor(idx, torch::kLong);
-    return SlDataset{all.images.index_select(0, t), all.labels_m.index_select(0, t), 
+    return SlDataset{all.images.index_select(0, t), all.labels_m.index_select(0, t),
                      all.cues.defined() ? all.cues.index_select(0, t) : torch::Tensor()};
   };
   return {pick(n_test, n - n_test), pick(0, n_test)};

@@ -1,8 +1,8 @@
 #include "trainer/learning/sl_training.h"
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <numeric>
 #include <random>
 #include <vector>
@@ -20,7 +20,8 @@ namespace {
 // Mean |error| per component [2] -> metres, averaged over dx and dy.
 double to_metres(const OutputScaling& scaling, const torch::Tensor& mean_abs_per_dim) {
   const torch::Tensor m = mean_abs_per_dim.to(torch::kFloat64).contiguous();
-  return 0.5 * (scaling.metres_per_unit(0) * m.data_ptr<double>()[0] + scaling.metres_per_unit(1) * m.data_ptr<double>()[1]);
+  return 0.5 *
+         (scaling.metres_per_unit(0) * m.data_ptr<double>()[0] + scaling.metres_per_unit(1) * m.data_ptr<double>()[1]);
 }
 
 void set_learning_rate(torch::optim::Optimizer& optimizer, double lr) {
@@ -42,7 +43,9 @@ torch::Tensor jittered_cues(const torch::Tensor& cues, double jitter_deg, std::m
 }  // namespace
 
 SlData::SlData(const SlDataset& tr, const SlDataset& te, const OutputScaling& scaling)
-    : train(tr), test(te), train_targets(normalise_labels(tr.labels_m, scaling)),
+    : train(tr),
+      test(te),
+      train_targets(normalise_labels(tr.labels_m, scaling)),
       test_targets(normalise_labels(te.labels_m, scaling)) {}
 
 SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
@@ -59,7 +62,8 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
   std::vector<int64_t> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::shuffle(order.begin(), order.end(), rng);
-  std::uniform_real_distribution<float> gain(static_cast<float>(1 - c.brightness), static_cast<float>(1 + c.brightness));
+  std::uniform_real_distribution<float> gain(static_cast<float>(1 - c.brightness),
+                                             static_cast<float>(1 + c.brightness));
   std::vector<float> gains(n);
   for (float& g : gains) g = gain(rng);
   // Drawn only when the actor takes a cue, so runs without one keep their random stream.
@@ -75,7 +79,8 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
     const torch::Tensor idx = torch::from_blob(order.data() + from, {b}, torch::kLong);
     const torch::Tensor factor = torch::from_blob(gains.data() + from, {b, 1, 1, 1}, torch::kFloat32);
     // paper §4: random brightness of the input image by up to +-10 %, kept in [0, 1].
-    const torch::Tensor x = images_to_input(data.train.images.index_select(0, idx), c.channels_last).mul_(factor).clamp_(0, 1);
+    const torch::Tensor x =
+        images_to_input(data.train.images.index_select(0, idx), c.channels_last).mul_(factor).clamp_(0, 1);
     const torch::Tensor y = data.train_targets.index_select(0, idx);
     const torch::Tensor cue = with_cue ? train_cues.index_select(0, idx) : torch::Tensor();
     torch::Tensor out;
@@ -83,7 +88,7 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data) {
       const AutocastScope autocast(precision);
       out = state.actor->forward(x, cue);
     }
-    out = out.to(torch::kFloat32);  // the loss in fp32 whatever the passes ran in
+    out = out.to(torch::kFloat32);                                      // the loss in fp32 whatever the passes ran in
     const torch::Tensor loss = torch::nn::functional::l1_loss(out, y);  // paper §4: mean absolute error
     state.optimizer->zero_grad();
     loss.backward();

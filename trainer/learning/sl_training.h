@@ -26,7 +26,7 @@ SlEpochStats run_sl_epoch(SlState& state, const SlData& data);
 
 struct SlHooks {
   std::function<void(const SlEpochStats&, SlState&)> on_epoch;  // after each epoch (epochs_done updated)
-  std::function<bool()> should_stop;                           // checked before each epoch
+  std::function<bool()> should_stop;                            // checked before each epoch
 };
 
 // Runs epochs state.epochs_done .. state.config.epochs - 1.

@@ -26,10 +26,10 @@ ActorImpl::ActorImpl(int64_t cue_dims) : cue_dims_(cue_dims) {
   s->push_back("conv2", conv5x5(32, 128));  // 60 -> 56
   s->push_back("relu2", nn::ReLU());
   s->push_back("pool2", nn::MaxPool2d(nn::MaxPool2dOptions(2)));  // 56 -> 28
-  s->push_back("conv3", conv5x5(128, 128));  // 28 -> 24
+  s->push_back("conv3", conv5x5(128, 128));                       // 28 -> 24
   s->push_back("relu3", nn::ReLU());
   s->push_back("pool3", nn::MaxPool2d(nn::MaxPool2dOptions(2)));  // 24 -> 12
-  s->push_back("conv4", conv5x5(128, 32));  // 12 -> 8
+  s->push_back("conv4", conv5x5(128, 32));                        // 12 -> 8
   s->push_back("relu4", nn::ReLU());
   s->push_back("flatten", nn::Flatten());  // 8 * 8 * 32 = 2048
   s->push_back("dense1", nn::Linear(2048 + (cue_dims > 0 ? kCueFeatures : 0), 256));

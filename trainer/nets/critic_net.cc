@@ -23,13 +23,13 @@ CriticImpl::CriticImpl(int64_t state_dims) : state_dims_(state_dims) {
   nn::Sequential s;
   s->push_back("conv1", conv3x3(kImageChannels, 32));  // 64 -> 62
   s->push_back("relu1", nn::ReLU());
-  s->push_back("pool1", pool2x2());  // 62 -> 31
+  s->push_back("pool1", pool2x2());        // 62 -> 31
   s->push_back("conv2", conv3x3(32, 32));  // 31 -> 29
   s->push_back("relu2", nn::ReLU());
-  s->push_back("pool2", pool2x2());  // 29 -> 14
+  s->push_back("pool2", pool2x2());        // 29 -> 14
   s->push_back("conv3", conv3x3(32, 32));  // 14 -> 12
   s->push_back("relu3", nn::ReLU());
-  s->push_back("pool3", pool2x2());  // 12 -> 6
+  s->push_back("pool3", pool2x2());        // 12 -> 6
   s->push_back("flatten", nn::Flatten());  // 6 * 6 * 32 = 1152
   s->push_back("dense1", nn::Linear(1152 + state_dims, 128));
   s->push_back("relu4", nn::ReLU());

@@ -7,8 +7,7 @@
 namespace vpf::trainer {
 
 torch::Tensor pixels_to_tensor(const uint8_t* pixels, int64_t n) {
-  return torch::from_blob(const_cast<uint8_t*>(pixels), {n, kImageSidePx, kImageSidePx, kImageChannels},
-                          torch::kUInt8)
+  return torch::from_blob(const_cast<uint8_t*>(pixels), {n, kImageSidePx, kImageSidePx, kImageChannels}, torch::kUInt8)
       .clone();
 }
 

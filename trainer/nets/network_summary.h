@@ -11,8 +11,8 @@
 namespace vpf::trainer {
 
 struct LayerSummary {
-  std::string name;                 // e.g. "conv1"
-  std::string kind;                 // e.g. "Conv2d(3, 32, 5x5)"
+  std::string name;                   // e.g. "conv1"
+  std::string kind;                   // e.g. "Conv2d(3, 32, 5x5)"
   std::vector<int64_t> output_shape;  // for one image, batch dimension left out
   int64_t parameters = 0;
 };

@@ -49,8 +49,9 @@ std::string realism_of(const std::string& config_text) {
 void check_action_frame(const std::string& frame, bool camera_frame_actions, const std::string& file) {
   const std::string sim_frame = camera_frame_actions ? "camera" : "workbench";
   if (frame == sim_frame) return;
-  throw InputError("checkpoint '" + file + "' learnt " + frame + "-frame actions, but the sim would apply them in the " +
-                   sim_frame + " frame; run it with --action-frame " + frame);
+  throw InputError("checkpoint '" + file + "' learnt " + frame +
+                   "-frame actions, but the sim would apply them in the " + sim_frame +
+                   " frame; run it with --action-frame " + frame);
 }
 
 }  // namespace vpf::policy

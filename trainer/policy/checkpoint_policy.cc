@@ -32,8 +32,7 @@ CheckpointPolicy load_checkpoint_policy(const std::string& file, int threads) {
   model->actor = trainer::Actor(trainer::actor_cue_dims(config));
   // Weights only: no optimiser is given, so its state in the file is not needed.
   const trainer::CheckpointInfo info = trainer::load_checkpoint(file, model->actor, nullptr);
-  if (!info.scaling.fitted())
-    throw InputError("checkpoint '" + file + "': holds no fitted output scaling (Eq. 1-2)");
+  if (!info.scaling.fitted()) throw InputError("checkpoint '" + file + "': holds no fitted output scaling (Eq. 1-2)");
   model->scaling = info.scaling;
   model->actor->eval();
   // Channels-last: the camera bytes are NHWC already; measured faster for the convolutions

@@ -16,13 +16,13 @@ namespace vpf::policy {
 
 struct CheckpointPolicy {
   std::string file;
-  std::string action_frame;  // "camera" or "workbench", as learnt
-  std::string realism;       // the --realism it learnt in (checkpoint_frame.h: realism_of)
-  int64_t epoch = 0;         // epochs done when it was written
-  bool has_critic = false;   // written by PPO (actor + critic) rather than SL
-  std::string scaling_text;  // OutputScaling::describe(), for the start banner
-  std::string direction_cue; // "none" or "previous-step" (data/direction_cue.h)
-  std::string conventions;   // of the envs it learnt from (pipeline/conventions.h text); "": unknown
+  std::string action_frame;   // "camera" or "workbench", as learnt
+  std::string realism;        // the --realism it learnt in (checkpoint_frame.h: realism_of)
+  int64_t epoch = 0;          // epochs done when it was written
+  bool has_critic = false;    // written by PPO (actor + critic) rather than SL
+  std::string scaling_text;   // OutputScaling::describe(), for the start banner
+  std::string direction_cue;  // "none" or "previous-step" (data/direction_cue.h)
+  std::string conventions;    // of the envs it learnt from (pipeline/conventions.h text); "": unknown
   // 64 x 64 x 3 RGB bytes (row 0 at the top) and the step it took last (metres, zero at an
   // episode's first step; read only by an actor with a direction cue) -> (dx, dy) in metres.
   // Not thread-safe.

@@ -23,11 +23,11 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 // The episode of one run as the env reports it.
 struct Episode {
   uint32_t id = 0;
-  uint32_t next_obs_step = 0;    // the step of the observation that comes next
-  uint32_t steps_done = 0;       // results received: the step whose result comes next
+  uint32_t next_obs_step = 0;  // the step of the observation that comes next
+  uint32_t steps_done = 0;     // results received: the step whose result comes next
   bool has_obs = false, in_flight = false, ended = false;
   msg::Observation obs;
-  msg::Action action;            // last sent (resent when unanswered)
+  msg::Action action;  // last sent (resent when unanswered)
   Eigen::Vector2d previous_step_m = Eigen::Vector2d::Zero();
   eval::RunTrace trace;
   double distance_sum_m = 0;
@@ -61,8 +61,10 @@ struct EnvEvalRunner::Impl {
     episodes.take_each(
         [&](const Sample<msg::Episode>& s) {
           if (s.data.env_id() != env_id) return;
-          if (s.data.event() == msg::EPISODE_END) ends[s.data.episode()] = s.data;
-          else if (!newest_begin || s.data.episode() > *newest_begin) newest_begin = s.data.episode();
+          if (s.data.event() == msg::EPISODE_END)
+            ends[s.data.episode()] = s.data;
+          else if (!newest_begin || s.data.episode() > *newest_begin)
+            newest_begin = s.data.episode();
         },
         std::chrono::nanoseconds(0));
   }
@@ -74,8 +76,9 @@ EnvEvalRunner::EnvEvalRunner(Participant& participant, const DriveEnvOptions& op
   if (!impl_->driver.wait_matched(timeout))
     throw InputError("--drive-env " + std::to_string(options_.env_id) + ": no env answers on DDS domain " +
                      std::to_string(impl_->driver.domain_id()) + " within " +
-                     std::to_string(static_cast<int>(options_.wait_timeout_s)) + " s (is `vpf sim --mode env --env-id " +
-                     std::to_string(options_.env_id) + "` or `vpf gateway` running on that domain?)");
+                     std::to_string(static_cast<int>(options_.wait_timeout_s)) +
+                     " s (is `vpf sim --mode env --env-id " + std::to_string(options_.env_id) +
+                     "` or `vpf gateway` running on that domain?)");
   // The episode markers the env sent before us (transient-local history): not our runs'.
   const auto history_until = Clock::now() + std::chrono::milliseconds(options_.fresh_env ? 0 : 300);
   while (Clock::now() < history_until) {
@@ -136,8 +139,8 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
   std::optional<Episode> run;
   auto sent_at = Clock::now(), waiting_since = sent_at, acted_at = sent_at;  // acted_at: the last action's first send
   uint64_t states_seen = impl_->robot_states_seen;
-  const std::string env_text = "env " + std::to_string(options_.env_id) + " on DDS domain " +
-                               std::to_string(driver.domain_id());
+  const std::string env_text =
+      "env " + std::to_string(options_.env_id) + " on DDS domain " + std::to_string(driver.domain_id());
 
   const auto answered = [&] {  // the env's answer to the last action is in
     env_step_ms_.push_back(std::chrono::duration<double, std::milli>(waiting_since - acted_at).count());
@@ -214,13 +217,16 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
     }
     // Commands are volatile and an action can meet a reader that matched late: resend.
     if (seconds_since(sent_at) >= options_.resend_s) {
-      if (!run && !reset_begun) driver.reset(0, spec);
-      else if (run->in_flight) driver.send(run->action);
+      if (!run && !reset_begun)
+        driver.reset(0, spec);
+      else if (run->in_flight)
+        driver.send(run->action);
       sent_at = Clock::now();
     }
     if (seconds_since(waiting_since) >= options_.wait_timeout_s)
-      throw InputError("no answer from " + env_text + " within " + std::to_string(static_cast<int>(options_.wait_timeout_s)) +
-                       " s (" + (run ? "waiting at step " + std::to_string(run->steps_done) : std::string("after a reset")) +
+      throw InputError("no answer from " + env_text + " within " +
+                       std::to_string(static_cast<int>(options_.wait_timeout_s)) + " s (" +
+                       (run ? "waiting at step " + std::to_string(run->steps_done) : std::string("after a reset")) +
                        "; is the env still running?)");
   }
 
@@ -236,8 +242,10 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
   bool power_complete = true;
   for (uint32_t step = 0; step < run->steps_done && power_complete; ++step) {
     const auto p = impl_->power_w.find({run->id, step});
-    if (p == impl_->power_w.end()) power_complete = false;
-    else for (size_t a = 0; a < msg::AXIS_COUNT; ++a) trace.axis_power_w[a].push_back(p->second[a]);
+    if (p == impl_->power_w.end())
+      power_complete = false;
+    else
+      for (size_t a = 0; a < msg::AXIS_COUNT; ++a) trace.axis_power_w[a].push_back(p->second[a]);
   }
   // An env that does not report power per step (the gateway, at its own rate): no Fig. 9.
   if (!power_complete) trace.axis_power_w.assign(msg::AXIS_COUNT, {});

@@ -35,10 +35,10 @@ StepPolicy image_policy(eval::Policy policy);
 
 struct DriveEnvOptions {
   uint32_t env_id = 0;
-  std::string path = "test";      // what the reset asks the env for: a built-in name or a CSV file
-  uint32_t max_steps = 0;         // 0: the env's default
+  std::string path = "test";                   // what the reset asks the env for: a built-in name or a CSV file
+  uint32_t max_steps = 0;                      // 0: the env's default
   msg::ActionFrame frame = msg::FRAME_CAMERA;  // of the policy's steps (the checkpoint's)
-  double wait_timeout_s = 30;     // an env silent this long (or never there) is an error
+  double wait_timeout_s = 30;                  // an env silent this long (or never there) is an error
   double resend_s = 1.0;
   std::string checkpoint;          // for messages
   std::string policy_conventions;  // the checkpoint's: checked against the env's vpf/env_info
@@ -70,7 +70,7 @@ class EnvEvalRunner {
                                   const std::string& env_text);
   DriveEnvOptions options_;
   std::unique_ptr<Impl> impl_;
-  std::optional<uint32_t> last_episode_;  // the env's newest episode seen, across runs
+  std::optional<uint32_t> last_episode_;     // the env's newest episode seen, across runs
   std::optional<uint32_t> episodes_before_;  // the env's newest episode before this runner
   std::vector<double> inference_ms_;
   std::vector<double> env_step_ms_;

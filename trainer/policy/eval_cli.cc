@@ -11,9 +11,9 @@ namespace {
 
 // The vpf sim options that shape the world (the rest drive publishing, or go in resets).
 constexpr const char* kWorldOptions[] = {
-    "robot", "urdf", "resample", "smooth", "control-step", "substeps", "max-speed", "max-turn", "heading",
-    "action-frame", "off-track", "start-jitter", "camera-footprint", "brightness", "noise", "line-width", "randomise",
-    "workbench-image", "workbench-scale", "workbench-origin", "realism"};
+    "robot",    "urdf",       "resample",     "smooth",          "control-step",    "substeps",         "max-speed",
+    "max-turn", "heading",    "action-frame", "off-track",       "start-jitter",    "camera-footprint", "brightness",
+    "noise",    "line-width", "randomise",    "workbench-image", "workbench-scale", "workbench-origin", "realism"};
 
 // The command line of vpf eval's own `vpf sim --mode env`: the world options as given, the
 // DDS options as given (the environment's VPF_* variables it inherits), and the path, so a
@@ -35,7 +35,8 @@ std::vector<std::string> own_sim_args(const CliArgs& a, const std::string& path)
 
 void add_eval_options(CliArgs& a) {
   a.add_option("policy", "CHECKPOINT", "the checkpoint to evaluate (actor, Eq. 1-2 scaling, action frame)");
-  a.add_switch("expert", "evaluate the path's expert instead (oracle: ~0 mm, checks the pipeline; also with --drive-env)");
+  a.add_switch("expert",
+               "evaluate the path's expert instead (oracle: ~0 mm, checks the pipeline; also with --drive-env)");
   a.add_option("runs", "N", "closed-loop runs (paper §7: 10), alternating +x / -x with --direction both", "10");
   a.add_option("json", "OUT.json", "write the runs and their summary here (vpf eval compare reads it)");
   a.add_option("plots", "DIR", "write Fig. 8 (trajectories, error along the path) and Fig. 9 (axis power) PNGs");
@@ -43,7 +44,8 @@ void add_eval_options(CliArgs& a) {
   a.add_option("threads", "N", "libtorch inference threads", "1");
   a.add_option("drive-env", "K",
                "run against env K over DDS (`vpf sim --mode env --env-id K` or `vpf gateway`) instead of eval's own "
-               "`vpf sim --mode env` child; --path, --direction, --seed, --max-steps go to its resets, the env's options shape its world");
+               "`vpf sim --mode env` child; --path, --direction, --seed, --max-steps go to its resets, the env's "
+               "options shape its world");
   a.add_option("env-wait", "S", "with --drive-env: give up when the env stays silent S seconds", "30");
   a.add_switch("close-env", "with --drive-env: tell the env to exit after the runs");
   add_dds_options(a);
@@ -52,8 +54,9 @@ void add_eval_options(CliArgs& a) {
   a.hint_unknown("episodes", "vpf eval counts runs (give --runs N)");
   for (const char* publishing : {"mode", "env-id", "rate-hz", "wait-subscribers", "wait-timeout", "render-to",
                                  "autostart", "batch", "camera-fps", "corrective"})
-    a.hint_unknown(publishing, "a vpf sim option that vpf eval does not take: eval runs its own env (or drives "
-                               "one with --drive-env K)");
+    a.hint_unknown(publishing,
+                   "a vpf sim option that vpf eval does not take: eval runs its own env (or drives "
+                   "one with --drive-env K)");
 }
 
 EvalRequest eval_request_from(const CliArgs& a) {
@@ -61,14 +64,14 @@ EvalRequest eval_request_from(const CliArgs& a) {
   r.eval.sim = sim::sim_config_from(a);  // first: `--realism help` answers without a policy
   r.policy_file = a.get("policy");
   r.expert = a.get_switch("expert");
-  if (r.expert == !r.policy_file.empty())
-    throw UsageError("give exactly one of '--policy CHECKPOINT' and '--expert'");
+  if (r.expert == !r.policy_file.empty()) throw UsageError("give exactly one of '--policy CHECKPOINT' and '--expert'");
   r.eval.path = a.get("path");
   r.eval.direction = a.get("direction") == "both" ? 0 : r.eval.sim.direction;
   r.eval.seed = r.eval.sim.seed;
   r.eval.max_steps = r.eval.sim.max_steps;
   const int64_t runs = a.get_int("runs");
-  if (runs < 1 || runs > 100000) throw UsageError("option '--runs' must be in [1, 100000], got '" + a.get("runs") + "'");
+  if (runs < 1 || runs > 100000)
+    throw UsageError("option '--runs' must be in [1, 100000], got '" + a.get("runs") + "'");
   r.eval.runs = static_cast<int>(runs);
   r.eval.policy_name = r.expert ? "expert" : r.policy_file;
   r.json_file = a.get("json");
@@ -77,7 +80,8 @@ EvalRequest eval_request_from(const CliArgs& a) {
                    : r.json_file.empty() ? "eval"
                                          : std::filesystem::path(r.json_file).stem().string();
   const int64_t threads = a.get_int("threads");
-  if (threads < 1 || threads > 256) throw UsageError("option '--threads' must be in [1, 256], got '" + a.get("threads") + "'");
+  if (threads < 1 || threads > 256)
+    throw UsageError("option '--threads' must be in [1, 256], got '" + a.get("threads") + "'");
   r.threads = static_cast<int>(threads);
   r.quiet = r.eval.sim.quiet;
   if (a.has("drive-env")) {
@@ -88,13 +92,15 @@ EvalRequest eval_request_from(const CliArgs& a) {
     // These shape the world of vpf eval's own simulation; the env has its own.
     for (const char* world : kWorldOptions)
       if (a.has(world))
-        throw UsageError(std::string("option '--") + world + "' shapes vpf eval's own simulation; with --drive-env the env " +
+        throw UsageError(std::string("option '--") + world +
+                         "' shapes vpf eval's own simulation; with --drive-env the env " +
                          "has its own (give it to that `vpf sim --mode env` or the gateway's config)");
   } else {
     r.own_sim_args = own_sim_args(a, r.eval.path);
   }
   const double wait_s = a.get_double("env-wait");
-  if (!(wait_s >= 0.1 && wait_s <= 86400)) throw UsageError("option '--env-wait' must be in [0.1, 86400], got '" + a.get("env-wait") + "'");
+  if (!(wait_s >= 0.1 && wait_s <= 86400))
+    throw UsageError("option '--env-wait' must be in [0.1, 86400], got '" + a.get("env-wait") + "'");
   r.env_wait_s = wait_s;
   r.close_env = a.get_switch("close-env");
   if ((a.has("env-wait") || r.close_env) && !r.drive_env)

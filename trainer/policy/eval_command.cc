@@ -10,22 +10,22 @@
 #include <memory>
 #include <optional>
 
-#include "pipeline/duration_text.h"
 #include "pipeline/command_main.h"
-#include "pipeline/dds_options.h"
 #include "pipeline/conventions.h"
+#include "pipeline/dds_options.h"
+#include "pipeline/duration_text.h"
 #include "pipeline/errors.h"
 #include "pipeline/participant.h"
 #include "pipeline/stop.h"
-#include "trainer/eval/eval_figures.h"
 #include "sim_publisher/env/realism.h"
 #include "task/path_spec.h"
+#include "trainer/eval/eval_figures.h"
 #include "trainer/policy/checkpoint_frame.h"
 #include "trainer/policy/checkpoint_policy.h"
 #include "trainer/policy/env_eval_runner.h"
+#include "trainer/policy/eval_cli.h"
 #include "trainer/policy/own_sim_env.h"
 #include "trainer/policy/path_expert.h"
-#include "trainer/policy/eval_cli.h"
 #include "trainer/report/eval_json.h"
 
 namespace vpf::policy {
@@ -101,10 +101,12 @@ std::vector<eval::RunTrace> run_each(const EvalRequest& request,
     const report::EvalRun& run = traces.back().run;
     const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!request.quiet)
-      std::fprintf(stderr, "vpf eval: run %d/%d %s seed %llu: %s, mean error %.2f mm, %.2f s, %.0f J, %u steps  "
-                   "[%s elapsed, ETA %s]\n", i + 1, o.runs, run.direction.c_str(),
-                   static_cast<unsigned long long>(run.seed), run.completed ? "completed" : run.end_reason.c_str(),
-                   run.mean_error_mm, run.duration_s, run.energy_j, run.steps, duration_text(wall_s).c_str(),
+      std::fprintf(stderr,
+                   "vpf eval: run %d/%d %s seed %llu: %s, mean error %.2f mm, %.2f s, %.0f J, %u steps  "
+                   "[%s elapsed, ETA %s]\n",
+                   i + 1, o.runs, run.direction.c_str(), static_cast<unsigned long long>(run.seed),
+                   run.completed ? "completed" : run.end_reason.c_str(), run.mean_error_mm, run.duration_s,
+                   run.energy_j, run.steps, duration_text(wall_s).c_str(),
                    duration_text(wall_s / (i + 1) * (o.runs - i - 1)).c_str());
   }
   if (stop_requested()) throw InputError("stopped by a signal after " + std::to_string(traces.size()) + " run(s)");
@@ -152,8 +154,10 @@ void check_world_conventions(const std::string& policy_text, const EvalRequest& 
   const Conventions world = sim::sim_conventions(request.eval.sim);
   const std::string mismatch = convention_mismatch(policy, world);
   if (!mismatch.empty())
-    throw InputError("checkpoint '" + request.policy_file + "' was trained under other conventions than this eval's "
-                     "sim: " + mismatch + "; give vpf eval the sim options it was trained with (" + to_text(policy) + ")");
+    throw InputError("checkpoint '" + request.policy_file +
+                     "' was trained under other conventions than this eval's "
+                     "sim: " +
+                     mismatch + "; give vpf eval the sim options it was trained with (" + to_text(policy) + ")");
 }
 
 // The policy of each run: the checkpoint's, or the path's expert (a fresh one per run).
@@ -200,8 +204,8 @@ RunPolicies run_policies(const EvalRequest& request, const task::Path& file_orde
 // checkpoint loads, and the child exits while this participant is torn down.
 int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
   eval::check_eval_options(request.eval);
-  const task::Path file_order = task::load_task_path(task::resolved_path_spec(request.eval.path, 0),
-                                                     env_path_options(request));
+  const task::Path file_order =
+      task::load_task_path(task::resolved_path_spec(request.eval.path, 0), env_path_options(request));
   std::optional<OwnSimEnv> own_sim;
   if (!request.drive_env) own_sim.emplace(request.own_sim_args);
   std::future<std::unique_ptr<Participant>> joining =
@@ -220,8 +224,9 @@ int run_against_env(const EvalRequest& request, const DdsOptions& dds) {
     options.checkpoint = request.expert ? "the expert" : request.policy_file;
     options.policy_conventions = policies.conventions;
     options.fresh_env = own_sim.has_value();
-    const std::string env_text = own_sim ? "vpf eval's own vpf sim --mode env" :
-        "env " + std::to_string(options.env_id) + " on DDS domain " + std::to_string(participant->options().domain_id);
+    const std::string env_text = own_sim ? "vpf eval's own vpf sim --mode env"
+                                         : "env " + std::to_string(options.env_id) + " on DDS domain " +
+                                               std::to_string(participant->options().domain_id);
     if (!request.quiet && !own_sim) std::fprintf(stderr, "vpf eval: waiting for %s\n", env_text.c_str());
     EnvEvalRunner runner(*participant, options);
     if (!runner.conventions_note().empty() && !request.quiet && !request.expert)  // the expert has none

@@ -61,8 +61,8 @@ CsvColumns read_csv_columns(const std::string& file) {
       if (!cell.empty() && cell != "nan" && cell != "NaN") {
         const auto result = std::from_chars(cell.data(), cell.data() + cell.size(), v);
         if (result.ec != std::errc() || result.ptr != cell.data() + cell.size())
-          throw std::runtime_error(file + ":" + std::to_string(line_number) + ": column '" + out.names[c] +
-                                   "': '" + cell + "' is not a number");
+          throw std::runtime_error(file + ":" + std::to_string(line_number) + ": column '" + out.names[c] + "': '" +
+                                   cell + "' is not a number");
       }
       out.values[c].push_back(v);
     }
@@ -72,8 +72,8 @@ CsvColumns read_csv_columns(const std::string& file) {
 }
 
 void plot_csv_columns(const std::string& csv_file, const std::string& x_column,
-                      const std::vector<std::string>& y_columns, const std::string& png_file,
-                      const std::string& title, const std::string& y_label, PlotOptions options) {
+                      const std::vector<std::string>& y_columns, const std::string& png_file, const std::string& title,
+                      const std::string& y_label, PlotOptions options) {
   const CsvColumns csv = read_csv_columns(csv_file);
   Plot plot(title, x_column, y_label, options);
   const std::vector<double>& x = csv.column(x_column, csv_file);

@@ -21,7 +21,7 @@ struct CsvColumns {
 CsvColumns read_csv_columns(const std::string& file);
 
 void plot_csv_columns(const std::string& csv_file, const std::string& x_column,
-                      const std::vector<std::string>& y_columns, const std::string& png_file,
-                      const std::string& title, const std::string& y_label, PlotOptions options = {});
+                      const std::vector<std::string>& y_columns, const std::string& png_file, const std::string& title,
+                      const std::string& y_label, PlotOptions options = {});
 
 }  // namespace vpf::report

@@ -4,12 +4,11 @@
 #include <fstream>
 #include <limits>
 
-
 namespace vpf::report {
 namespace {
 
 Json summary_json(const Summary& s) {
-  return Json{{"n", s.n},     {"mean", s.mean},     {"sd", s.sd}, {"min", s.min},
+  return Json{{"n", s.n},     {"mean", s.mean},     {"sd", s.sd},  {"min", s.min},
               {"max", s.max}, {"median", s.median}, {"iqr", s.iqr}};
 }
 

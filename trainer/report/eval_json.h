@@ -12,8 +12,8 @@
 
 #include <string>
 
-#include "trainer/report/eval_result.h"
 #include "pipeline/json.h"
+#include "trainer/report/eval_result.h"
 
 namespace vpf::report {
 

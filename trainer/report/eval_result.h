@@ -21,7 +21,7 @@ struct EvalRun {
   // without them.
   uint64_t seed = 0;
   uint32_t steps = 0;
-  std::string end_reason;        // "path_complete", "off_track", "step_limit", ...
+  std::string end_reason;  // "path_complete", "off_track", "step_limit", ...
 };
 
 // Which runs each summary covers [ours: the paper's runs all complete, so it need not say]:
@@ -36,10 +36,10 @@ struct EvalSummary {
 };
 
 struct EvalResult {
-  std::string policy;  // what was evaluated: a checkpoint file, "expert", ...
-  std::string path;    // "test", "train" or the CSV file
-  std::string workbench;  // the workbench image, empty for the drawn bench
-  std::string realism;    // the cell evaluated in (vpf sim --realism; optional in files)
+  std::string policy;          // what was evaluated: a checkpoint file, "expert", ...
+  std::string path;            // "test", "train" or the CSV file
+  std::string workbench;       // the workbench image, empty for the drawn bench
+  std::string realism;         // the cell evaluated in (vpf sim --realism; optional in files)
   std::string policy_realism;  // the cell the policy learnt in (optional in files)
   // Where the runs ran [ours, optional in files]: "in-process" (vpf eval's own simulation) or
   // "env K on DDS domain D" (vpf eval --drive-env: a vpf sim --mode env or the robot gateway).

@@ -24,8 +24,7 @@ void plot_rewards(const std::vector<double>& episode_reward, const std::string& 
 std::vector<double> trailing_mean(const std::vector<double>& values, std::size_t window);
 
 // Fig. 8a: the path and the TCP's trajectory in +x and -x, workbench metres, equal aspect.
-void plot_trajectories(const Curve& path_m, const Curve& plus_x_m, const Curve& minus_x_m,
-                       const std::string& png_file);
+void plot_trajectories(const Curve& path_m, const Curve& plus_x_m, const Curve& minus_x_m, const std::string& png_file);
 
 // Fig. 8b: error (mm) along the path for both directions; x is whatever the caller
 // chose to measure along (name it in x_label, e.g. "distance along the path (m)").

@@ -17,11 +17,11 @@
 namespace vpf::report {
 
 struct MannWhitneyResult {
-  double u_a = 0;        // U of sample a: pairs (a_i, b_j) with a_i > b_j, ties counted 1/2
-  double u_b = 0;        // n_a n_b - u_a
-  double p_value = 1;    // two-sided
-  bool exact = false;    // exact distribution (true) or normal approximation
-  double z = 0;          // the approximation's statistic (0 when exact)
+  double u_a = 0;              // U of sample a: pairs (a_i, b_j) with a_i > b_j, ties counted 1/2
+  double u_b = 0;              // n_a n_b - u_a
+  double p_value = 1;          // two-sided
+  bool exact = false;          // exact distribution (true) or normal approximation
+  double z = 0;                // the approximation's statistic (0 when exact)
   std::string method() const;  // e.g. "Mann-Whitney U, exact"
 };
 

@@ -14,7 +14,7 @@ namespace vpf::report {
 namespace {
 
 // Matplotlib's "tab10" palette, as BGR: distinguishable, also in greyscale print.
-const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},  {40, 39, 214},  {189, 103, 148},
+const cv::Scalar kPalette[] = {{180, 119, 31}, {14, 127, 255},  {44, 160, 44},   {40, 39, 214},  {189, 103, 148},
                                {75, 86, 140},  {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}};
 const cv::Scalar kBlack{0, 0, 0}, kGrid{225, 225, 225}, kWhite{255, 255, 255};
 constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
@@ -125,7 +125,8 @@ cv::Mat Plot::render() const {
   constexpr int kShift = 4;  // sub-pixel coordinates: 4 fractional bits
   auto fixed_point = [&](double vx, double vy) {
     const cv::Point2d p = f.to_px(vx, vy);
-    return cv::Point(static_cast<int>(std::lround(p.x * (1 << kShift))), static_cast<int>(std::lround(p.y * (1 << kShift))));
+    return cv::Point(static_cast<int>(std::lround(p.x * (1 << kShift))),
+                     static_cast<int>(std::lround(p.y * (1 << kShift))));
   };
   for (const Series& s : series_) {
     const cv::Scalar colour = *s.colour_bgr;
@@ -189,7 +190,8 @@ void Plot::save_png(const std::string& file) const {
   } catch (const cv::Exception&) {
     written = false;  // e.g. an unknown extension: report it like any write failure
   }
-  if (!written) throw std::runtime_error("cannot write plot '" + file + "' (missing folder, no permission, or not .png)");
+  if (!written)
+    throw std::runtime_error("cannot write plot '" + file + "' (missing folder, no permission, or not .png)");
 }
 
 }  // namespace vpf::report

@@ -19,11 +19,11 @@ namespace vpf::report {
 enum class SeriesStyle { line, scatter };
 
 struct Series {
-  std::string label;       // empty: not in the legend
+  std::string label;  // empty: not in the legend
   std::vector<double> x, y;
   SeriesStyle style = SeriesStyle::line;
   std::optional<cv::Scalar> colour_bgr;  // default: the next colour of the palette
-  int thickness_px = 2;    // line width, or marker radius for scatter
+  int thickness_px = 2;                  // line width, or marker radius for scatter
 };
 
 struct PlotOptions {

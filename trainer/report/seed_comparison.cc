@@ -154,11 +154,10 @@ std::string format_seed_table_markdown(const std::vector<ArmStats>& stats) {
   for (const ArmStats& s : stats) {
     out << "| " << s.name << (s.baseline ? " (baseline)" : "") << " | " << s.error_mm.n << " | "
         << number(s.error_mm.mean) << " ± " << number(s.error_ci95_mm) << " | " << number(s.error_mm.sd) << " | "
-        << number(s.error_mm.min) << "–" << number(s.error_mm.max) << " | "
-        << number(100 * s.completion.mean, "%.0f") << " % ± " << number(100 * s.completion_ci95, "%.0f") << " | "
-        << number(s.duration_mean_s) << " | " << s.distinct_runs << " of " << s.runs << " | "
-        << (s.baseline ? "–" : p_text(s.welch_p)) << " | " << (s.baseline ? "–" : p_text(s.mann_whitney_p))
-        << " | "
+        << number(s.error_mm.min) << "–" << number(s.error_mm.max) << " | " << number(100 * s.completion.mean, "%.0f")
+        << " % ± " << number(100 * s.completion_ci95, "%.0f") << " | " << number(s.duration_mean_s) << " | "
+        << s.distinct_runs << " of " << s.runs << " | " << (s.baseline ? "–" : p_text(s.welch_p)) << " | "
+        << (s.baseline ? "–" : p_text(s.mann_whitney_p)) << " | "
         << (s.baseline || !std::isfinite(s.paired_p)
                 ? std::string("–")
                 : number(s.paired_mean_diff_mm, "%+.2f") + ", " + p_text(s.paired_p))

@@ -20,30 +20,30 @@
 #include <string>
 #include <vector>
 
-#include "trainer/report/eval_result.h"
 #include "pipeline/json.h"
+#include "trainer/report/eval_result.h"
 #include "trainer/report/summary_stats.h"
 
 namespace vpf::report {
 
 struct SeedArm {
   std::string name;
-  std::vector<std::string> files;     // one per training seed
-  std::vector<EvalResult> results;    // read from them
+  std::vector<std::string> files;   // one per training seed
+  std::vector<EvalResult> results;  // read from them
 };
 
 struct ArmStats {
   std::string name;
   std::vector<double> seed_error_mm, seed_completion, seed_duration_s;  // one per seed
   Summary error_mm, completion;
-  double error_ci95_mm = 0;           // half-width of the 95 % CI of the mean (NaN for n < 2)
+  double error_ci95_mm = 0;  // half-width of the 95 % CI of the mean (NaN for n < 2)
   double completion_ci95 = 0;
-  double duration_mean_s = 0;         // over seeds with a completed run (NaN if none)
+  double duration_mean_s = 0;               // over seeds with a completed run (NaN if none)
   std::size_t runs = 0, distinct_runs = 0;  // runs in the files, and how many differ
   bool baseline = false;
-  double welch_p = 1, mann_whitney_p = 1;   // per-seed errors against the baseline arm
-  double paired_p = 1;                      // paired t on per-seed differences (NaN: not paired)
-  double paired_mean_diff_mm = 0;           // mean of (this arm - baseline) per seed
+  double welch_p = 1, mann_whitney_p = 1;  // per-seed errors against the baseline arm
+  double paired_p = 1;                     // paired t on per-seed differences (NaN: not paired)
+  double paired_mean_diff_mm = 0;          // mean of (this arm - baseline) per seed
 };
 
 // t such that P(T <= t) = p for Student's t with df degrees of freedom (bisection on the

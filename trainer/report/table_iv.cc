@@ -69,8 +69,8 @@ ComparisonP compare_p_values(const EvalResult& a, const EvalResult& b) {
   const Tests error = run_tests(error_samples_mm(a), error_samples_mm(b));
   const Tests duration = run_tests(duration_samples_s(a), duration_samples_s(b));
   const Tests energy = run_tests(energy_samples_j(a), energy_samples_j(b));
-  return {error.mann_whitney, duration.mann_whitney, energy.mann_whitney, error.welch, duration.welch,
-          energy.welch, error.exact, duration.exact};
+  return {error.mann_whitney, duration.mann_whitney, energy.mann_whitney, error.welch,
+          duration.welch,     energy.welch,          error.exact,         duration.exact};
 }
 
 std::string format_table_iv(const NamedResult& a, const NamedResult& b) {
@@ -81,8 +81,8 @@ std::string format_table_iv(const NamedResult& a, const NamedResult& b) {
   const std::vector<std::vector<std::string>> columns = {
       stat_cells(sa.error_mm, p.error_mann_whitney), stat_cells(sa.duration_s, p.duration_mann_whitney),
       stat_cells(sb.error_mm, p.error_mann_whitney), stat_cells(sb.duration_s, p.duration_mann_whitney)};
-  const std::vector<std::string> headers = {a.name + " error (mm)", a.name + " duration (s)",
-                                            b.name + " error (mm)", b.name + " duration (s)"};
+  const std::vector<std::string> headers = {a.name + " error (mm)", a.name + " duration (s)", b.name + " error (mm)",
+                                            b.name + " duration (s)"};
   std::vector<std::size_t> widths;
   for (std::size_t c = 0; c < columns.size(); ++c) {
     std::size_t w = display_width(headers[c]);
@@ -104,15 +104,16 @@ std::string format_table_iv(const NamedResult& a, const NamedResult& b) {
     out << line << "\n";
   };
   emit_row("", [&](std::size_t c) { return headers[c]; });
-  for (std::size_t r = 0; r < row_names.size(); ++r) emit_row(row_names[r], [&](std::size_t c) { return columns[c][r]; });
+  for (std::size_t r = 0; r < row_names.size(); ++r)
+    emit_row(row_names[r], [&](std::size_t c) { return columns[c][r]; });
 
   auto completed = [](const EvalResult& r, double rate) {
     const auto done = static_cast<std::size_t>(std::lround(rate * static_cast<double>(r.runs.size())));
     return std::to_string(std::isfinite(rate) ? done : 0) + "/" + std::to_string(r.runs.size()) + " (" +
            fixed(100.0 * rate, 0) + " %)";
   };
-  out << "\ncompleted   " << pad(a.name + ": " + completed(a.result, sa.completion_rate), 30)
-      << b.name << ": " << completed(b.result, sb.completion_rate) << "\n";
+  out << "\ncompleted   " << pad(a.name + ": " + completed(a.result, sa.completion_rate), 30) << b.name << ": "
+      << completed(b.result, sb.completion_rate) << "\n";
   out << "energy (J)  " << pad(a.name + ": " + fixed(sa.energy_j.mean, 1) + " ± " + fixed(sa.energy_j.sd, 1), 30)
       << b.name << ": " << fixed(sb.energy_j.mean, 1) << " ± " << fixed(sb.energy_j.sd, 1)
       << "   p = " << format_p(p.energy_mann_whitney) << "\n";

@@ -23,7 +23,8 @@ void add_unique(std::vector<std::string>& order, const std::string& name) {
 }
 
 std::size_t completed_runs(const EvalResult& r) {
-  return static_cast<std::size_t>(std::count_if(r.runs.begin(), r.runs.end(), [](const EvalRun& run) { return run.completed; }));
+  return static_cast<std::size_t>(
+      std::count_if(r.runs.begin(), r.runs.end(), [](const EvalRun& run) { return run.completed; }));
 }
 
 // "0.43 (0.45) 10/10 *": median (mean) mm, completed / runs, star when unlike the baseline.
@@ -76,11 +77,16 @@ std::string format_variants_table(const std::vector<TableCell>& cells, const std
     for (const std::string& c : columns) {
       const auto it = grid.find({r, c});
       const auto base = grid.find({baseline_row, c});
-      out += " " + (it == grid.end() ? std::string("–") : cell_text(*it->second, base == grid.end() ? nullptr : base->second)) + " |";
+      out +=
+          " " +
+          (it == grid.end() ? std::string("–") : cell_text(*it->second, base == grid.end() ? nullptr : base->second)) +
+          " |";
     }
     out += "\n";
   }
-  out += "\nCell: median (mean) over the runs of each run's mean TCP-to-path error in mm (Eq. 10), then completed runs / runs.";
+  out +=
+      "\nCell: median (mean) over the runs of each run's mean TCP-to-path error in mm (Eq. 10), then completed runs / "
+      "runs.";
   if (!baseline_row.empty())
     out += "\n*: the errors differ from the " + baseline_row +
            " row's in the same column (two-sided Mann-Whitney U, p < 0.05).";

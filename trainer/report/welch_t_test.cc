@@ -10,9 +10,8 @@
 namespace vpf::report {
 
 WelchResult welch_t_test(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() < 2 || b.size() < 2)
-    throw std::invalid_argument("Welch t-test: each sample needs at least 2 values");
-  const Summary sa = summarise(a), sb = summarise(b);  // throws on non-finite values
+  if (a.size() < 2 || b.size() < 2) throw std::invalid_argument("Welch t-test: each sample needs at least 2 values");
+  const Summary sa = summarise(a), sb = summarise(b);           // throws on non-finite values
   const double va = sa.sd * sa.sd / static_cast<double>(sa.n);  // squared standard errors
   const double vb = sb.sd * sb.sd / static_cast<double>(sb.n);
   WelchResult r;

@@ -13,7 +13,7 @@ namespace vpf::report {
 struct WelchResult {
   double t = 0;
   double df = 0;
-  double p_value = 1;  // two-sided
+  double p_value = 1;          // two-sided
   double mean_difference = 0;  // mean_a - mean_b
 };
 

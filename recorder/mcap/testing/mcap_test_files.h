@@ -23,8 +23,7 @@ namespace vpf::mcap::testing {
 class ScratchDir {
  public:
   explicit ScratchDir(const std::string& name) {
-    path_ = std::filesystem::temp_directory_path() /
-            ("vpf_mcap_" + name + "_" + std::to_string(::getpid()));
+    path_ = std::filesystem::temp_directory_path() / ("vpf_mcap_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }
@@ -70,8 +69,7 @@ inline std::vector<uint8_t> payload(uint64_t seed, size_t size) {
 
 // A 64x64 RGB camera frame like vpf's observations: a dark line on a bright workbench with
 // sensor noise of +-noise levels, after the few header bytes of the CDR sample.
-inline std::vector<uint8_t> image_like_payload(uint64_t frame, size_t size = 12344,
-                                               int noise_levels = 3) {
+inline std::vector<uint8_t> image_like_payload(uint64_t frame, size_t size = 12344, int noise_levels = 3) {
   std::vector<uint8_t> bytes(size, 0);
   std::mt19937 rng(static_cast<uint32_t>(frame));
   std::uniform_int_distribution<int> noise(-noise_levels, noise_levels);
