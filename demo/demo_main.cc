@@ -54,6 +54,16 @@ int main(int argc, char** argv) {
                     "training passes of vpf train sl and ppo: fp32, or bf16 by CPU autocast (about 2x faster here, "
                     "same closed-loop error across 5 seeds); auto: bf16 where the CPU has native bfloat16",
                     "auto");
+    args.add_option("path", "NAME|FILE.csv",
+                    "your own task: collect, train PPO and evaluate on this path (a built-in name or a CSV file, "
+                    "header x_m,y_m; vpf sim --help) instead of the paper's training and test paths");
+    args.add_option("resample", "M", "resample the path to this spacing in metres (0.012 for a sparse CSV file)");
+    args.add_option("workbench-image", "FILE",
+                    "a top-down photo of your workbench as every simulation's texture (README, Use a photo of your "
+                    "workbench: --workbench-scale, --workbench-origin)");
+    args.add_option("workbench-scale", "PX/M", "pixels per metre of --workbench-image", "1000");
+    args.add_option("workbench-origin", "COL,ROW",
+                    "the pixel of the workbench origin in --workbench-image (rows grow downwards)", "0,0");
     args.add_option("realism", "NAME[:KEY=V,..]",
                     "realism profile of every simulation (collection, PPO envs, evaluation); 'help' lists them",
                     "ideal");
@@ -82,7 +92,17 @@ int main(int argc, char** argv) {
     }
     // One UsageError before any child starts.
     const bool ideal_cell = vpf::sim::parse_realism(options.realism).is_ideal();
-    vpf::demo::set_recipe(options.profile, vpf::demo::resolved_recipe(args.get("recipe"), ideal_cell));
+    // A photo of the user's workbench: the drawn-workbench recipe, unless one is asked for.
+    const std::string recipe =
+        args.has("workbench-image") && args.get("recipe") == "auto" ? "paper" : args.get("recipe");
+    vpf::demo::set_recipe(options.profile, vpf::demo::resolved_recipe(recipe, ideal_cell));
+    vpf::demo::DemoTask task;
+    task.path = args.get("path");
+    task.resample_m = args.get("resample");
+    if (args.has("workbench-image"))
+      task.workbench_args = {"--workbench-image",         args.get("workbench-image"), "--workbench-scale",
+                             args.get("workbench-scale"), "--workbench-origin",        args.get("workbench-origin")};
+    vpf::demo::set_task(options.profile, task);
     options.bin_dir = vpf::own_bin_dir();
     options.command_line = "vpf demo";
     for (int i = 1; i < argc; ++i) options.command_line += std::string(" ") + argv[i];

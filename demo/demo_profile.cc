@@ -1,5 +1,7 @@
 #include "demo/demo_profile.h"
 
+#include <filesystem>
+
 #include <sstream>
 
 #include "pipeline/cpu_features.h"
@@ -159,6 +161,35 @@ void set_recipe(DemoProfile& p, const std::string& recipe) {
     } else {
       p.sl_s *= 2;
     }
+  }
+}
+
+void set_task(DemoProfile& p, const DemoTask& task) {
+  if (!task.workbench_args.empty() && p.recipe == "general")
+    throw UsageError(
+        "--recipe general randomises the workbench of every episode, which would hide --workbench-image: "
+        "give --recipe paper (or paper-fixed)");
+  if (!task.path.empty()) {
+    const bool is_file = task.path.find('/') != std::string::npos || task.path.find(".csv") != std::string::npos;
+    std::string path = task.path;
+    if (is_file) {
+      std::error_code error;
+      if (!std::filesystem::is_regular_file(task.path, error))
+        throw UsageError("option '--path': no such path file '" + task.path + "'");
+      path = std::filesystem::absolute(task.path).string();  // the children run in other folders
+    }
+    p.train_path = p.ppo_path = p.eval_path = path;
+  }
+  if (!task.resample_m.empty()) p.camera_args.insert(p.camera_args.end(), {"--resample", task.resample_m});
+  for (size_t i = 0; i < task.workbench_args.size(); ++i) {
+    std::string value = task.workbench_args[i];
+    if (i > 0 && task.workbench_args[i - 1] == "--workbench-image") {
+      std::error_code error;
+      if (!std::filesystem::is_regular_file(value, error))
+        throw UsageError("option '--workbench-image': no such file '" + value + "'");
+      value = std::filesystem::absolute(value).string();
+    }
+    p.camera_args.push_back(value);
   }
 }
 

@@ -97,6 +97,19 @@ void set_precision(DemoProfile& p, const std::string& precision);
 std::string resolved_recipe(const std::string& recipe, bool ideal_cell);
 void set_recipe(DemoProfile& p, const std::string& recipe);
 
+// A user's own task [ours]: collection, PPO and evaluation on `path` (a built-in name or a
+// CSV file, made absolute here), optionally resampled, on the drawn workbench or a photo
+// (`workbench_args`: --workbench-image FILE --workbench-scale PX/M --workbench-origin C,R).
+// The world options join camera_args: every sim and evaluation of the run gets them. Call
+// after set_recipe; throws UsageError for a missing file, or a photo with the general recipe
+// (whose randomised workbenches would replace it).
+struct DemoTask {
+  std::string path;                         // empty: the profile's paths
+  std::string resample_m;                   // empty: as the file gives them
+  std::vector<std::string> workbench_args;  // empty: the drawn workbench
+};
+void set_task(DemoProfile& p, const DemoTask& task);
+
 // Names for people: "sl500" / "hybrid_sl250_ppo250".
 std::string sl_only_name(const DemoProfile& p);
 std::string hybrid_name(const DemoProfile& p);

@@ -1,4 +1,5 @@
 // The stages of DemoRun (demo_run.h), in the order they run.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -86,8 +87,10 @@ void DemoRun::preflight() {
         fail("vpf train ppo refuses the PPO options (--ppo-args): " + last_line_of(children_->log_file(c), "error"), c);
     }
   }
-  if (options_.profile.train_path == "smoke" || options_.profile.eval_path == "smoke")
-    write_smoke_path(path_arg("smoke"));
+  const DemoProfile& p = options_.profile;
+  const bool smoke_cell =
+      std::any_of(p.extra_cells.begin(), p.extra_cells.end(), [](const auto& cell) { return cell.path == "smoke"; });
+  if (p.train_path == "smoke" || p.eval_path == "smoke" || smoke_cell) write_smoke_path(path_arg("smoke"));
   end_stage("executables in " + options_.bin_dir);
 }
 

@@ -16,6 +16,7 @@
 #include "recorder/control.h"
 #include "recorder/mcap/mcap_reader.h"
 #include "recorder/observation_decoder.h"
+#include "recorder/player_clock.h"
 #include "recorder/raw_topic_reader.h"
 #include "recorder/raw_type.h"
 #include "recorder/topic_catalog.h"
@@ -104,6 +105,11 @@ void flush_batches(std::map<uint16_t, PlayedChannel>& played) {
 }  // namespace
 
 ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
+  SteadyTimeSource steady_time;
+  return replay(options, participant, steady_time);
+}
+
+ReplaySummary replay(const ReplayOptions& options, Participant& participant, TimeSource& time) {
   mcap::McapReader reader(options.file);
   auto played = open_channels(options, reader, participant);
   ControlChannel control(participant.options(), "replay", options.file);
@@ -120,36 +126,34 @@ ReplaySummary replay(const ReplayOptions& options, Participant& participant) {
   const int64_t start_ns = steady_clock_ns();
   RawSample sample;
   try {
+    PlayerClock clock(time, options.rate);
     do {
-      int64_t wall_origin_ns = steady_clock_ns();
+      clock.restart();
       int64_t last_poll_ns = 0;
       std::optional<uint64_t> first_log_ns;
       // Controls are polled at most every 20 ms (a poll is a DDS take), also while waiting for
       // a message's time: a slow rate stretches a gap in the recording to many seconds, and a
       // stop or a pause must not wait for it.
+      constexpr int64_t kPollPeriodNs = 20'000'000;
       auto obey_controls = [&](double position_s) {
         if (stop_requested() || control.stop_requested()) throw StopReplay{};
-        while (control.paused()) {
-          const int64_t paused_at_ns = steady_clock_ns();
-          control.publish_status("paused", summary.messages, 0, position_s, selection_s);
-          std::this_thread::sleep_for(std::chrono::milliseconds(20));
-          wall_origin_ns += steady_clock_ns() - paused_at_ns;  // the recording's clock stood still
-          if (stop_requested() || control.stop_requested()) throw StopReplay{};
-        }
+        if (!control.paused()) return clock.resume();
+        clock.pause();  // the recording's time stands still
+        control.publish_status("paused", summary.messages, 0, position_s, selection_s);
       };
       auto wait_until_due = [&](double position_s) {
-        constexpr int64_t kPollPeriodNs = 20'000'000;
         for (;;) {
-          const int64_t now_ns = steady_clock_ns();
+          const int64_t now_ns = time.now_ns();
           if (now_ns - last_poll_ns >= kPollPeriodNs) {
             last_poll_ns = now_ns;
             obey_controls(position_s);
           }
-          if (options.max_speed) return;
-          const int64_t due_ns = wall_origin_ns + static_cast<int64_t>(position_s * 1e9 / options.rate);
-          const int64_t wait_ns = due_ns - steady_clock_ns();
-          if (wait_ns <= 0) return;
-          std::this_thread::sleep_for(std::chrono::nanoseconds(std::min(wait_ns, kPollPeriodNs)));
+          if (options.max_speed && !clock.paused()) return;
+          if (options.max_speed) {
+            time.sleep_for_ns(kPollPeriodNs);
+            continue;
+          }
+          if (clock.sleep_until(static_cast<int64_t>(position_s * 1e9), kPollPeriodNs)) return;
         }
       };
       reader.for_each_message(

@@ -39,5 +39,8 @@ struct ReplaySummary {
 };
 
 ReplaySummary replay(const ReplayOptions& options, Participant& participant);
+// The same on an injected time source (recorder/player_clock.h), for tests of its pacing.
+class TimeSource;
+ReplaySummary replay(const ReplayOptions& options, Participant& participant, TimeSource& time);
 
 }  // namespace vpf::recorder

@@ -1,16 +1,20 @@
 // `vpf demo` end to end at the hidden `smoke` profile: real child processes over real DDS
 // (recorder, expert sim, SL trainer, env sims + PPO trainer, two evaluations, Table IV),
 // leaving the run folder's layout and report.md; Ctrl-C stops every stage cleanly.
-// DDS domains: 175-179.
+// DDS domains: 175-179, 184.
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "tests/integration/child_process.h"
 
@@ -157,6 +161,49 @@ TEST(DemoSmoke, RefusedPpoArgsStopTheDemoInThePreflight) {
             1);
   EXPECT_NE(err.find("--noise-m"), std::string::npos) << err;
   EXPECT_EQ(stdout_text.find("stage collect"), std::string::npos) << stdout_text;
+  fs::remove_all(out);
+}
+
+// A user's own task: a path file and a photo of the workbench with that path's line on it,
+// given to the demo, reach every sim and evaluation of the run.
+TEST(DemoSmoke, OwnPathAndWorkbenchPhotoAreWhatEveryStageRunsOn) {
+  const fs::path out = temp_dir("own_task");
+  fs::create_directories(out);
+  const fs::path path_file = out / "my_line.csv", photo = out / "my_bench.png";
+  std::ofstream csv(path_file);
+  csv << "x_m,y_m\n";
+  std::vector<cv::Point> line_px;
+  const double scale_px_m = 1000, origin_col = 299.5, origin_row = 199.5;
+  for (int i = 0; i < 25; ++i) {
+    const double x = -0.15 + 0.012 * i, y = 0.02 * std::sin(10 * x);
+    csv << x << "," << y << "\n";
+    line_px.emplace_back(static_cast<int>(origin_col + scale_px_m * x), static_cast<int>(origin_row - scale_px_m * y));
+  }
+  csv.close();
+  cv::Mat bench(400, 600, CV_8UC3, cv::Scalar(170, 153, 140));  // BGR of the paper's grey #8C99AA
+  cv::polylines(bench, line_px, false, cv::Scalar(41, 40, 120), 8);
+  ASSERT_TRUE(cv::imwrite(photo.string(), bench));
+
+  std::string err, stdout_text;
+  ASSERT_EQ(run_to_end("vpf-demo",
+                       {"--out", out.string(), "--profile", "smoke", "--skip-ppo", "--domain", "184", "--path",
+                        path_file.string(), "--workbench-image", photo.string(), "--workbench-scale", "1000",
+                        "--workbench-origin", "299.5,199.5"},
+                       &err, &stdout_text, std::chrono::seconds(240)),
+            0)
+      << err << stdout_text;
+  const std::string eval = read_text(out / "metrics/eval_sl2.json");
+  EXPECT_NE(eval.find("my_line.csv"), std::string::npos) << eval.substr(0, 400);
+  EXPECT_NE(eval.find("my_bench.png"), std::string::npos) << "the evaluation ran on the photo: " << eval.substr(0, 400);
+  const std::string collect_log = read_text(out / "logs/sim_expert.log");
+  EXPECT_NE(collect_log.find("my_bench.png"), std::string::npos) << collect_log.substr(0, 600);
+  const std::string report = read_text(out / "report.md");
+  EXPECT_NE(report.find("my_line.csv"), std::string::npos) << report;
+  EXPECT_NE(report.find("--workbench-image"), std::string::npos) << report;
+
+  // A missing path file is one usage error before any child starts.
+  EXPECT_EQ(run_to_end("vpf-demo", {"--out", out.string(), "--path", "no_such.csv", "--domain", "184"}, &err), 2);
+  EXPECT_NE(err.find("no_such.csv"), std::string::npos) << err;
   fs::remove_all(out);
 }
 

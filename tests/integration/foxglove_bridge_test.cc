@@ -81,6 +81,38 @@ TEST(FoxgloveBridge, AFoxgloveClientReceivesTheLiveCameraTransformAndVpfTopicsDe
   EXPECT_NE(bridge.stdout_text().find("1 client(s) served"), std::string::npos) << bridge.stdout_text();
 }
 
+// A client that stops reading loses messages; the publishers and the other clients do not
+// notice: the sim runs its episodes at full speed and a second client gets every topic.
+TEST(FoxgloveBridge, AStalledClientLosesMessagesWithoutSlowingTheSimOrTheOtherClient) {
+  const std::string client_script = mcap::prepare_checker();
+  ASSERT_FALSE(client_script.empty());
+  const std::string script = std::filesystem::path(client_script).parent_path() / "check_bridge.mjs";
+  ChildProcess bridge("vpf-bridge", {"--port", "0", "--address", "127.0.0.1", "--domain", "226", "--client-queue",
+                                     "0.2", "--status-interval", "0"});
+  const int port = served_port(bridge);
+  ASSERT_GT(port, 0) << bridge.stderr_text();
+  const std::string url = "ws://127.0.0.1:" + std::to_string(port);
+  ChildProcess stalled(node_program(), {script, url, "--topic", "vpf/observation", "--stall-s", "40"});
+  ChildProcess healthy(node_program(), {script, url, "--topic", "vpf/action", "--count", "200", "--timeout-s", "60"});
+  ASSERT_TRUE(healthy.wait_for_stdout("server vpf bridge", std::chrono::seconds(20))) << healthy.stderr_text();
+  ASSERT_TRUE(stalled.wait_for_stdout("stalled", std::chrono::seconds(20))) << stalled.stderr_text();
+  std::string err, out;
+  // 10 episodes: 18 MB of images, more than the kernel's socket buffers and the 0.2 MB queue hold.
+  ASSERT_EQ(run_to_end("vpf-sim", {"--path", "test", "--episodes", "10", "--domain", "226"}, &err, &out,
+                       std::chrono::seconds(60)),
+            0)
+      << err;
+  ASSERT_EQ(healthy.wait(std::chrono::seconds(30)), 0) << healthy.stdout_text() << healthy.stderr_text();
+  bridge.signal(SIGINT);
+  ASSERT_EQ(bridge.wait(std::chrono::seconds(20)), 0) << bridge.stderr_text();
+  std::smatch dropped;
+  const std::string summary = bridge.stdout_text();
+  ASSERT_TRUE(std::regex_search(summary, dropped, std::regex("([0-9]+) dropped"))) << summary;
+  EXPECT_GT(std::stoll(dropped[1]), 0) << "the stalled client's 0.2 MB queue never filled: " << summary;
+  EXPECT_NE(bridge.stderr_text().find("reads more slowly than the data comes"), std::string::npos)
+      << bridge.stderr_text();
+}
+
 TEST(FoxgloveBridge, BadClientsGetClearErrorsAndABusyPortIsOneErrorLine) {
   const std::string client_script = mcap::prepare_checker();
   ASSERT_FALSE(client_script.empty());

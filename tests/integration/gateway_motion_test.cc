@@ -126,10 +126,15 @@ TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
   emulator.join();
   ASSERT_EQ(seen.size(), 3u);
   const double per_step_deg = 4.0 * 0.032 * 180 / M_PI;
+  // The gateway turns in RSI cycles (0.92 degrees per 4 ms cycle at 4 rad/s): on a loaded
+  // machine a late cycle costs part of one (seen: 0.25 degrees short after 2-3 steps). Half a
+  // degree still tells "turns at the sim's limit" (7.33 per step) from not turning or turning
+  // straight to the 45 degrees asked.
+  constexpr double kTurnToleranceDeg = 0.5;
   for (size_t i = 0; i < seen.size(); ++i)
-    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, 0.2) << "observation " << i;
-  EXPECT_NEAR(after.data.tcp().yaw_rad() * 180 / M_PI, -3 * per_step_deg, 0.2);
-  EXPECT_NEAR(emulator.tcp().a_deg, -3 * per_step_deg, 0.2);
+    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, kTurnToleranceDeg) << "observation " << i;
+  EXPECT_NEAR(after.data.tcp().yaw_rad() * 180 / M_PI, -3 * per_step_deg, kTurnToleranceDeg);
+  EXPECT_NEAR(emulator.tcp().a_deg, -3 * per_step_deg, kTurnToleranceDeg);
   // Each step went 45 degrees right of the camera's view at that step: y fell every time.
   EXPECT_LT(emulator.tcp().y_mm, -3 * 14.1 * std::sin(37.0 * M_PI / 180));
 }

@@ -3,6 +3,7 @@
 //
 //   node check_bridge.mjs ws://HOST:PORT --topic T [--topic T]... [--count N] [--timeout-s S]
 //   node check_bridge.mjs ws://HOST:PORT --probe-errors
+//   node check_bridge.mjs ws://HOST:PORT --topic T --stall-s S
 //
 // The first form subscribes to each topic as soon as it is advertised, decodes every
 // message against its advertised schema as Foxglove does (OMG IDL by
@@ -10,7 +11,9 @@
 // topic gave N messages. It prints "topic T schema S: n messages decoded" per topic and
 // "first T: JSON" (byte arrays as {"length": n, "sum": s}). Exit 1: timeout or a message
 // that does not decode. The second form checks that the server refuses a client without
-// the subprotocol and answers bad requests with error statuses, and stays usable.
+// the subprotocol and answers bad requests with error statuses, and stays usable. The third
+// subscribes to T and then stops reading its socket for S seconds (a client on a slow link),
+// prints "stalled", and exits 0.
 import wsProtocol from "@foxglove/ws-protocol";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
@@ -25,7 +28,7 @@ function usage(message) {
 }
 
 function parseArgs(argv) {
-  const args = { url: undefined, topics: [], count: 10, timeoutS: 30, probeErrors: false };
+  const args = { url: undefined, topics: [], count: 10, timeoutS: 30, probeErrors: false, stallS: 0 };
   for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
     const value = () => {
@@ -36,6 +39,7 @@ function parseArgs(argv) {
     else if (a === "--count") args.count = Number(value());
     else if (a === "--timeout-s") args.timeoutS = Number(value());
     else if (a === "--probe-errors") args.probeErrors = true;
+    else if (a === "--stall-s") args.stallS = Number(value());
     else if (a.startsWith("--")) usage(`unknown option ${a}`);
     else if (args.url === undefined) args.url = a;
     else usage(`unexpected argument ${a}`);
@@ -86,6 +90,7 @@ function receive(args) {
       w.schema = channel.schemaName;
       w.reader = new MessageReader(channel.schemaName, parseIDL(channel.schema));
       topicOfSubscription.set(client.subscribe(channel.id), channel.topic);
+      if (args.stallS > 0) stall(ws, args.stallS);
     }
   });
   client.on("message", ({ subscriptionId, data }) => {
@@ -107,6 +112,13 @@ function receive(args) {
       process.exit(0);
     }
   });
+}
+
+// Stops reading the socket (the server's writes back up to its queue), then leaves.
+function stall(ws, seconds) {
+  ws._socket.pause();  // the `ws` package's TCP socket: nothing more is read from it
+  console.log("stalled");
+  setTimeout(() => process.exit(0), seconds * 1000);
 }
 
 // A client that does not offer the subprotocol is refused; bad requests get error statuses

@@ -101,7 +101,9 @@ TEST(RsiEmulator, TwoThousandCyclesAnsweredWithTheRightIpoc) {
   EXPECT_LE(s.late, s.cycles / 10);
   EXPECT_FALSE(s.stopped_by_timeout);
   EXPECT_LE(s.max_abs_correction_mm, 0.25 * 0.004 * 1e3 + 1e-6);
-  EXPECT_NEAR(emulator.tcp().x_mm, 550, 1.0);  // the corrections moved the simulated TCP
+  // The corrections moved the simulated TCP; a late reply's correction (at most 1 mm: 0.25 m/s
+  // for 4 ms) is not applied, so each late cycle may leave it that much short.
+  EXPECT_NEAR(emulator.tcp().x_mm, 550, 1.0 + static_cast<double>(s.late) * 0.25 * 0.004 * 1e3);
   EXPECT_NEAR(emulator.tcp().z_mm, 800, 1e-9);
   std::printf("latency p50 %.0f us, p99 %.0f us, max %.0f us, late %llu\n", s.latency_p50_us, s.latency_p99_us,
               s.latency_max_us, static_cast<unsigned long long>(s.late));
