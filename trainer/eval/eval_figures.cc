@@ -46,11 +46,15 @@ EvalFigureFiles write_eval_figures(const task::Path& path, const std::vector<Run
   files.error = base + "error.png";
   report::plot_error_along_path(error_along(plus), error_along(minus), "position along the path from the +x start (%)",
                                 files.error);
-  if (plus) {
+  // Fig. 9 needs a power value per step: an env that does not report them (the gateway) gets none.
+  const auto has_power = [](const RunTrace* t) {
+    return t && !t->axis_power_w.empty() && !t->time_s.empty() && t->axis_power_w.front().size() == t->time_s.size();
+  };
+  if (has_power(plus)) {
     files.power_plus_x = base + "power_+x.png";
     report::plot_axis_power(plus->time_s, plus->axis_power_w, prefix + ", +x", files.power_plus_x);
   }
-  if (minus) {
+  if (has_power(minus)) {
     files.power_minus_x = base + "power_-x.png";
     report::plot_axis_power(minus->time_s, minus->axis_power_w, prefix + ", -x", files.power_minus_x);
   }

@@ -22,7 +22,7 @@ bool is_switch(const std::string& name) {
   return name == "quiet" || name == "no-status" || std::find(ppo.begin(), ppo.end(), name) != ppo.end();
 }
 // Options both trainers take: the DDS and process ones, and every PPO option its table marks
-// shared_with_sl (--seed, --realism, --precision; --epochs is split into --sl/--ppo-epochs).
+// `shared` (--seed, --realism, --precision; --epochs is split into --sl/--ppo-epochs).
 const std::set<std::string> kBoth = {"domain",  "dds-profile",  "dds-profiles", "discovery-servers",
                                      "threads", "wait-timeout", "quiet",        "no-status"};
 bool for_both(const std::string& name) {

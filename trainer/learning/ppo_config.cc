@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <sstream>
 #include <thread>
-#include <variant>
 
+#include "pipeline/config_fields.h"
 #include "pipeline/errors.h"
 #include "trainer/learning/ppo_rollout.h"
 #include "trainer/learning/realism_option.h"
@@ -16,29 +15,11 @@
 namespace vpf::trainer {
 namespace {
 
-std::string number(double v) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.15g", v);
-  return text;
-}
+std::string number(double v) { return field_number_text(v); }
 
-// One hyper-parameter: its field, flag, checkpoint key, help and valid values.
-// A bool is a switch: giving the flag sets the field to `when_given`.
-struct Field {
-  using Member = std::variant<int64_t PpoConfig::*, uint64_t PpoConfig::*, double PpoConfig::*, bool PpoConfig::*,
-                              std::string PpoConfig::*>;
-  const char* flag;
-  const char* key;
-  const char* meta;  // value name in --help ("" for a switch)
-  const char* help;
-  Member member;
-  double lo = 0, hi = 0;                  // numeric range (inclusive)
-  const char* choices = nullptr;          // text: "a|b|c"; nullptr = any text
-  bool when_given = true;                 // switches
-  const char* legacy = nullptr;           // value before the key existed (older checkpoints)
-  bool shared_with_sl = false;            // SL has an option of this name too (hybrid routing)
-  const char* command_default = nullptr;  // the command line's default, where it differs from PpoConfig's
-};
+// One hyper-parameter per row: flag, checkpoint key, help, member, valid values
+// (pipeline/config_fields.h). `shared` marks the options SL has too (hybrid routing).
+using Field = ConfigField<PpoConfig>;
 
 const std::vector<Field>& fields() {
   static const std::vector<Field> table = {
@@ -117,58 +98,6 @@ const std::vector<Field>& fields() {
   return table;
 }
 
-// The default of a field as text (help, checkpoint).
-std::string text_of(const Field& f, const PpoConfig& c) {
-  return std::visit(
-      [&](auto member) -> std::string {
-        using T = std::decay_t<decltype(c.*member)>;
-        if constexpr (std::is_same_v<T, std::string>)
-          return c.*member;
-        else if constexpr (std::is_same_v<T, bool>)
-          return (c.*member) ? "1" : "0";
-        else if constexpr (std::is_same_v<T, double>)
-          return number(c.*member);
-        else
-          return std::to_string(c.*member);
-      },
-      f.member);
-}
-
-bool is_switch(const Field& f) { return std::holds_alternative<bool PpoConfig::*>(f.member); }
-
-// Sets a field from text; `what` names the option or checkpoint line in the error.
-// Throws UsageError (command line) or InputError (checkpoint) via `fail`.
-template <class Fail>
-void set_from_text(const Field& f, PpoConfig& c, const std::string& value, Fail fail) {
-  std::visit(
-      [&](auto member) {
-        using T = std::decay_t<decltype(c.*member)>;
-        if constexpr (std::is_same_v<T, std::string>) {
-          if (f.choices) {
-            std::string list = std::string("|") + f.choices + "|";
-            if (list.find("|" + value + "|") == std::string::npos)
-              fail(std::string("must be one of ") + f.choices + "; got '" + value + "'");
-          }
-          c.*member = value;
-        } else if constexpr (std::is_same_v<T, bool>) {
-          if (value != "0" && value != "1") fail("must be 0 or 1; got '" + value + "'");
-          c.*member = value == "1";
-        } else {
-          char* end = nullptr;
-          const double v = std::strtod(value.c_str(), &end);
-          const bool integral = !std::is_same_v<T, double>;
-          if (value.empty() || *end != '\0' || !(v >= f.lo && v <= f.hi) || (integral && std::floor(v) != v))
-            fail("must be " + std::string(integral ? "an integer" : "a number") + " in [" + number(f.lo) + ", " +
-                 number(f.hi) + "]; got '" + value + "'");
-          if constexpr (std::is_same_v<T, uint64_t>)
-            c.*member = std::strtoull(value.c_str(), nullptr, 10);
-          else
-            c.*member = static_cast<T>(v);
-        }
-      },
-      f.member);
-}
-
 std::string legacy_direction(const std::string& v) {  // checkpoints before "+x|-x|both" stored +1/-1/0
   return v == "1" ? "+x" : v == "-1" ? "-x" : v == "0" ? "both" : v;
 }
@@ -184,40 +113,17 @@ std::pair<double, double> ppo_learning_rates(const PpoConfig& c, int64_t episode
   return {c.actor_lr_late, c.critic_lr_late};
 }
 
-std::string ppo_config_text(const PpoConfig& c) {
-  std::ostringstream out;
-  for (const Field& f : fields()) out << "# ppo." << f.key << " = " << text_of(f, c) << "\n";
-  return out.str();
-}
+std::string ppo_config_text(const PpoConfig& c) { return fields_text(fields(), c, "# ppo."); }
 
 PpoConfig ppo_config_from_text(const std::string& text, const std::string& where) {
   PpoConfig c;
-  std::map<std::string, const Field*> by_key;
-  for (const Field& f : fields()) {
-    by_key[f.key] = &f;
-    if (f.legacy) set_from_text(f, c, f.legacy, [](const std::string&) {});
-  }
+  const std::vector<std::string> read =
+      read_fields_text(fields(), text, where, "# ppo.", c, [](const std::string& key, const std::string& value) {
+        return key == "direction" ? legacy_direction(value) : value;
+      });
+  if (read.empty()) throw InputError(where + ": holds no PPO config (not a checkpoint of `vpf train ppo`)");
   // Older checkpoints: the critic made as many passes as the actor.
-  bool critic_epochs_given = false;
-  std::istringstream in(text);
-  std::string line;
-  bool any = false;
-  for (int line_no = 1; std::getline(in, line); ++line_no) {
-    if (line.rfind("# ppo.", 0) != 0) continue;  // SL lines and other comments
-    const size_t eq = line.find(" = ");
-    const std::string key = eq == std::string::npos ? "" : line.substr(6, eq - 6);
-    const std::string at = where + ":" + std::to_string(line_no) + ": ";
-    const auto field = by_key.find(key);
-    if (field == by_key.end()) throw InputError(at + "unknown PPO config line '" + line + "'");
-    std::string value = line.substr(eq + 3);
-    if (key == "direction") value = legacy_direction(value);
-    set_from_text(*field->second, c, value,
-                  [&](const std::string& why) { throw InputError(at + "'" + key + "' " + why); });
-    critic_epochs_given = critic_epochs_given || key == "critic_epochs";
-    any = true;
-  }
-  if (!any) throw InputError(where + ": holds no PPO config (not a checkpoint of `vpf train ppo`)");
-  if (!critic_epochs_given) c.critic_epochs = c.update_epochs;
+  if (std::find(read.begin(), read.end(), "critic_epochs") == read.end()) c.critic_epochs = c.update_epochs;
   return c;
 }
 
@@ -241,7 +147,7 @@ const std::vector<std::string>& ppo_only_option_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = {"init", "env-ids", "checkpoint-every", "close-envs"};
     for (const Field& f : fields())
-      if (!f.shared_with_sl) n.push_back(f.flag);
+      if (!f.shared) n.push_back(f.flag);
     return n;
   }();
   return names;
@@ -251,7 +157,7 @@ const std::vector<std::string>& ppo_shared_option_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
     for (const Field& f : fields())
-      if (f.shared_with_sl) n.push_back(f.flag);
+      if (f.shared) n.push_back(f.flag);
     return n;
   }();
   return names;
@@ -261,7 +167,7 @@ const std::vector<std::string>& ppo_switch_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = {"close-envs"};
     for (const Field& f : fields())
-      if (is_switch(f)) n.push_back(f.flag);
+      if (is_switch_field(f)) n.push_back(f.flag);
     return n;
   }();
   return names;
@@ -274,12 +180,7 @@ void add_ppo_options(CliArgs& a) {
   a.add_option("resume", "CHECKPOINT", "continue a PPO run from one of its checkpoints (actor, critic, Adam, episode)");
   a.add_option("out", "DIR", "folder for checkpoints, CSV logs and the plots", "out/ppo");
   a.add_option("env-ids", "K,K,..", "ids of the running `vpf sim --mode env` processes to drive", "0");
-  for (const Field& f : fields()) {
-    if (is_switch(f))
-      a.add_switch(f.flag, f.help);
-    else
-      a.add_option(f.flag, f.meta, f.help, f.command_default ? f.command_default : text_of(f, d));
-  }
+  add_field_options(a, fields(), d);
   a.add_option("checkpoint-every", "N", "checkpoint every N PPO episodes (0: only at the end)", "50");
   a.add_option("wait-timeout", "S", "error when an env does not answer within S seconds", "30");
   a.add_switch("close-envs", "send COMMAND_CLOSE to the envs at the end (default: leave them running)");
@@ -292,14 +193,7 @@ void add_ppo_options(CliArgs& a) {
 PpoRunOptions ppo_options_from(const CliArgs& a) {
   PpoRunOptions o;
   PpoConfig& c = o.config;
-  for (const Field& f : fields()) {
-    if (is_switch(f)) {
-      if (a.get_switch(f.flag)) c.*std::get<bool PpoConfig::*>(f.member) = f.when_given;
-    } else {
-      set_from_text(f, c, a.get(f.flag),
-                    [&](const std::string& why) { throw UsageError(std::string("option '--") + f.flag + "' " + why); });
-    }
-  }
+  read_field_options(a, fields(), c);
   c.realism = checked_realism(c.realism);
   c.precision = precision_name(parse_precision(c.precision, "precision"));  // auto -> what this CPU does best
   if (c.minibatch_size > c.buffer_size)

@@ -97,7 +97,7 @@ struct PpoRunOptions {
 // Names of the options add_ppo_options declares that `vpf train sl` does not know
 // (the hybrid command routes them to PPO), and those of them that take no value.
 const std::vector<std::string>& ppo_only_option_names();
-const std::vector<std::string>& ppo_shared_option_names();  // flags SL has too (shared_with_sl)
+const std::vector<std::string>& ppo_shared_option_names();  // flags SL has too (`shared` in the table)
 const std::vector<std::string>& ppo_switch_names();
 void add_ppo_options(CliArgs& args);
 PpoRunOptions ppo_options_from(const CliArgs& args);           // throws UsageError for bad values

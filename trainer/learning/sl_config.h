@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "pipeline/config_fields.h"
 #include "trainer/data/direction_cue.h"
 
 namespace vpf::trainer {
@@ -44,6 +45,9 @@ struct SlConfig {
 // The actor's cue input (0: Table I's image alone).
 inline int64_t actor_cue_dims(const SlConfig& c) { return cue_dims(parse_cue_kind(c.direction_cue, "config")); }
 
+// The fields with their flags, checkpoint keys, help and valid values (pipeline/config_fields.h):
+// `vpf train sl`'s options and the checkpoint text both come from it.
+const std::vector<ConfigField<SlConfig>>& sl_fields();
 std::string to_text(const SlConfig& config);  // "key = value" lines
 // Throws InputError naming `where` and the line for unknown keys or bad values.
 SlConfig sl_config_from_text(const std::string& text, const std::string& where);

@@ -230,10 +230,21 @@ eval::RunTrace EnvEvalRunner::run_one(const StepPolicy& policy, int direction, u
                        "; is the env still running?)");
   }
 
-  // The END marker follows the last result at once; energy and duration are the env's.
+  // The END marker follows the last result at once; energy and duration are the env's. An env
+  // that reports power per step (vpf sim) may still have the last steps' vpf/robot_state in
+  // flight on a loaded machine: wait for those too, within the same deadline.
+  const auto power_missing = [&] {
+    bool any = false, all = true;
+    for (uint32_t step = 0; step < run->steps_done; ++step) {
+      const bool seen = impl_->power_w.count({run->id, step}) > 0;
+      any = any || seen;
+      all = all && seen;
+    }
+    return any && !all;
+  };
   const auto end_wait = Clock::now();
   impl_->take_side_topics(options_.env_id);
-  while (!impl_->ends.count(run->id) && seconds_since(end_wait) < 3.0) {
+  while ((!impl_->ends.count(run->id) || power_missing()) && seconds_since(end_wait) < 3.0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
     impl_->take_side_topics(options_.env_id);
   }
