@@ -1,5 +1,5 @@
 #pragma once
-// Test paths beyond the paper (issue: "any path, not only y = f(x)"): shapes that turn back
+// Test paths beyond the paper ("any path, not only y = f(x)"): shapes that turn back
 // on themselves, which the paper's method cannot be asked to follow with a fixed heading.
 // Never used for training; the policy meets them first in evaluation. All inside the
 // 1.0 x 0.84 m workbench, waypoints 12 mm apart, deterministic.

@@ -85,12 +85,14 @@ TEST(RecorderBadInput, WritingToDevFullIsAClearError) {
 }
 
 TEST(RecorderBadInput, FullTmpfsStopsWithAnErrorAndFlushedDataSurvives) {
-  // A real full disk: a 400 KiB tmpfs in a private mount namespace (needs root, as CI has).
+  // A real full disk: a 1 MiB tmpfs in a private mount namespace (needs root, as CI has). It
+  // holds a few flushes (0.2 s of 50 Hz observations with their Foxglove views, ~250 KB each,
+  // and the schemas) before it fills: 400 KiB once filled before the first flush.
   // The partial recording is copied out before the namespace (and its tmpfs) goes away.
   const std::string mount_dir = temp_file("smallfs"), copied = temp_file("full_disk.mcap"),
                     fixed = temp_file("full_disk_fixed.mcap");
   std::filesystem::create_directories(mount_dir);
-  const std::string script = "mount -t tmpfs -o size=400k tmpfs " + mount_dir + " || exit 99; " + VPF_BIN_DIR +
+  const std::string script = "mount -t tmpfs -o size=1m tmpfs " + mount_dir + " || exit 99; " + VPF_BIN_DIR +
                              "/vpf-record -o " + mount_dir + "/run.mcap --domain 126 --flush-interval 0.2; rc=$?; " +
                              "cp " + mount_dir + "/run.mcap " + copied + "; exit $rc";
   ChildProcess recorder("/usr/bin/unshare", {"-m", "/bin/bash", "-c", script});

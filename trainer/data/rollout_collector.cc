@@ -1,5 +1,6 @@
 #include "trainer/data/rollout_collector.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -206,7 +207,10 @@ void RolloutCollector::check_silence(RolloutBuffer& buffer) {
   const auto now = Clock::now();
   std::string stateless;
   std::vector<size_t> silent;
-  bool others_answer = false;  // an env we wait on, or that has its observation, that is not silent
+  bool others_answer = false;  // an env that answered before and is not silent
+  // Envs waited on, never heard from, not yet past their timeout: when none answers at all, the
+  // error names them too (their clocks started a moment apart; under load one crosses first).
+  std::vector<size_t> unheard;
   for (size_t i = 0; i < slots_.size(); ++i) {
     Slot& s = slots_[i];
     if (s.lost) continue;  // probed, not waited on
@@ -227,8 +231,10 @@ void RolloutCollector::check_silence(RolloutBuffer& buffer) {
     }
     if (seconds(now - s.waiting_since) >= options_.wait_timeout_s)
       silent.push_back(i);
+    else if (s.known)
+      others_answer = true;  // still within its time, and heard from before
     else
-      others_answer = true;
+      unheard.push_back(i);  // never heard from: no evidence that the envs are there
   }
   if (!stateless.empty())
     throw InputError("env id(s) " + stateless + " on DDS domain " + std::to_string(driver_.domain_id()) +
@@ -241,6 +247,8 @@ void RolloutCollector::check_silence(RolloutBuffer& buffer) {
     for (size_t i : silent) lose(i, buffer);
     return;
   }
+  silent.insert(silent.end(), unheard.begin(), unheard.end());
+  std::sort(silent.begin(), silent.end());
   std::string ids;
   for (size_t i : silent) ids += (ids.empty() ? "" : ", ") + std::to_string(driver_.env_ids()[i]);
   throw InputError("no answer from env id(s) " + ids + " on DDS domain " + std::to_string(driver_.domain_id()) +
