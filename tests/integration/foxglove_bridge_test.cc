@@ -12,6 +12,7 @@
 #include "pipeline/json.h"
 #include "recorder/mcap/testing/mcap_js_checker.h"
 #include "tests/integration/child_process.h"
+#include "tests/integration/first_message_json.h"
 
 namespace vpf::testing {
 namespace {
@@ -29,14 +30,6 @@ int served_port(ChildProcess& bridge) {
   const std::string text = bridge.stderr_text();
   if (!std::regex_search(text, match, std::regex("ws://127\\.0\\.0\\.1:([0-9]+)"))) return 0;
   return std::stoi(match[1]);
-}
-
-Json first_message(const std::string& output, const std::string& topic) {
-  const std::string prefix = "first " + topic + ": ";
-  const size_t at = output.find(prefix);
-  if (at == std::string::npos) return {};
-  const size_t end = output.find('\n', at);
-  return parse_json(output.substr(at + prefix.size(), end - at - prefix.size()), topic);
 }
 
 TEST(FoxgloveBridge, AFoxgloveClientReceivesTheLiveCameraTransformAndVpfTopicsDecoded) {

@@ -14,6 +14,7 @@
 #include "recorder/mcap/testing/mcap_js_checker.h"
 #include "recorder/observation_decoder.h"
 #include "tests/integration/child_process.h"
+#include "tests/integration/first_message_json.h"
 #include "tests/integration/recording_test_support.h"
 
 namespace vpf::testing {
@@ -29,15 +30,6 @@ void record_one_test_path_episode(const std::string& file, const std::string& do
   std::this_thread::sleep_for(std::chrono::milliseconds(1000));
   recorder.signal(SIGINT);
   ASSERT_EQ(recorder.wait(std::chrono::seconds(30)), 0) << recorder.stderr_text();
-}
-
-// "first TOPIC: {...}" from the checker's output.
-Json first_message(const std::string& output, const std::string& topic) {
-  const std::string prefix = "first " + topic + ": ";
-  const size_t at = output.find(prefix);
-  if (at == std::string::npos) return {};
-  const size_t end = output.find('\n', at);
-  return parse_json(output.substr(at + prefix.size(), end - at - prefix.size()), topic);
 }
 
 TEST(FoxgloveRecording, EveryObservationIsACameraImageAndATcpTransformThatFoxgloveDecodes) {

@@ -18,6 +18,7 @@ import wsProtocol from "@foxglove/ws-protocol";
 import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import { WebSocket } from "ws";
+import { summarised } from "./summarised.mjs";
 
 const { FoxgloveClient } = wsProtocol;  // a CommonJS package: no named ES exports
 
@@ -48,18 +49,6 @@ function parseArgs(argv) {
   if (!args.probeErrors && args.topics.length === 0) usage("no --topic given");
   if (!(args.count > 0) || !(args.timeoutS > 0)) usage("--count and --timeout-s must be > 0");
   return args;
-}
-
-function summarised(value) {
-  return JSON.stringify(value, (key, v) => {
-    if (typeof v === "bigint") return v.toString();
-    if (ArrayBuffer.isView(v)) {
-      let sum = 0;
-      for (const x of v) sum += Number(x);
-      return { length: v.length, sum };
-    }
-    return v;
-  });
 }
 
 function fail(message) {

@@ -21,6 +21,7 @@ import { parseIDL } from "@foxglove/omgidl-parser";
 import { MessageReader } from "@foxglove/omgidl-serialization";
 import { decompress as zstdDecompress } from "fzstd";
 import lz4 from "lz4js";
+import { summarised } from "./summarised.mjs";
 
 function usage(message) {
   console.error(`check_mcap: ${message}`);
@@ -76,19 +77,6 @@ function channelDecoder(channel, schema) {
     throw new Error(`schema ${schema.name} of channel ${channel.topic} is not valid OMG IDL: ${error.message}`);
   }
   return new MessageReader(schema.name, definitions);
-}
-
-// JSON of a decoded message; byte arrays shortened to their length and sum.
-function summarised(value) {
-  return JSON.stringify(value, (key, v) => {
-    if (typeof v === "bigint") return v.toString();
-    if (ArrayBuffer.isView(v)) {
-      let sum = 0;
-      for (const x of v) sum += Number(x);
-      return { length: v.length, sum };
-    }
-    return v;
-  });
 }
 
 const decompressHandlers = {

@@ -71,7 +71,8 @@ inline std::string prepare_checker() {
   // Another test process may be running node over these files right now (outside the
   // lock): a file is replaced only when it changed, and then whole (copy, then rename), so
   // node never reads a half-written package.json.
-  for (const char* name : {"package.json", "package-lock.json", "check_mcap.mjs", "check_bridge.mjs"}) {
+  for (const char* name :
+       {"package.json", "package-lock.json", "check_mcap.mjs", "check_bridge.mjs", "summarised.mjs"}) {
     if (fs::exists(dir / name) && slurp(dir / name) == slurp(source / name)) continue;
     const fs::path partial = dir / (std::string(name) + ".partial");
     fs::copy_file(source / name, partial, fs::copy_options::overwrite_existing);
