@@ -48,6 +48,7 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--images", type=int, default=320)
     parser.add_argument("--epochs", type=int, default=2)
+    parser.add_argument("--no-bf16", action="store_true", help="skip bf16 (a CPU that would emulate it)")
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     torch.manual_seed(1)
@@ -56,6 +57,8 @@ def main():
     variants = (("NCHW", torch.contiguous_format, False), ("channels-last", torch.channels_last, False),
                 ("channels-last-bf16", torch.channels_last, True))
     for name, fmt, bf16 in variants:
+        if bf16 and args.no_bf16:
+            continue
         net = actor().to(memory_format=fmt)
         opt = torch.optim.Adam(net.parameters(), lr=1e-4)
         epoch(net, opt, images, labels, fmt, bf16)  # warm-up

@@ -25,6 +25,7 @@
 
 #include "pipeline/cli_args.h"
 #include "pipeline/command_main.h"
+#include "pipeline/cpu_features.h"
 #include "pipeline/participant.h"
 #include "tests/integration/child_process.h"
 #include "trainer/data/expert_collector.h"
@@ -62,12 +63,13 @@ double gemm_gflops(int repeats) {
 }
 
 // Runs bench/pytorch_actor_sl.py; its lines read "pytorch <layout> <samples/s>".
-std::map<std::string, double> pytorch_samples_per_s(int threads, int64_t images, int64_t epochs) {
+std::map<std::string, double> pytorch_samples_per_s(int threads, int64_t images, int64_t epochs, bool bf16) {
   std::map<std::string, double> out;
   // Debian's interpreter: python3-torch is installed for it, not for another python3 on PATH.
   const std::string command = "/usr/bin/python3 " + std::string(VPF_SOURCE_DIR) +
                               "/bench/pytorch_actor_sl.py --threads " + std::to_string(threads) + " --images " +
-                              std::to_string(images) + " --epochs " + std::to_string(epochs) + " 2>&1";
+                              std::to_string(images) + " --epochs " + std::to_string(epochs) +
+                              (bf16 ? "" : " --no-bf16") + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return out;
   char line[512];
@@ -123,6 +125,7 @@ int main(int argc, char** argv) {
     args.add_option("images", "N", "training images per epoch (batches of 32)", "320");
     args.add_option("epochs", "N", "timed epochs per layout (after one warm-up epoch)", "2");
     args.add_option("domain", "N", "DDS domain of the DDS-fed measurement", "214");
+    args.add_switch("bf16", "also the bf16 rows where this CPU would emulate bfloat16 (slow)");
     if (!args.parse(argc, argv)) return vpf::kExitOk;
     const int threads = static_cast<int>(args.get_uint("threads"));
     const int64_t images = static_cast<int64_t>(args.get_uint("images"));
@@ -139,7 +142,11 @@ int main(int argc, char** argv) {
     const SlDataset train{torch::randint(0, 256, {images, 64, 64, 3}, torch::kUInt8),
                           torch::rand({images, 2}, torch::kFloat64) * 0.02, torch::Tensor()};
     const SlDataset test{train.images.narrow(0, 0, 32), train.labels_m.narrow(0, 0, 32), torch::Tensor()};
-    const std::map<std::string, double> pytorch = pytorch_samples_per_s(threads, images, epochs);
+    // Emulated bf16 is ~24x slower than fp32 (and under scripts/as_cpu.sh avx2 oneDNN has no
+    // bf16 kernel at all): the bf16 rows run where it is native, or when asked for.
+    const bool bf16 = vpf::cpu_has_native_bf16() || args.get_switch("bf16");
+    if (!bf16) std::printf("bf16 rows skipped: %s (--bf16 runs them)\n", vpf::native_bf16_reason().c_str());
+    const std::map<std::string, double> pytorch = pytorch_samples_per_s(threads, images, epochs, bf16);
     struct Variant {
       std::string name;
       bool channels_last;
@@ -148,6 +155,7 @@ int main(int argc, char** argv) {
     std::map<std::string, double> vpf_rate;
     for (const Variant& v : {Variant{"NCHW", false, "fp32"}, Variant{"channels-last", true, "fp32"},
                              Variant{"channels-last-bf16", true, "bf16"}}) {
+      if (std::string(v.precision) == "bf16" && !bf16) continue;
       SlConfig config;
       config.channels_last = v.channels_last;
       config.precision = v.precision;
@@ -168,8 +176,9 @@ int main(int argc, char** argv) {
         std::printf("%-18s PyTorch:  %6.1f samples/s  -> vpf / PyTorch = %.2fx\n", "", py->second,
                     samples_s / py->second);
     }
-    std::printf("bf16 / fp32 (vpf, channels-last): %.2fx\n",
-                vpf_rate["channels-last-bf16"] / vpf_rate["channels-last"]);
+    if (bf16)
+      std::printf("bf16 / fp32 (vpf, channels-last): %.2fx\n",
+                  vpf_rate["channels-last-bf16"] / vpf_rate["channels-last"]);
     if (!pytorch.empty()) {
       double best_py = 0;
       for (const auto& [layout, rate] : pytorch)

@@ -6,6 +6,7 @@
 
 #include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
+#include "pipeline/log.h"
 
 namespace vpf::demo {
 
@@ -114,7 +115,11 @@ void set_precision(DemoProfile& p, const std::string& requested) {
   // auto: bf16 where the CPU has it natively (as vpf train decides; trainer/nets/precision.h).
   const std::string precision = requested != "auto" ? requested : cpu_has_native_bf16() ? "bf16" : "fp32";
   p.precision = precision;
-  if (precision == "bf16") {
+  if (precision == "bf16" && !cpu_has_native_bf16()) {
+    log_warning(emulated_bf16_warning());
+    p.sl_s *= kEmulatedBf16Slowdown;
+    p.ppo_s *= kEmulatedBf16Slowdown;
+  } else if (precision == "bf16") {
     // Measured 2026-12-17 on 2 cores, kr6-rsi: an SL epoch of 723 pairs 9.4 s (fp32 ~18 s).
     p.sl_s *= 0.52;
     p.ppo_s *= 0.6;

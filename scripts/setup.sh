@@ -25,6 +25,10 @@ PACKAGES=(
 if [ "${1:-}" = bench ]; then
   PACKAGES+=(python3-torch)                                 # PyTorch baseline of the SL benchmark
 fi
+# `scripts/setup.sh load`: what scripts/test_under_load.sh keeps the cores busy with.
+if [ "${1:-}" = load ]; then
+  PACKAGES+=(stress-ng)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

@@ -21,7 +21,14 @@ foreach(test_source ${VPF_UNIT_TESTS})
     target_link_libraries(vpf_${test_name} PRIVATE Eigen3::Eigen)
   endif()
   target_compile_definitions(vpf_${test_name} PRIVATE VPF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-  gtest_discover_tests(vpf_${test_name} DISCOVERY_TIMEOUT 60)
+  # What depends on the CPU's kind (training precision, libtorch's kernels) is labelled, so
+  # .ci/run can run it again as on an AVX2-only CPU without bf16 (scripts/as_cpu.sh). One
+  # label each: gtest_discover_tests cannot pass a list.
+  set(label unit)
+  if(test_lib MATCHES "^(trainer|demo)$" OR test_name STREQUAL "pipeline_cpu_features_test")
+    set(label cpu_dependent)
+  endif()
+  gtest_discover_tests(vpf_${test_name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endforeach()
 
 if(NOT VPF_SIM_LIBS_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
@@ -64,6 +71,20 @@ if(NOT VPF_SIM_LIBS_ONLY AND VPF_HELP2MAN AND VPF_MAN)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion/check_man_pages.sh ${CMAKE_BINARY_DIR}/share/man/man1
                    vpf vpf-sim vpf-record vpf-replay vpf-bag vpf-bridge vpf-monitor vpf-gateway)
   set_tests_properties(Docs.EveryProgramHasAManPageWithItsOptions PROPERTIES LABELS unit TIMEOUT 60)
+endif()
+
+# Portable binaries: vpf's programs stay on the x86-64 baseline (no -march), so one build runs
+# on AVX2-only and AVX-512 machines alike; libtorch dispatches its own kernels at run time.
+if(NOT VPF_SIM_LIBS_ONLY)
+  set(vpf_programs vpf vpf-sim vpf-farm vpf-monitor vpf-record vpf-replay vpf-bag vpf-bridge vpf-gateway
+                   vpf-rsi-emulator vpf-export vpf-train vpf-eval vpf-demo)
+  list(TRANSFORM vpf_programs PREPEND ${CMAKE_BINARY_DIR}/bin/)
+  add_test(NAME Portable.EveryProgramUsesTheX86_64BaselineOnly
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_baseline_isa.sh ${vpf_programs})
+  add_test(NAME Portable.TheCheckCatchesAnAvx2Program
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable/check_catches_avx2.sh ${CMAKE_CXX_COMPILER})
+  set_tests_properties(Portable.EveryProgramUsesTheX86_64BaselineOnly Portable.TheCheckCatchesAnAvx2Program
+                       PROPERTIES LABELS unit TIMEOUT 300)
 endif()
 
 # The tree is formatted by its .clang-format (scripts/format.sh formats it).

@@ -43,12 +43,35 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   # replies late. (It still keeps a file's cases apart.)
   # The emulated-hosts files join that lock too: each runs many processes at once (a farm,
   # a trainer, sims on three hosts), and beside them the real-time pair missed cycles.
+  set(label integration)
+  if(test_name MATCHES "^(train|eval|demo)_")   # they train or run policies: CPU-dependent (tests/CMakeLists.txt)
+    set(label cpu_dependent)
+  endif()
   set(lock vpf_it_${test_name})
   if(test_name MATCHES "^(gateway_motion|dds_security|install|eval_cli|eval_robot_loop|hosts_.*)_test$")
     set(lock vpf_rsi_cell)
   endif()
-  gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS integration RUN_SERIAL ${serial} RESOURCE_LOCK ${lock})
+  # A file that defines TEST(SuiteCheckpoint, IsTrained) trains the checkpoint its cases share
+  # in a step of its own, before them, with a timeout long enough for a slow CPU (fp32 where
+  # bf16 is not native): a slow machine makes that step slow, not a case red
+  # (suite_checkpoint.h). Its cases require it; their own timeouts never include training.
+  file(STRINGS ${test_source} suite_checkpoint_case REGEX "^TEST\\(SuiteCheckpoint, IsTrained\\)")
+  if(suite_checkpoint_case)
+    add_test(NAME ${test_name}.TrainsItsSuiteCheckpoint
+             COMMAND vpf_it_${test_name} --gtest_filter=SuiteCheckpoint.IsTrained)
+    set_tests_properties(${test_name}.TrainsItsSuiteCheckpoint PROPERTIES
+                         LABELS "${label};suite_checkpoint" TIMEOUT 3000 RESOURCE_LOCK ${lock}
+                         FIXTURES_SETUP ${test_name}_checkpoint)
+    gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-SuiteCheckpoint.*"
+                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock}
+                                    FIXTURES_REQUIRED ${test_name}_checkpoint)
+  elseif(test_name STREQUAL "demo_smoke_test")   # each case runs a whole (smoke-sized) demo: kDemoLimit
+    gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock} TIMEOUT 1200)
+  else()
+    gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60
+                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock})
+  endif()
 endforeach()
 
 # Zero loss is not negotiable for training data: 20 000 observations between two

@@ -16,12 +16,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/cpu_features.h"
 #include "tests/integration/child_process.h"
 
 namespace vpf::testing {
 namespace {
 
 namespace fs = std::filesystem;
+
+// A demo trains: these cases have a timeout of their own (tests/integration/CMakeLists.txt),
+// long enough for a slow CPU in fp32, so a slow machine makes them slow, not red.
+constexpr std::chrono::seconds kDemoLimit{1100};
 
 fs::path temp_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("vpf_demo_it_" + std::to_string(getpid()) + "_" + name);
@@ -40,7 +45,7 @@ TEST(DemoSmoke, EveryStageRunsAndLeavesTheRunFolder) {
   const fs::path out = temp_dir("smoke");
   const std::vector<std::string> args = {"demo", "--out", out.string(), "--profile", "smoke", "--domain", "175"};
   std::string err, stdout_text;
-  ASSERT_EQ(run_to_end("vpf", args, &err, &stdout_text, std::chrono::seconds(240)), 0) << err << stdout_text;
+  ASSERT_EQ(run_to_end("vpf", args, &err, &stdout_text, kDemoLimit), 0) << err << stdout_text;
 
   for (const char* sub : {"recordings", "checkpoints", "metrics", "plots", "logs"})
     EXPECT_TRUE(fs::is_directory(out / sub)) << sub;
@@ -82,8 +87,8 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   std::string err, stdout_text;
   ASSERT_EQ(run_to_end("vpf",
                        {"demo", "--out", out.string(), "--profile", "smoke", "--seeds", "2", "--realism", "kr6-rsi",
-                        "--precision", "bf16", "--recipe", "general", "--domain", "177"},
-                       &err, &stdout_text, std::chrono::seconds(300)),
+                        "--precision", "auto", "--recipe", "general", "--domain", "177"},
+                       &err, &stdout_text, kDemoLimit),
             0)
       << err << stdout_text;
   for (const char* seed : {"seed1", "seed2"}) {
@@ -107,11 +112,13 @@ TEST(DemoSmoke, TwoSeedsInTheRealisticCellLeaveTheAcrossSeedsTable) {
   EXPECT_NE(report.find("across training seeds"), std::string::npos) << report;
   EXPECT_NE(report.find("--realism kr6-rsi"), std::string::npos) << report;  // every child got it
   EXPECT_NE(report.find("--seed 2"), std::string::npos) << report;
-  EXPECT_NE(report.find("training precision: bf16"), std::string::npos) << report;
+  // auto is resolved once, before any child starts, to what this CPU computes natively.
+  const std::string precision = cpu_has_native_bf16() ? "bf16" : "fp32";
+  EXPECT_NE(report.find("training precision: " + precision), std::string::npos) << report;
   EXPECT_NE(report.find("recipe `general`"), std::string::npos) << report;
   EXPECT_NE(read_text(out / "logs/sim_expert_seed1.log").find("--randomise --corrective 1"), std::string::npos);
   EXPECT_NE(read_text(out / "logs/sim_env0_seed2.log").find("--randomise"), std::string::npos);
-  EXPECT_NE(read_text(out / "logs/train_ppo_seed2.log").find("precision = bf16"), std::string::npos);
+  EXPECT_NE(read_text(out / "logs/train_ppo_seed2.log").find("precision = " + precision), std::string::npos);
   fs::remove_all(out);
 }
 
@@ -122,7 +129,7 @@ TEST(DemoSmoke, FirstSeedRunsThatSeedAndTagsItsFiles) {
   ASSERT_EQ(run_to_end("vpf",
                        {"demo", "--out", out.string(), "--profile", "smoke", "--first-seed", "3", "--skip-ppo",
                         "--domain", "179"},
-                       &err, &stdout_text, std::chrono::seconds(240)),
+                       &err, &stdout_text, kDemoLimit),
             0)
       << err << stdout_text;
   EXPECT_TRUE(fs::exists(out / "checkpoints/sl2_seed3_final.ckpt"));
@@ -189,7 +196,7 @@ TEST(DemoSmoke, OwnPathAndWorkbenchPhotoAreWhatEveryStageRunsOn) {
                        {"--out", out.string(), "--profile", "smoke", "--skip-ppo", "--domain", "184", "--path",
                         path_file.string(), "--workbench-image", photo.string(), "--workbench-scale", "1000",
                         "--workbench-origin", "299.5,199.5"},
-                       &err, &stdout_text, std::chrono::seconds(240)),
+                       &err, &stdout_text, kDemoLimit),
             0)
       << err << stdout_text;
   const std::string eval = read_text(out / "metrics/eval_sl2.json");

@@ -21,6 +21,7 @@
 
 #include "tests/integration/child_process.h"
 #include "tests/integration/gateway_test_support.h"
+#include "tests/integration/suite_checkpoint.h"
 
 namespace vpf::testing {
 namespace {
@@ -78,31 +79,32 @@ size_t count_of(const std::string& text, const std::string& needle) {
   return n;
 }
 
-// One tiny checkpoint for the suite: 2 expert episodes of the short path over DDS, 1 epoch.
+// One tiny checkpoint for the suite: 2 expert episodes of the short path over DDS, 1 epoch,
+// trained in ctest's step before the cases (tests/integration/suite_checkpoint.h).
+const std::string& suite_sl_checkpoint() {
+  static const std::string file =
+      suite_checkpoint("eval_cli_short_ep2both_epoch1", "sl/actor_sl_epoch0001.ckpt", [](const fs::path& dir) {
+        const std::string path = write_short_path(dir);
+        ChildProcess trainer("vpf-train",
+                             {"sl", "--domain", "170", "--episodes", "2", "--epochs", "1", "--checkpoint-at", "0",
+                              "--threads", "2", "--out", (dir / "sl").string(), "--quiet"});
+        ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
+                                     "--domain", "170", "--quiet"});
+        EXPECT_EQ(sim.wait(kSuiteTrainingLimit), 0) << sim.stderr_text();
+        EXPECT_EQ(trainer.wait(kSuiteTrainingLimit), 0) << trainer.stderr_text();
+      });
+  return file;
+}
+
+TEST(SuiteCheckpoint, IsTrained) { EXPECT_FALSE(suite_sl_checkpoint().empty()) << "training the checkpoint failed"; }
+
 class EvalCli : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new fs::path(temp_dir("suite"));
-    const std::string path = write_short_path(*dir_);
-    ChildProcess trainer("vpf-train", {"sl", "--domain", "170", "--episodes", "2", "--epochs", "1", "--checkpoint-at",
-                                       "0", "--threads", "2", "--out", (*dir_ / "sl").string(), "--quiet"});
-    ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
-                                 "--domain", "170", "--quiet"});
-    ASSERT_EQ(sim.wait(std::chrono::seconds(60)), 0) << sim.stderr_text();
-    ASSERT_EQ(trainer.wait(std::chrono::seconds(90)), 0) << trainer.stderr_text();
-    checkpoint_ = new std::string((*dir_ / "sl" / "actor_sl_epoch0001.ckpt").string());
-    ASSERT_TRUE(fs::exists(*checkpoint_));
-  }
-  static void TearDownTestSuite() {
-    fs::remove_all(*dir_);
-    delete dir_;
-    delete checkpoint_;
-  }
-  static fs::path* dir_;
-  static std::string* checkpoint_;
+  static void SetUpTestSuite() { checkpoint_ = &suite_sl_checkpoint(); }
+  void SetUp() override { ASSERT_FALSE(checkpoint_->empty()) << "the suite's checkpoint was not trained"; }
+  static const std::string* checkpoint_;
 };
-fs::path* EvalCli::dir_ = nullptr;
-std::string* EvalCli::checkpoint_ = nullptr;
+const std::string* EvalCli::checkpoint_ = nullptr;
 
 TEST_F(EvalCli, ExpertFollowsAStraightPathInBothDirections) {
   const fs::path dir = temp_dir("expert");

@@ -24,6 +24,7 @@
 #include "tests/integration/child_process.h"
 #include "tests/integration/dds_test_support.h"
 #include "tests/integration/gateway_test_support.h"
+#include "tests/integration/suite_checkpoint.h"
 
 namespace vpf::testing {
 namespace {
@@ -66,27 +67,26 @@ std::string write_bend_path(const fs::path& dir) {
 }
 
 // One checkpoint for the file's test cases (each runs as its own process; they never overlap,
-// see tests/integration/CMakeLists.txt), cached in the build tree (the folder names what made
-// it): SL (bf16, 10 epochs) from 2 expert episodes of the bend (+x, -x) with 3 corrective
-// samples per step, over DDS, so it records the sim's conventions. About 25 s here.
+// see tests/integration/CMakeLists.txt), trained in ctest's step before them
+// (tests/integration/suite_checkpoint.h): SL (--precision auto, 10 epochs) from 2 expert
+// episodes of the bend (+x, -x) with 3 corrective samples per step, over DDS, so it records
+// the sim's conventions. About 25 s on a Zen 5 (bf16), longer in fp32.
 const std::string& checkpoint() {
-  static const std::string file = [] {
-    const fs::path dir = fs::path(VPF_BUILD_DIR) / "test_cache" / "robot_loop_ep2both_corr3_bf16";
-    const fs::path ckpt = dir / "sl" / "actor_sl_epoch0010.ckpt";
-    if (fs::exists(ckpt)) return ckpt.string();
-    fs::create_directories(dir);
-    const std::string path = write_bend_path(dir);
-    ChildProcess trainer(
-        "vpf-train", {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at", "0", "--threads",
-                      "2", "--precision", "bf16", "--out", (dir / "sl").string(), "--quiet"});
-    ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
-                                 "--corrective", "3", "--domain", "180", "--quiet"});
-    EXPECT_EQ(sim.wait(std::chrono::seconds(120)), 0) << sim.stderr_text();
-    EXPECT_EQ(trainer.wait(std::chrono::seconds(300)), 0) << trainer.stderr_text();
-    return ckpt.string();
-  }();
+  static const std::string file =
+      suite_checkpoint("robot_loop_ep2both_corr3", "sl/actor_sl_epoch0010.ckpt", [](const fs::path& dir) {
+        const std::string path = write_bend_path(dir);
+        ChildProcess trainer("vpf-train",
+                             {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at", "0",
+                              "--threads", "2", "--precision", "auto", "--out", (dir / "sl").string(), "--quiet"});
+        ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
+                                     "--corrective", "3", "--domain", "180", "--quiet"});
+        EXPECT_EQ(sim.wait(kSuiteTrainingLimit), 0) << sim.stderr_text();
+        EXPECT_EQ(trainer.wait(kSuiteTrainingLimit), 0) << trainer.stderr_text();
+      });
   return file;
 }
+
+TEST(SuiteCheckpoint, IsTrained) { EXPECT_TRUE(fs::exists(checkpoint())) << "training the suite's checkpoint failed"; }
 
 // A gateway whose pictures come over DDS, its RSI port and domain, and extra env lines.
 std::string dds_camera_config(const std::string& name, int port, const std::string& path,

@@ -90,6 +90,9 @@ std::map<int, EnvEpisode> episodes_in_env_log(const fs::path& log) {
   return episodes;
 }
 
+// The short PPO runs' SL start, trained in ctest's step before the cases (short_ppo_setup.h).
+TEST(SuiteCheckpoint, IsTrained) { EXPECT_FALSE(short_sl_start("198").empty()) << "training the checkpoint failed"; }
+
 TEST(NetworkFaults, PpoUnderPacketLossPairsEveryObservationWithItsOwnResult) {
   if (const std::string why = EmulatedHosts::unavailable_reason(); !why.empty()) GTEST_SKIP() << why;
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
@@ -97,7 +100,7 @@ TEST(NetworkFaults, PpoUnderPacketLossPairsEveryObservationWithItsOwnResult) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::string path = write_short_path(dir);
-  const std::string checkpoint = make_sl_start(dir, path, "198");
+  const std::string checkpoint = short_sl_start("198");
   ASSERT_FALSE(checkpoint.empty());
   EmulatedHosts hosts(2);
   hosts.drop_received_percent(0, 5);  // both ways: the envs' host and the trainer's

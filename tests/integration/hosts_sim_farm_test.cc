@@ -60,12 +60,15 @@ size_t lines_in(const fs::path& file) {
   return n;
 }
 
+// The short PPO runs' SL start, trained in ctest's step before the cases (short_ppo_setup.h).
+TEST(SuiteCheckpoint, IsTrained) { EXPECT_FALSE(short_sl_start("193").empty()) << "training the checkpoint failed"; }
+
 TEST(SimFarm, PpoTrainsFromFarmsOnTwoHosts) {
   if (const std::string why = EmulatedHosts::unavailable_reason(); !why.empty()) GTEST_SKIP() << why;
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
   const fs::path dir = temp_dir("ppo");
   const std::string path = write_short_path(dir);
-  const std::string checkpoint = make_sl_start(dir, path, "193");
+  const std::string checkpoint = short_sl_start("193");
   ASSERT_FALSE(checkpoint.empty());
 
   EmulatedHosts hosts(3);
@@ -122,7 +125,7 @@ TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
   const fs::path dir = temp_dir("killed");
   const std::string path = write_short_path(dir);
-  const std::string checkpoint = make_sl_start(dir, path, "193");
+  const std::string checkpoint = short_sl_start("193");
   ASSERT_FALSE(checkpoint.empty());
   EmulatedHosts hosts(2);
   auto farm = hosts.start(0, "vpf-farm",
@@ -191,7 +194,7 @@ TEST(SimFarm, AKilledTrainerResumesOnAnotherHostFromItsLastCheckpoint) {
   if (!fs::exists(fs::path(VPF_BIN_DIR) / "vpf-train")) GTEST_SKIP() << "built without the trainer (no libtorch)";
   const fs::path dir = temp_dir("resume");
   const std::string path = write_short_path(dir);
-  const std::string checkpoint = make_sl_start(dir, path, "193");
+  const std::string checkpoint = short_sl_start("193");
   ASSERT_FALSE(checkpoint.empty());
   EmulatedHosts hosts(3);
   auto farm = hosts.start(0, "vpf-farm",

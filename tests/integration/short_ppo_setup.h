@@ -10,6 +10,7 @@
 #include <string>
 
 #include "tests/integration/child_process.h"
+#include "tests/integration/suite_checkpoint.h"
 
 namespace vpf::testing {
 
@@ -25,16 +26,21 @@ inline std::string write_short_path(const std::filesystem::path& dir) {
   return file;
 }
 
-// One expert episode, one SL epoch, on DDS domain `domain` (shared memory): the
+// The tiny SL checkpoint a short PPO run starts from: one expert episode of that S-curve,
+// one SL epoch, trained over DDS domain `domain` (shared memory) once for the suite and
+// cached (tests/integration/suite_checkpoint.h: a file that uses it defines
+// TEST(SuiteCheckpoint, IsTrained), so ctest trains it before the file's cases). The
 // checkpoint's file, or "" (the failure is reported).
-inline std::string make_sl_start(const std::filesystem::path& dir, const std::string& path, const std::string& domain) {
-  ChildProcess sl("vpf-train", {"sl", "--domain", domain, "--episodes", "1", "--epochs", "1", "--threads", "2", "--out",
-                                (dir / "sl").string(), "--quiet"});
-  EXPECT_EQ(run_to_end("vpf-sim", {"--mode", "expert", "--path", path, "--domain", domain, "--quiet"}), 0);
-  const int code = sl.wait(std::chrono::seconds(90));
-  EXPECT_EQ(code, 0) << sl.stderr_text();
-  const std::string checkpoint = (dir / "sl" / "actor_sl_epoch0001.ckpt").string();
-  return code == 0 && std::filesystem::exists(checkpoint) ? checkpoint : "";
+inline std::string short_sl_start(const std::string& domain) {
+  return suite_checkpoint(
+      "short_s_curve_ep1_epoch1", "sl/actor_sl_epoch0001.ckpt", [&](const std::filesystem::path& dir) {
+        const std::string path = write_short_path(dir);
+        ChildProcess sl("vpf-train", {"sl", "--domain", domain, "--episodes", "1", "--epochs", "1", "--checkpoint-at",
+                                      "0", "--threads", "2", "--out", (dir / "sl").string(), "--quiet"});
+        ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--domain", domain, "--quiet"});
+        EXPECT_EQ(sim.wait(kSuiteTrainingLimit), 0) << sim.stderr_text();
+        EXPECT_EQ(sl.wait(kSuiteTrainingLimit), 0) << sl.stderr_text();
+      });
 }
 
 }  // namespace vpf::testing

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "tests/integration/child_process.h"
+#include "tests/integration/short_ppo_setup.h"
 
 namespace vpf::testing {
 namespace {
@@ -36,36 +37,24 @@ std::vector<std::string> fields_of(const std::string& line) {
   return fields;
 }
 
+const char* const kSlDomain = "160";
+
+TEST(SuiteCheckpoint, IsTrained) {
+  EXPECT_FALSE(short_sl_start(kSlDomain).empty()) << "training the checkpoint failed";
+}
+
 class TrainPpoDds : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = fs::temp_directory_path() / ("vpf_ppo_it_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    // 25 waypoints, 1.5 cm apart, a gentle S-curve.
-    path_ = (dir_ / "short.csv").string();
-    std::ofstream out(path_);
-    out << "x_m,y_m\n";
-    for (int i = 0; i < 25; ++i) {
-      const double x = -0.18 + 0.015 * i;
-      out << x << "," << 0.03 * std::sin(8.0 * x) << "\n";
-    }
-    out.close();
-    // The tiny SL checkpoint PPO starts from: one expert episode, one epoch.
-    ChildProcess trainer("vpf", {"train", "sl", "--domain", "160", "--episodes", "1", "--epochs", "1",
-                                 "--checkpoint-at", "0", "--threads", "2", "--out", (dir_ / "sl").string(), "--quiet"});
-    ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path_, "--episodes", "1", "--domain", "160", "--quiet"});
-    sim_code_ = sim.wait(std::chrono::seconds(60));
-    sl_code_ = trainer.wait(std::chrono::seconds(90));
-    sl_log_ = trainer.stderr_text();
-    checkpoint_ = (dir_ / "sl" / "actor_sl_epoch0001.ckpt").string();
+    path_ = write_short_path(dir_);
+    // The tiny SL checkpoint PPO starts from, trained in ctest's step before the cases.
+    checkpoint_ = short_sl_start(kSlDomain);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
-  void SetUp() override {
-    ASSERT_EQ(sim_code_, 0);
-    ASSERT_EQ(sl_code_, 0) << sl_log_;
-    ASSERT_TRUE(fs::exists(checkpoint_)) << sl_log_;
-  }
+  void SetUp() override { ASSERT_TRUE(fs::exists(checkpoint_)) << "the suite's checkpoint was not trained"; }
 
   // The critic tests' short run: one env on the test's path, 12 episodes of at most 20 steps,
   // buffers of 32, one actor pass per update.
@@ -85,8 +74,7 @@ class TrainPpoDds : public ::testing::Test {
   }
 
   static inline fs::path dir_;
-  static inline std::string path_, checkpoint_, sl_log_;
-  static inline int sim_code_ = -1, sl_code_ = -1;
+  static inline std::string path_, checkpoint_;
 };
 
 TEST_F(TrainPpoDds, TwoEnvsFillTheBufferAndTheActorLearns) {

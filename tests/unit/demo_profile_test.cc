@@ -99,14 +99,21 @@ TEST(DemoProfile, PaperFixedRecipeFixesTheHeadingAndCuesTheActor) {
   EXPECT_TRUE(p.camera_args.empty() && p.sl_extra_args.empty());
 }
 
-TEST(DemoProfile, Bf16IsPassedOnAndShortensTheEstimates) {
+// Native bf16 shortens the estimates; emulated bf16 (no avx512_bf16 or amx_bf16) lengthens
+// them by the measured slowdown, so the demo's ETA stays honest on either kind of CPU.
+TEST(DemoProfile, Bf16IsPassedOnAndChangesTheEstimatesAsThisCpuRunsIt) {
   DemoProfile p = profile_named("quick");
   EXPECT_EQ(p.precision, "fp32");
   const double sl_s = p.sl_s, ppo_s = p.ppo_s;
   set_precision(p, "bf16");
   EXPECT_EQ(p.precision, "bf16");
-  EXPECT_LT(p.sl_s, sl_s);
-  EXPECT_LT(p.ppo_s, ppo_s);
+  if (cpu_has_native_bf16()) {
+    EXPECT_LT(p.sl_s, sl_s);
+    EXPECT_LT(p.ppo_s, ppo_s);
+  } else {
+    EXPECT_DOUBLE_EQ(p.sl_s, sl_s * kEmulatedBf16Slowdown);
+    EXPECT_DOUBLE_EQ(p.ppo_s, ppo_s * kEmulatedBf16Slowdown);
+  }
   EXPECT_THROW(set_precision(p, "fp16"), UsageError);
   // auto is what this CPU computes natively, resolved before any child starts.
   DemoProfile automatic = profile_named("quick");

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "pipeline/errors.h"
+#include "tests/unit/native_bf16.h"
 #include "trainer/learning/checkpoint.h"
 #include "trainer/learning/sl_training.h"
 
@@ -89,6 +90,9 @@ class TrainerCheckpointResume : public TrainerCheckpoint, public ::testing::With
 };
 
 TEST_P(TrainerCheckpointResume, ResumeContinuesExactlyAtTheStoredEpoch) {
+  if (std::string(GetParam()) == "bf16") {
+    VPF_SKIP_UNLESS_NATIVE_BF16();
+  }
   const SlData data = tiny_data();
   SlState straight(config(4), fit_output_scaling(data.train));
   std::vector<double> straight_losses;

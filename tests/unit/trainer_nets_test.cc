@@ -6,6 +6,7 @@
 
 #include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
+#include "tests/unit/native_bf16.h"
 #include "trainer/nets/actor_net.h"
 #include "trainer/nets/critic_net.h"
 #include "trainer/nets/image_input.h"
@@ -91,6 +92,7 @@ TEST(TrainerNets, ActorOutputIsBoundedAndFormatIndependent) {
 }
 
 TEST(TrainerNets, Bf16AutocastOnlyInsideItsScopeAndCloseToFp32) {
+  VPF_SKIP_UNLESS_NATIVE_BF16();
   torch::manual_seed(4);
   Actor actor;
   actor->eval();
@@ -112,6 +114,10 @@ TEST(TrainerNets, Bf16AutocastOnlyInsideItsScopeAndCloseToFp32) {
   for (const torch::Tensor& p : actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
   // bf16 keeps ~3 significant digits: outputs in [-1, 1] agree to a few 1e-3.
   EXPECT_LT((bf16.to(torch::kFloat32) - fp32).abs().max().item<float>(), 0.02f);
+}
+
+// Whatever the CPU: the names, and auto as the CPU computes natively.
+TEST(TrainerNets, PrecisionNamesAndAutoFollowTheCpu) {
   EXPECT_EQ(parse_precision("bf16", "precision"), Precision::bf16);
   EXPECT_EQ(precision_name(Precision::fp32), "fp32");
   EXPECT_THROW(parse_precision("fp16", "precision"), UsageError);
@@ -157,8 +163,8 @@ TEST(TrainerNets, AsymmetricCriticJoinsTheStateBeforeDense1) {
   EXPECT_EQ(v.sizes(), (std::vector<int64_t>{3, 1}));
   const torch::Tensor moved = critic->forward(images, state + torch::tensor({1.0f, 0.0f, 0.0f, 0.0f}));
   EXPECT_GT((moved - v).abs().max().item<float>(), 1e-6f);  // the state reaches the output
-  {
-    const AutocastScope bf16(Precision::bf16);  // the state joins in the image features' dtype
+  if (cpu_has_native_bf16()) {                              // (bf16 tests run where it is native: native_bf16.h)
+    const AutocastScope bf16(Precision::bf16);              // the state joins in the image features' dtype
     EXPECT_EQ(critic->forward(images, state).sizes(), (std::vector<int64_t>{3, 1}));
   }
 }

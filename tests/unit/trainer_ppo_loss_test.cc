@@ -12,6 +12,7 @@
 #include <torch/torch.h>
 
 #include "pipeline/errors.h"
+#include "tests/unit/native_bf16.h"
 #include "trainer/data/expert_samples.h"
 #include "trainer/learning/checkpoint.h"
 #include "trainer/learning/ppo_agent.h"
@@ -198,6 +199,7 @@ TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling
 // does not move (learning rate 0) keeps its ratio near 1 at paper §5's sigma 0.02, where the
 // bf16 rounding of the mean alone (an ulp is 0.002 at 0.5) would shift the log-probs.
 TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
+  VPF_SKIP_UNLESS_NATIVE_BF16();
   PpoConfig c;
   c.minibatch_size = kN;
   c.update_epochs = 1;

@@ -9,6 +9,7 @@
 
 #include "pipeline/errors.h"
 #include "sim_publisher/env/sim_world.h"
+#include "tests/unit/native_bf16.h"
 #include "trainer/learning/sl_training.h"
 
 namespace vpf::trainer {
@@ -73,6 +74,7 @@ TEST(TrainerSupervised, TinyRunOnSimulatedImagesLowersTheTestLoss) {
 // --precision bf16: the same run under CPU autocast learns too, the weights stay fp32, and
 // the checkpoint text says how it was trained.
 TEST(TrainerSupervised, Bf16TrainingLowersTheTestLossAndKeepsFp32Weights) {
+  VPF_SKIP_UNLESS_NATIVE_BF16();
   at::set_num_threads(2);
   const SlDataset all = render_expert_images(3, 120);
   const auto [train, test] = split_dataset(all, 0.1, 1);
@@ -88,6 +90,13 @@ TEST(TrainerSupervised, Bf16TrainingLowersTheTestLossAndKeepsFp32Weights) {
   for (const torch::Tensor& p : state.actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
   EXPECT_NE(to_text(state.config).find("precision = bf16\n"), std::string::npos);
   EXPECT_EQ(sl_config_from_text(to_text(state.config), "t").precision, "bf16");
+}
+
+// Whatever the CPU: a checkpoint's text names its precision, older ones mean fp32.
+TEST(TrainerSupervised, TheCheckpointTextNamesThePrecision) {
+  SlConfig config;
+  config.precision = "bf16";
+  EXPECT_EQ(sl_config_from_text(to_text(config), "t").precision, "bf16");
   EXPECT_EQ(sl_config_from_text("epochs = 3\n", "old").precision, "fp32");  // older checkpoints
   EXPECT_THROW(sl_config_from_text("precision = fp16\n", "bad"), InputError);
 }

@@ -26,6 +26,14 @@ torch::Tensor rows(const torch::Tensor& t, const torch::Tensor& index) {
 }
 torch::Tensor rows(const torch::Tensor& t, int64_t from, int64_t to) { return t.defined() ? t.slice(0, from, to) : t; }
 
+// A minibatch of images in the layout the rollout gave them (channels-last when the actor is):
+// index_select returns NCHW, so without this every update pass ran other convolution kernels
+// than the rollout and the log-prob recompute (a layout conversion per pass, and other
+// rounding where bf16 is not native: ATen's own bf16 convolutions instead of oneDNN's).
+torch::Tensor image_rows(const torch::Tensor& images, const torch::Tensor& index) {
+  return images.index_select(0, index).contiguous(images.suggest_memory_format());
+}
+
 // The critic's (de-normalised) values of every input, without gradients.
 std::vector<float> critic_values(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& states) {
   torch::NoGradGuard no_grad;
@@ -66,13 +74,15 @@ torch::Tensor critic_output(PpoAgent& agent, const torch::Tensor& images, const 
 // values differ from bf16 passes by rounding alone, which would otherwise enter the ratio as
 // if the policy had moved (measured at sigma 0.02, |mu| ~ 0.8: approx-KL 3.3e-3 and 3 % of the
 // samples clipped before any step; recomputed, 2.6e-4 and none; trainer_ppo_loss_test.cc).
+// Passes of `batch` rows in the images' layout, as the update's own minibatches: the same
+// kernels and shapes, so the rounding is the same as theirs.
 torch::Tensor log_probs_at(PpoAgent& agent, const torch::Tensor& images, const torch::Tensor& cues,
-                           const torch::Tensor& actions, const PpoAgent::Sd& sd, Precision precision) {
+                           const torch::Tensor& actions, const PpoAgent::Sd& sd, Precision precision, int64_t batch) {
   torch::NoGradGuard no_grad;
   agent.actor->eval();
   std::vector<torch::Tensor> parts;
-  for (int64_t from = 0; from < images.size(0); from += kEvalBatch) {
-    const int64_t to = std::min(images.size(0), from + kEvalBatch);
+  for (int64_t from = 0; from < images.size(0); from += batch) {
+    const int64_t to = std::min(images.size(0), from + batch);
     const torch::Tensor mean = actor_mean(agent, images.slice(0, from, to), rows(cues, from, to), precision);
     parts.push_back(gaussian_log_prob(actions.slice(0, from, to), mean, sd));
   }
@@ -115,7 +125,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
   const Precision precision = parse_precision(c.precision, "precision");
   const torch::Tensor old_log_prob = precision == Precision::fp32
                                          ? tensor_of(buffer.log_probs().data(), {n})
-                                         : log_probs_at(agent, images, cues, actions, sd, precision);
+                                         : log_probs_at(agent, images, cues, actions, sd, precision, c.minibatch_size);
   const torch::Tensor advantages = tensor_of(gae.advantages.data(), {n});
   const torch::Tensor target_t = tensor_of(targets.data(), {n});
   torch::Tensor old_value = tensor_of(buffer.values().data(), {n});
@@ -145,7 +155,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
       const torch::Tensor idx = minibatch(from);
       torch::Tensor adv = advantages.index_select(0, idx);
       if (c.normalise_advantages) adv = normalise(adv);
-      const torch::Tensor mean = actor_mean(agent, images.index_select(0, idx), rows(cues, idx), precision);
+      const torch::Tensor mean = actor_mean(agent, image_rows(images, idx), rows(cues, idx), precision);
       const torch::Tensor new_log_prob = gaussian_log_prob(actions.index_select(0, idx), mean, sd);
       const PolicyLoss pl = clipped_surrogate(new_log_prob, old_log_prob.index_select(0, idx), adv, c.clip_eps);
       agent.actor_optimizer->zero_grad();
@@ -171,7 +181,7 @@ PpoUpdateStats ppo_update(PpoAgent& agent, const RolloutBuffer& buffer, const Pp
     shuffle_into(order, rng);
     for (int64_t from = 0; from < n; from += c.minibatch_size) {
       const torch::Tensor idx = minibatch(from);
-      const torch::Tensor new_value = critic_output(agent, images.index_select(0, idx), rows(states, idx), precision);
+      const torch::Tensor new_value = critic_output(agent, image_rows(images, idx), rows(states, idx), precision);
       const torch::Tensor vl = value_loss(new_value, old_value.index_select(0, idx), target_t.index_select(0, idx),
                                           c.clip_value_loss, c.clip_eps);
       agent.critic_optimizer->zero_grad();

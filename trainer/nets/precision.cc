@@ -4,12 +4,28 @@
 
 #include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
+#include "pipeline/log.h"
 
 namespace vpf::trainer {
 
+namespace {
+
+// Once per process: the choice is parsed again by each update.
+void warn_once_if_emulated() {
+  static bool warned = false;
+  if (warned || cpu_has_native_bf16()) return;
+  warned = true;
+  log_warning(emulated_bf16_warning());
+}
+
+}  // namespace
+
 Precision parse_precision(const std::string& text, const std::string& option) {
   if (text == "fp32") return Precision::fp32;
-  if (text == "bf16") return Precision::bf16;
+  if (text == "bf16") {
+    warn_once_if_emulated();
+    return Precision::bf16;
+  }
   if (text == "auto") return cpu_has_native_bf16() ? Precision::bf16 : Precision::fp32;
   throw UsageError("option '--" + option + "' must be auto, fp32 or bf16, got '" + text + "'");
 }

@@ -15,7 +15,8 @@ enum class Precision { fp32, bf16 };
 // commands' default) is bf16 where the CPU computes bfloat16 natively (AVX-512 BF16 or AMX):
 // there it trained the actor 1.9-2.5x faster than PyTorch fp32 and to the same closed-loop
 // error as fp32 across 5 seeds (docs/benchmarks.md). Elsewhere autocast would emulate
-// bfloat16, slower than fp32, so auto is fp32.
+// bfloat16, slower than fp32, so auto is fp32, and an explicit bf16 there logs one warning
+// per process with the measured slowdown (pipeline/cpu_features.h).
 Precision parse_precision(const std::string& text, const std::string& option);
 std::string precision_name(Precision p);
 
