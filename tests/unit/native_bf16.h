@@ -8,6 +8,6 @@
 #include "pipeline/cpu_features.h"
 
 #define VPF_SKIP_UNLESS_NATIVE_BF16()                                                      \
-  if (!::vpf::cpu_has_native_bf16())                                                        \
+  if (!::vpf::cpu_has_native_bf16())                                                       \
   GTEST_SKIP() << "bf16 is emulated on this CPU (" << ::vpf::native_bf16_reason() << "): " \
                << "bf16 training runs natively only with avx512_bf16 or amx_bf16"

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <random>
 
+#include <ATen/Context.h>
 #include <torch/torch.h>
 
 #include "pipeline/errors.h"
@@ -197,17 +198,17 @@ TEST_F(PpoAgentTest, WarmUpTrainsTheCriticAloneAndNoiseInMetresFollowsTheScaling
 
 // --precision bf16: the update recomputes the behaviour log-probs in bf16, so an actor that
 // does not move (learning rate 0) keeps its ratio near 1 at paper §5's sigma 0.02, where the
-// bf16 rounding of the mean alone (an ulp is 0.002 at 0.5) would shift the log-probs.
-TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
-  VPF_SKIP_UNLESS_NATIVE_BF16();
+// bf16 rounding of the mean alone (an ulp is 0.002 at 0.5) would shift the log-probs. One
+// update of `n` transitions; its stats.
+PpoUpdateStats bf16_update_of_an_actor_that_does_not_move(const std::string& file, const uint8_t* pixels, int64_t n) {
   PpoConfig c;
-  c.minibatch_size = kN;
+  c.minibatch_size = n;
   c.update_epochs = 1;
   c.critic_epochs = 1;
   c.noise_sd = 0.02;
   c.actor_lr = c.actor_lr_late = 0;
   c.precision = "bf16";
-  PpoAgent agent(file_, false, c);
+  PpoAgent agent(file, false, c);
   {  // means of a trained actor's size (|mu| ~ 0.5, where a bf16 ulp is 0.002), not ~0.01
     torch::NoGradGuard no_grad;
     for (auto& p : agent.actor->named_parameters())
@@ -215,24 +216,45 @@ TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
   }
   std::mt19937_64 rng(5);
   const PpoAgent::Sd sd = agent.exploration_sd(c);
-  const ActBatch a = agent.act(pixels_.data(), nullptr, nullptr, kN, sd, rng);
+  const ActBatch a = agent.act(pixels, nullptr, nullptr, n, sd, rng);
   double mean_abs = 0;
-  for (const auto& m : a.mean) mean_abs += (std::abs(m[0]) + std::abs(m[1])) / (2.0 * kN);
-  ASSERT_GT(mean_abs, 0.3);
-  RolloutBuffer buffer(kN, 1);
-  for (int64_t i = 0; i < kN; ++i) {
+  for (const auto& m : a.mean) mean_abs += (std::abs(m[0]) + std::abs(m[1])) / (2.0 * n);
+  EXPECT_GT(mean_abs, 0.3);
+  RolloutBuffer buffer(n, 1);
+  for (int64_t i = 0; i < n; ++i) {
     Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
-    buffer.add(t, pixels_.data() + i * kImageBytes, 10.0f - static_cast<float>(i % 3), 0.001f, StepEnd::none);
+    buffer.add(t, pixels + i * kImageBytes, 10.0f - static_cast<float>(i % 3), 0.001f, StepEnd::none);
   }
-  buffer.set_bootstrap(kN - 1, 0.0f);
+  buffer.set_bootstrap(n - 1, 0.0f);
   const PpoUpdateStats s = ppo_update(agent, buffer, c, rng, /*train_actor=*/true);
   EXPECT_TRUE(s.actor_trained);
+  EXPECT_TRUE(std::isfinite(s.value_loss));
+  for (const torch::Tensor& p : agent.actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
+  return s;
+}
+
+TEST_F(PpoAgentTest, Bf16UpdatesSeeTheirOwnBehaviourLogProbs) {
+  VPF_SKIP_UNLESS_NATIVE_BF16();
+  const PpoUpdateStats s = bf16_update_of_an_actor_that_does_not_move(file_, pixels_.data(), kN);
   // Measured: 2.6e-4 and 0 (bf16 kernels round a little differently per batch shape); with
   // the rollout's fp32 log-probs instead, 3.3e-3 and 3 % of the samples clipped.
   EXPECT_EQ(s.clipfrac, 0.0);
   EXPECT_LT(std::abs(s.approx_kl), 1e-3);  // fp32 behaviour log-probs: ~1e-2
-  EXPECT_TRUE(std::isfinite(s.value_loss));
-  for (const torch::Tensor& p : agent.actor->parameters()) EXPECT_EQ(p.scalar_type(), torch::kFloat32);
+}
+
+// The same on libtorch's generic bf16 kernels, the ones a CPU without native bf16 runs (there
+// libtorch uses no oneDNN for bf16; disabling oneDNN takes that path on any CPU). Its
+// convolutions round differently per memory layout: when the update's minibatches were NCHW
+// (index_select drops channels-last) and the recompute channels-last, this gave clipfrac
+// 0.34 and approx-KL 0.014 before any step, as on a Zen 3; with one layout, 0 and 0.
+TEST_F(PpoAgentTest, Bf16OnTheGenericKernelsSeesItsOwnBehaviourLogProbs) {
+  constexpr int64_t kFew = 8;  // those kernels are ~24x slower than fp32
+  const bool mkldnn_was = at::globalContext().userEnabledMkldnn();
+  at::globalContext().setUserEnabledMkldnn(false);
+  const PpoUpdateStats s = bf16_update_of_an_actor_that_does_not_move(file_, pixels_.data(), kFew);
+  at::globalContext().setUserEnabledMkldnn(mkldnn_was);
+  EXPECT_EQ(s.clipfrac, 0.0);
+  EXPECT_LT(std::abs(s.approx_kl), 1e-3);
 }
 
 }  // namespace

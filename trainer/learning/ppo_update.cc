@@ -26,10 +26,10 @@ torch::Tensor rows(const torch::Tensor& t, const torch::Tensor& index) {
 }
 torch::Tensor rows(const torch::Tensor& t, int64_t from, int64_t to) { return t.defined() ? t.slice(0, from, to) : t; }
 
-// A minibatch of images in the layout the rollout gave them (channels-last when the actor is):
-// index_select returns NCHW, so without this every update pass ran other convolution kernels
-// than the rollout and the log-prob recompute (a layout conversion per pass, and other
-// rounding where bf16 is not native: ATen's own bf16 convolutions instead of oneDNN's).
+// A minibatch of images in the layout the rollout gave them (channels-last when the actor is).
+// index_select returns NCHW, and on libtorch's generic bf16 kernels (a CPU without native
+// bf16) the two layouts round differently: the update then saw ratios of a policy that had
+// not moved (clipfrac 0.34, approx-KL 0.014 at learning rate 0; trainer_ppo_loss_test.cc).
 torch::Tensor image_rows(const torch::Tensor& images, const torch::Tensor& index) {
   return images.index_select(0, index).contiguous(images.suggest_memory_format());
 }
