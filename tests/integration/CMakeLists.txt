@@ -51,6 +51,15 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   if(test_name MATCHES "^(gateway_motion|dds_security|install|eval_cli|eval_robot_loop|hosts_.*)_test$")
     set(lock vpf_rsi_cell)
   endif()
+  # ctest's own timeout (scripts/test.sh: 300 s) unless a file's cases need more on a slow or
+  # loaded machine: a whole (smoke-sized) demo each (kDemoLimit), or a short PPO training, which
+  # is what those files test (up to 243 s measured with both cores kept busy by stress-ng).
+  set(longer_timeout)
+  if(test_name STREQUAL "demo_smoke_test")
+    set(longer_timeout TIMEOUT 1200)
+  elseif(test_name MATCHES "^(train_ppo_dds|hosts_sim_farm|hosts_network_faults)_test$")
+    set(longer_timeout TIMEOUT 900)
+  endif()
   # A file that defines TEST(SuiteCheckpoint, IsTrained) trains the checkpoint its cases share
   # in a step of its own, before them, with a timeout long enough for a slow CPU (fp32 where
   # bf16 is not native): a slow machine makes that step slow, not a case red
@@ -63,14 +72,11 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
                          LABELS "${label};suite_checkpoint" TIMEOUT 3000 RESOURCE_LOCK ${lock}
                          FIXTURES_SETUP ${test_name}_checkpoint)
     gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-SuiteCheckpoint.*"
-                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock}
+                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock} ${longer_timeout}
                                     FIXTURES_REQUIRED ${test_name}_checkpoint)
-  elseif(test_name STREQUAL "demo_smoke_test")   # each case runs a whole (smoke-sized) demo: kDemoLimit
-    gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock} TIMEOUT 1200)
   else()
     gtest_discover_tests(vpf_it_${test_name} DISCOVERY_TIMEOUT 60
-                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock})
+                         PROPERTIES LABELS ${label} RUN_SERIAL ${serial} RESOURCE_LOCK ${lock} ${longer_timeout})
   endif()
 endforeach()
 
