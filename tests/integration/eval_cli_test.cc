@@ -85,13 +85,9 @@ const std::string& suite_sl_checkpoint() {
   static const std::string file =
       suite_checkpoint("eval_cli_short_ep2both_epoch1", "sl/actor_sl_epoch0001.ckpt", [](const fs::path& dir) {
         const std::string path = write_short_path(dir);
-        ChildProcess trainer("vpf-train",
-                             {"sl", "--domain", "170", "--episodes", "2", "--epochs", "1", "--checkpoint-at", "0",
-                              "--threads", "2", "--out", (dir / "sl").string(), "--quiet"});
-        ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
-                                     "--domain", "170", "--quiet"});
-        EXPECT_EQ(sim.wait(kSuiteTrainingLimit), 0) << sim.stderr_text();
-        EXPECT_EQ(trainer.wait(kSuiteTrainingLimit), 0) << trainer.stderr_text();
+        train_sl_on_expert({"--domain", "170", "--episodes", "2", "--epochs", "1", "--checkpoint-at", "0", "--threads",
+                            "2", "--out", (dir / "sl").string(), "--quiet"},
+                           {"--path", path, "--episodes", "2", "--direction", "both", "--domain", "170", "--quiet"});
       });
   return file;
 }

@@ -75,13 +75,10 @@ const std::string& checkpoint() {
   static const std::string file =
       suite_checkpoint("robot_loop_ep2both_corr3", "sl/actor_sl_epoch0010.ckpt", [](const fs::path& dir) {
         const std::string path = write_bend_path(dir);
-        ChildProcess trainer("vpf-train",
-                             {"sl", "--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at", "0",
-                              "--threads", "2", "--precision", "auto", "--out", (dir / "sl").string(), "--quiet"});
-        ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--episodes", "2", "--direction", "both",
-                                     "--corrective", "3", "--domain", "180", "--quiet"});
-        EXPECT_EQ(sim.wait(kSuiteTrainingLimit), 0) << sim.stderr_text();
-        EXPECT_EQ(trainer.wait(kSuiteTrainingLimit), 0) << trainer.stderr_text();
+        train_sl_on_expert({"--domain", "180", "--episodes", "2", "--epochs", "10", "--checkpoint-at", "0", "--threads",
+                            "2", "--precision", "auto", "--out", (dir / "sl").string(), "--quiet"},
+                           {"--path", path, "--episodes", "2", "--direction", "both", "--corrective", "3", "--domain",
+                            "180", "--quiet"});
       });
   return file;
 }

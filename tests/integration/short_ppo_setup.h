@@ -34,12 +34,9 @@ inline std::string write_short_path(const std::filesystem::path& dir) {
 inline std::string short_sl_start(const std::string& domain) {
   return suite_checkpoint(
       "short_s_curve_ep1_epoch1", "sl/actor_sl_epoch0001.ckpt", [&](const std::filesystem::path& dir) {
-        const std::string path = write_short_path(dir);
-        ChildProcess sl("vpf-train", {"sl", "--domain", domain, "--episodes", "1", "--epochs", "1", "--checkpoint-at",
-                                      "0", "--threads", "2", "--out", (dir / "sl").string(), "--quiet"});
-        ChildProcess sim("vpf-sim", {"--mode", "expert", "--path", path, "--domain", domain, "--quiet"});
-        EXPECT_EQ(sim.wait(kSuiteTrainingLimit), 0) << sim.stderr_text();
-        EXPECT_EQ(sl.wait(kSuiteTrainingLimit), 0) << sl.stderr_text();
+        train_sl_on_expert({"--domain", domain, "--episodes", "1", "--epochs", "1", "--checkpoint-at", "0", "--threads",
+                            "2", "--out", (dir / "sl").string(), "--quiet"},
+                           {"--path", write_short_path(dir), "--domain", domain, "--quiet"});
       });
 }
 

@@ -16,6 +16,11 @@
 #include <functional>
 #include <string>
 #include <system_error>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "tests/integration/child_process.h"
 
 namespace vpf::testing {
 
@@ -44,6 +49,19 @@ inline std::string suite_checkpoint(const std::string& name, const std::string& 
   fs::rename(partial, done, error);
   if (error) fs::remove_all(partial);  // another process finished first: use its copy
   return fs::exists(done / relative_file) ? (done / relative_file).string() : "";
+}
+
+// The usual `train`: `vpf train sl SL_ARGS` learning from `vpf sim --mode expert SIM_ARGS`
+// over DDS (the trainer starts first, so it misses no frame); both must exit 0.
+inline void train_sl_on_expert(const std::vector<std::string>& sl_args, const std::vector<std::string>& sim_args) {
+  std::vector<std::string> train = {"sl"};
+  train.insert(train.end(), sl_args.begin(), sl_args.end());
+  std::vector<std::string> sim = {"--mode", "expert"};
+  sim.insert(sim.end(), sim_args.begin(), sim_args.end());
+  ChildProcess trainer("vpf-train", train);
+  ChildProcess expert("vpf-sim", sim);
+  EXPECT_EQ(expert.wait(kSuiteTrainingLimit), 0) << expert.stderr_text();
+  EXPECT_EQ(trainer.wait(kSuiteTrainingLimit), 0) << trainer.stderr_text();
 }
 
 }  // namespace vpf::testing

@@ -219,7 +219,7 @@ PpoUpdateStats bf16_update_of_an_actor_that_does_not_move(const std::string& fil
   const ActBatch a = agent.act(pixels, nullptr, nullptr, n, sd, rng);
   double mean_abs = 0;
   for (const auto& m : a.mean) mean_abs += (std::abs(m[0]) + std::abs(m[1])) / (2.0 * n);
-  EXPECT_GT(mean_abs, 0.3);
+  EXPECT_GT(mean_abs, 0.3);  // the bound is unchanged; EXPECT, as a helper that returns a value cannot ASSERT
   RolloutBuffer buffer(n, 1);
   for (int64_t i = 0; i < n; ++i) {
     Transition t{0, 0, static_cast<uint32_t>(i), a.action[i], a.mean[i], a.log_prob[i], a.value[i]};
