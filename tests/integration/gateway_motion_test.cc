@@ -123,18 +123,20 @@ TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
   Sample<msg::Observation> after;
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(5)));
   emulator.stop();
-  emulator.join();
+  const gateway::EmulatorStats stats = emulator.join();
   ASSERT_EQ(seen.size(), 3u);
   const double per_step_deg = 4.0 * 0.032 * 180 / M_PI;
-  // The gateway turns in RSI cycles (0.92 degrees per 4 ms cycle at 4 rad/s): on a loaded
-  // machine a late cycle costs part of one (seen: 0.25 degrees short after 2-3 steps). Half a
-  // degree still tells "turns at the sim's limit" (7.33 per step) from not turning or turning
-  // straight to the 45 degrees asked.
-  constexpr double kTurnToleranceDeg = 0.5;
+  // The gateway turns in RSI cycles, at most 4 rad/s x 4 ms = 0.92 degrees a cycle. A late
+  // reply's correction is never applied (RSI), and a step settles on the gateway's commanded
+  // angle, so each late cycle can leave the tool up to one cycle's turn short (CI under
+  // ctest -j2 saw 1.7 degrees after 3 steps). Half a degree plus that still tells "turns at
+  // the sim's limit" (7.33 per step) from not turning or turning straight to the 45 asked.
+  const double per_cycle_deg = 4.0 * kCycleS * 180 / M_PI;
+  const double turn_tolerance_deg = 0.5 + per_cycle_deg * static_cast<double>(stats.late);
   for (size_t i = 0; i < seen.size(); ++i)
-    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, kTurnToleranceDeg) << "observation " << i;
-  EXPECT_NEAR(after.data.tcp().yaw_rad() * 180 / M_PI, -3 * per_step_deg, kTurnToleranceDeg);
-  EXPECT_NEAR(emulator.tcp().a_deg, -3 * per_step_deg, kTurnToleranceDeg);
+    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, turn_tolerance_deg) << "observation " << i;
+  EXPECT_NEAR(after.data.tcp().yaw_rad() * 180 / M_PI, -3 * per_step_deg, turn_tolerance_deg);
+  EXPECT_NEAR(emulator.tcp().a_deg, -3 * per_step_deg, turn_tolerance_deg) << stats.late << " late cycle(s)";
   // Each step went 45 degrees right of the camera's view at that step: y fell every time.
   EXPECT_LT(emulator.tcp().y_mm, -3 * 14.1 * std::sin(37.0 * M_PI / 180));
 }

@@ -161,11 +161,18 @@ TEST(SimFarm, AKilledEnvIsDroppedAndTakenBackWhenTheFarmRestartsIt) {
                               "--close-envs",
                               "--wait-timeout",
                               "4"});
-  // Once training runs, env 1's process dies.
-  const auto deadline = std::chrono::steady_clock::now() + seconds(60);
-  while (lines_in(out / "ppo_episodes.csv") < 5 && trainer->running() && std::chrono::steady_clock::now() < deadline)
+  // Once training runs with both envs (an episode of env 1 is in the log), env 1's process
+  // dies. Killed before the trainer ever heard it, it would be an env that never answered,
+  // not one lost: so wait for that, as long as a loaded machine needs.
+  const fs::path episodes_csv = out / "ppo_episodes.csv";
+  const auto training_with_both = [&] {
+    return lines_in(episodes_csv) >= 5 && env_ids_in_episodes_csv(episodes_csv).count("1") == 1;
+  };
+  const auto deadline = std::chrono::steady_clock::now() + seconds(180);
+  while (!training_with_both() && trainer->running() && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   ASSERT_TRUE(trainer->running()) << trainer->stderr_text();
+  ASSERT_TRUE(training_with_both()) << "no episode of env 1 within 180 s: " << trainer->stderr_text();
   ASSERT_EQ(std::system("pkill -KILL -f -- '[-]-env-id 1 .*--domain 195'"), 0);
   ASSERT_EQ(trainer->wait(seconds(240)), 0) << trainer->stderr_text();
   const std::string err = trainer->stderr_text();
