@@ -2,7 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -42,13 +42,27 @@ ChildProcess::ChildProcess(const std::string& program, const std::vector<std::st
   for (auto& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
 
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, stdout_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int error = posix_spawn(&pid_, path.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (error != 0) throw std::runtime_error("could not start " + path);
+  // fork + exec rather than posix_spawn, for PR_SET_PDEATHSIG: a test killed by ctest's
+  // timeout (or by hand) takes its programs with it instead of leaving them on its DDS domain,
+  // where they would talk to the next run. Everything is prepared before fork: after it only
+  // async-signal-safe calls.
+  if (access(path.c_str(), X_OK) != 0) throw std::runtime_error("could not start " + path);
+  const int out_fd = open(stdout_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int err_fd = open(stderr_file_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (out_fd < 0 || err_fd < 0) throw std::runtime_error("could not create the output files of " + path);
+  const pid_t parent = getpid();
+  pid_ = fork();
+  if (pid_ == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // the test died before prctl
+    dup2(out_fd, STDOUT_FILENO);
+    dup2(err_fd, STDERR_FILENO);
+    execve(path.c_str(), argv.data(), environ);
+    _exit(127);
+  }
+  close(out_fd);
+  close(err_fd);
+  if (pid_ < 0) throw std::runtime_error("could not start " + path + " (fork failed)");
 }
 
 ChildProcess::~ChildProcess() {

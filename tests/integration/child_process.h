@@ -12,7 +12,8 @@ namespace vpf::testing {
 
 class ChildProcess {
  public:
-  // `program` is a file name in VPF_BIN_DIR (e.g. "vpf-sim") or an absolute path.
+  // `program` is a file name in VPF_BIN_DIR (e.g. "vpf-sim") or an absolute path. The child is
+  // killed when the thread that started it ends (PR_SET_PDEATHSIG): start it from the test.
   ChildProcess(const std::string& program, const std::vector<std::string>& args);
   ~ChildProcess();  // kills the process if it still runs
   ChildProcess(const ChildProcess&) = delete;

@@ -134,7 +134,8 @@ TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
   const double per_cycle_deg = 4.0 * kCycleS * 180 / M_PI;
   const double turn_tolerance_deg = 0.5 + per_cycle_deg * static_cast<double>(stats.late);
   for (size_t i = 0; i < seen.size(); ++i)
-    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, turn_tolerance_deg) << "observation " << i;
+    EXPECT_NEAR(seen[i].data.tcp().yaw_rad() * 180 / M_PI, -per_step_deg * i, turn_tolerance_deg)
+        << "observation " << i;
   EXPECT_NEAR(after.data.tcp().yaw_rad() * 180 / M_PI, -3 * per_step_deg, turn_tolerance_deg);
   EXPECT_NEAR(emulator.tcp().a_deg, -3 * per_step_deg, turn_tolerance_deg) << stats.late << " late cycle(s)";
   // Each step went 45 degrees right of the camera's view at that step: y fell every time.
