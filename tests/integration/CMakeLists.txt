@@ -33,7 +33,10 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
     endif()
   endforeach()
   set(serial FALSE)
-  if(test_name MATCHES "timing")   # hard real-time measurements run alone
+  # Hard real-time measurements run alone, and so do the gateway's motion cases: they check
+  # where 4 ms RSI cycles took the TCP, and beside a training test on a 2-core machine (ctest
+  # -j2 in CI) replies came late enough to miss millimetres and degrees.
+  if(test_name MATCHES "timing|^gateway_motion_test$")
     set(serial TRUE)
   endif()
   # ctest runs every test case as its own process; cases of one file share its DDS domains

@@ -101,11 +101,12 @@ TEST(GatewayMotion, CameraFrameActionsAreTurnedByTheToolAngle) {
   Sample<msg::Observation> after;
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(5)));
   emulator.stop();
-  emulator.join();
-  // Turned by A = 90: along +y, not +x. The tolerance allows the corrections a loaded machine
-  // drops (late RSI replies are never applied; seen up to 1.1 mm over the 40 mm under ctest -j2).
-  EXPECT_NEAR(emulator.tcp().x_mm, 500.0, 1.5);
-  EXPECT_NEAR(emulator.tcp().y_mm, 40.0, 1.5);
+  const gateway::EmulatorStats stats = emulator.join();
+  // Turned by A = 90: along +y, not +x. A late reply's correction is never applied (RSI), and
+  // each carries at most 1 mm (0.25 m/s x 4 ms): a loaded machine leaves the TCP that much short.
+  const double tolerance_mm = 1.5 + 1.0 * static_cast<double>(stats.late);
+  EXPECT_NEAR(emulator.tcp().x_mm, 500.0, tolerance_mm) << stats.late << " late cycle(s)";
+  EXPECT_NEAR(emulator.tcp().y_mm, 40.0, tolerance_mm) << stats.late << " late cycle(s)";
 }
 
 TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
@@ -217,7 +218,8 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   auto gateway = start_gateway(write_gateway_config("fuzz", port, camera_section()), 155, summary);
   gateway::EmulatorConfig ec = emulator_for(port);
   ec.fuzz = true;
-  ec.fuzz_every = 2;                    // a malformed datagram before every second valid one
+  ec.fuzz_every = 2;  // a malformed datagram before every second valid one
+  const double stolen_before_ms = stolen_ms();
   EmulatorThread emulator(ec, 100000);  // stopped once the last step has settled
   Participant trainer(test_dds(155));
   EnvDriver driver(trainer);
@@ -228,6 +230,7 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(10)));
   emulator.stop();
   const gateway::EmulatorStats stats = emulator.join();
+  const double stolen_during_ms = stolen_ms() - stolen_before_ms;
   gateway->signal(SIGTERM);
   ASSERT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
   const std::string json = read_text(summary);
@@ -236,7 +239,10 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   EXPECT_EQ(summary_value(json, "dropped.malformed") + summary_value(json, "dropped.oversized"), stats.fuzz_sent)
       << json;
   EXPECT_EQ(summary_value(json, "answered"), stats.cycles) << json;
-  EXPECT_GE(stats.replies, stats.cycles * 95 / 100);  // shared CI cores may delay a few replies
+  // Shared CI cores may delay a few replies; time the host took from the vCPUs (steal) is not
+  // the gateway's, and every 4 ms of it may cost a cycle.
+  EXPECT_GE(static_cast<double>(stats.replies), 0.95 * static_cast<double>(stats.cycles) - stolen_during_ms / 4.0)
+      << stolen_during_ms << " ms stolen by the host";
   EXPECT_EQ(stats.wrong_ipoc, 0u);
   EXPECT_EQ(stats.bad_replies, 0u);
   EXPECT_LE(stats.max_abs_correction_mm, 0.25 * kCycleS * 1e3 + 1e-9);
