@@ -1,5 +1,7 @@
 #include "pipeline/cpu_features.h"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -86,6 +88,14 @@ std::string emulated_bf16_warning() {
   return "bf16 training requested, but " + native_bf16_reason() + ": libtorch emulates bfloat16 here, measured " +
          std::to_string(static_cast<int>(kEmulatedBf16Slowdown)) +
          "x slower than fp32 (docs/cpu.md); --precision auto (the default) or fp32 trains at full speed";
+}
+
+double stolen_cpu_ms() {
+  std::ifstream in("/proc/stat");
+  std::string cpu;
+  double user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
+  in >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal;
+  return in && cpu == "cpu" ? steal * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK)) : 0.0;
 }
 
 }  // namespace vpf

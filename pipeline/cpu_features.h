@@ -38,4 +38,10 @@ constexpr double kEmulatedBf16Slowdown = 24;
 // The warning a bf16 run on such a CPU gives: what is missing, what it costs, what to use.
 std::string emulated_bf16_warning();
 
+// CPU time the hypervisor took from this machine's CPUs since boot, all CPUs together
+// ("steal", /proc/stat), in ms; 0 where the kernel does not count it. A difference over a
+// measurement says how much of it the machine was not ours: timings and real-time bounds
+// taken then do not describe the code.
+double stolen_cpu_ms();
+
 }  // namespace vpf

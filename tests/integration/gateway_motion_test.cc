@@ -219,7 +219,7 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   gateway::EmulatorConfig ec = emulator_for(port);
   ec.fuzz = true;
   ec.fuzz_every = 2;  // a malformed datagram before every second valid one
-  const double stolen_before_ms = stolen_ms();
+  const double stolen_before_ms = stolen_cpu_ms();
   EmulatorThread emulator(ec, 100000);  // stopped once the last step has settled
   Participant trainer(test_dds(155));
   EnvDriver driver(trainer);
@@ -230,7 +230,7 @@ TEST(GatewayMotion, MalformedDatagramsAreDroppedAndCountedWhileValidCyclesAreAns
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(10)));
   emulator.stop();
   const gateway::EmulatorStats stats = emulator.join();
-  const double stolen_during_ms = stolen_ms() - stolen_before_ms;
+  const double stolen_during_ms = stolen_cpu_ms() - stolen_before_ms;
   gateway->signal(SIGTERM);
   ASSERT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
   const std::string json = read_text(summary);

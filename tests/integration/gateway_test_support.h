@@ -2,8 +2,6 @@
 // Running a real `vpf-gateway` process against the in-project RSI controller emulator,
 // and driving it over DDS like a trainer does.
 
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -15,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "pipeline/cpu_features.h"
 #include "pipeline/json.h"
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
@@ -23,16 +22,6 @@
 #include "tests/integration/dds_test_support.h"
 
 namespace vpf::testing {
-
-// Milliseconds of CPU time the hypervisor took from this machine's vCPUs so far (all CPUs
-// together): the 8th number of /proc/stat's "cpu" line, in clock ticks.
-inline double stolen_ms() {
-  std::ifstream in("/proc/stat");
-  std::string cpu;
-  double user = 0, nice = 0, system = 0, idle = 0, iowait = 0, irq = 0, softirq = 0, steal = 0;
-  in >> cpu >> user >> nice >> system >> idle >> iowait >> irq >> softirq >> steal;
-  return in ? steal * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK)) : 0.0;
-}
 
 inline std::string gateway_temp_file(const std::string& name) {
   return ::testing::TempDir() + "vpf_gateway_" + std::to_string(getpid()) + "_" + name;

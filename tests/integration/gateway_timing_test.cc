@@ -22,9 +22,9 @@ TEST(GatewayTiming, TenThousandCyclesAnsweredOnTimeWhileDdsIsFlooded) {
   std::this_thread::sleep_for(std::chrono::seconds(1));
   ASSERT_TRUE(flood.running()) << flood.stderr_text();
 
-  const double stolen_before_ms = stolen_ms();
+  const double stolen_before_ms = stolen_cpu_ms();
   const gateway::EmulatorStats stats = EmulatorThread(emulator_for(port), 10000).join();
-  const double stolen_during_ms = stolen_ms() - stolen_before_ms;
+  const double stolen_during_ms = stolen_cpu_ms() - stolen_before_ms;
   const bool flood_lasted = flood.running();
   flood.signal(SIGKILL);
   gateway->signal(SIGTERM);

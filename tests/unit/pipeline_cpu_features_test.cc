@@ -1,6 +1,10 @@
 // VPF_CPU_FEATURES: a machine with bf16 can take the code paths of one without it.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <fstream>
+#include <thread>
+
 #include "pipeline/cpu_features.h"
 #include "pipeline/errors.h"
 
@@ -50,6 +54,19 @@ TEST(CpuFeatures, TheReasonSaysWhatTheAnswerIs) {
     EXPECT_EQ(reason.rfind("this CPU has ", 0), 0u) << reason;
   else
     EXPECT_NE(reason.find("no avx512_bf16 or amx_bf16 flag"), std::string::npos) << reason;
+}
+
+// Steal is a counter since boot: never negative, never falling, and at most the CPU time of
+// every CPU since boot (the gateway timing tests and the benchmarks subtract two readings).
+TEST(CpuFeatures, StolenCpuTimeIsACounterThatNeverFalls) {
+  const double first_ms = stolen_cpu_ms();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const double second_ms = stolen_cpu_ms();
+  EXPECT_GE(first_ms, 0.0);
+  EXPECT_GE(second_ms, first_ms);
+  std::ifstream uptime("/proc/uptime");
+  double up_s = 0;
+  if (uptime >> up_s) EXPECT_LE(second_ms, up_s * 1000.0 * std::thread::hardware_concurrency() + 1000.0);
 }
 
 }  // namespace
