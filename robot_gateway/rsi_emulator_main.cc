@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
                  "A simulated KUKA controller speaking RSI over UDP, to dry-run `vpf gateway` without a robot.\n"
                  "  vpf gateway --config gateway.yaml &  vpf rsi-emulator --port 49152 --start 500,0,800,0,90,0\n"
                  "Start the gateway first: like the controller, the emulator stops when replies do not come.\n"
-                 "Sends <Rob> every cycle, applies on-time RKorr corrections to a simulated TCP, stops after\n"
+                 "Sends <Rob> every cycle, applies on-time RKorr corrections to a simulated arm (RSol after\n"
+                 "--correction-delay-cycles, RIst behind it by --servo-tau-ms), stops after\n"
                  "--timeout-cycles cycles without a reply (as RSI does) or on Ctrl-C, then prints what it saw.");
     args.add_option("host", "IPV4", "where the gateway listens", "127.0.0.1");
     args.add_option("port", "P", "the gateway's RSI port", "49152");
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
     args.add_option("start", "X,Y,Z,A,B,C", "the TCP at the start, mm and degrees (base frame)", "500,0,800,0,90,0");
     args.add_option("seconds", "S", "run at most this long", "3600");
     args.add_option("timeout-cycles", "N", "consecutive missed replies before the RSI stop", "100");
+    args.add_option("servo-tau-ms", "MS", "the measured TCP (RIst) behind the set-point (RSol), first order; 0 = none",
+                    "12");
+    args.add_option("correction-delay-cycles", "N",
+                    "cycles from a reply to its correction in RSol (KR C4 at 4 ms: 2; 0 or 1 = the next cycle)", "2");
     if (!args.parse(argc, argv)) return kExitOk;
     gateway::EmulatorConfig c;
     c.gateway_host = args.get("host");
@@ -58,6 +63,15 @@ int main(int argc, char** argv) {
     const int64_t timeout = args.get_int("timeout-cycles");
     if (timeout < 1 || timeout > 1000000) throw UsageError("option '--timeout-cycles' must be 1..1000000");
     c.timeout_cycles = static_cast<int>(timeout);
+    const double tau_ms = args.get_double("servo-tau-ms");
+    if (!(tau_ms >= 0 && tau_ms <= 500))
+      throw UsageError("option '--servo-tau-ms' must be in [0, 500], got '" + args.get("servo-tau-ms") + "'");
+    c.servo_tau_s = tau_ms * 1e-3;
+    const int64_t delay = args.get_int("correction-delay-cycles");
+    if (delay < 0 || delay > 50)
+      throw UsageError("option '--correction-delay-cycles' must be 0..50, got '" + args.get("correction-delay-cycles") +
+                       "'");
+    c.correction_delay_cycles = static_cast<int>(delay);
     install_stop_signals();
     gateway::RsiEmulator emulator(c);
     std::thread watcher([&] {  // Ctrl-C / SIGTERM end the run within a cycle

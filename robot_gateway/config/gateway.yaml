@@ -31,6 +31,9 @@ camera:
 
 env:                          # the robot as a twin of `vpf sim --mode env`
   env_id: 0
+  motion: settle              # settle: each step waits until the arm is at its goal (the paper's robot)
+                              # stream: a step every control_step_s, the arm never stops (docs/gateway.md)
+  control_step_s: 0.032       # stream only: vpf sim's control step
   step_timeout_s: 2.0
   settle_speed_m_s: 0.002
   settle_distance_m: 0.0005

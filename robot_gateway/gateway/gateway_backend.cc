@@ -33,7 +33,8 @@ Conventions gateway_conventions(const GatewayConfig& config) {
   c.heading = config.env.heading;
   c.camera_footprint_m = config.camera.footprint_mm * 1e-3;
   c.image_width_px = c.image_height_px = kImageSidePx;
-  c.control_step_s = 0;  // a step lasts until the TCP has settled
+  // settle: a step lasts until the TCP has settled (0); stream: a fixed control step.
+  c.control_step_s = config.env.motion == "stream" ? config.env.control_step_s : 0;
   c.max_turn_per_step_rad = config.env.max_turn_per_step_deg * kDegToRad;
   c.robot = config.env.robot;
   return c;
@@ -140,10 +141,14 @@ void GatewayBackend::start_scoring() {
   phase_ = Phase::kAwaitFrame;
 }
 
+// Settled: the commands have arrived and so has the arm (RIst lags them by the servo and
+// RSI's correction delay; a frame grabbed before would show it still moving).
 bool GatewayBackend::settled(const CycleSnapshot& s) const {
+  const EnvConfig& e = config_.env;
   return s.applied_command_id == command_id_ &&
-         ((s.distance_to_goal_m <= config_.env.settle_distance_m && s.speed_m_s <= config_.env.settle_speed_m_s &&
-           s.turn_to_goal_deg <= config_.env.settle_turn_deg) ||
+         ((s.distance_to_goal_m <= e.settle_distance_m && s.speed_m_s <= e.settle_speed_m_s &&
+           s.turn_to_goal_deg <= e.settle_turn_deg && s.measured_distance_to_goal_m <= e.settle_distance_m &&
+           s.measured_turn_to_goal_deg <= e.settle_turn_deg) ||
           !s.has_target);
 }
 
@@ -230,8 +235,10 @@ double GatewayBackend::turn_for(const Eigen::Vector2d& step_workbench_m, double 
 std::optional<env::StepReport> GatewayBackend::finish_step() {
   CycleSnapshot s;
   const bool have = rsi_.snapshot(s) != 0;
-  const bool timed_out = seconds_since(phase_start_ns_) > config_.env.step_timeout_s;
-  const bool done = have && settled(s);
+  const double elapsed_s = seconds_since(phase_start_ns_);
+  const bool timed_out = elapsed_s > config_.env.step_timeout_s;
+  // stream: the step is its control step, whatever the arm does; the next action chains on.
+  const bool done = have && (config_.env.motion == "stream" ? elapsed_s >= config_.env.control_step_s : settled(s));
   if (!done && !timed_out) {
     std::this_thread::sleep_for(std::chrono::microseconds(500));
     return std::nullopt;

@@ -170,6 +170,16 @@ void read_camera(Section s, GatewayConfig& c) {
 void read_env(Section s, GatewayConfig& c) {
   s.read("env_id", c.env.env_id);
   s.read_finite("step_timeout_s", c.env.step_timeout_s, 0.01, 600);
+  if (YAML::Node n = s.take("motion"); Section::given(n)) {
+    std::string motion;
+    try {
+      motion = n.as<std::string>();
+    } catch (const YAML::Exception&) {
+    }
+    if (motion != "settle" && motion != "stream") s.fail(n, "motion: must be settle or stream");
+    c.env.motion = motion;
+  }
+  s.read_finite("control_step_s", c.env.control_step_s, 0.004, 1);
   s.read_finite("settle_speed_m_s", c.env.settle_speed_m_s, 0, 1);
   s.read_finite("settle_distance_m", c.env.settle_distance_m, 0, 0.1);
   s.read("max_steps", c.env.max_steps);

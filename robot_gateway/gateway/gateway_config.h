@@ -43,7 +43,14 @@ struct CameraConfig {
 };
 
 struct EnvConfig {
-  std::uint32_t env_id = 0;           // the env id this robot answers to on vpf/env_command
+  std::uint32_t env_id = 0;  // the env id this robot answers to on vpf/env_command
+  // How a step moves the arm (the realism profiles' two cells, docs/realism.md):
+  // "settle" (the paper's robot): a step ends when the commanded and the measured TCP have
+  // settled on its goal, and the next observation is a frame grabbed after that;
+  // "stream": a step ends after control_step_s, each action chains onto the previous goal
+  // while the arm still moves, and frames are taken while moving.
+  std::string motion = "settle";
+  double control_step_s = 0.032;      // stream: one step's duration (vpf sim's 32 ms)
   double step_timeout_s = 2.0;        // an action not reached within this: the step ends anyway
   double settle_speed_m_s = 0.002;    // an action counts as done once the TCP is this slow...
   double settle_distance_m = 0.0005;  // ... and this close to its goal

@@ -46,6 +46,8 @@ struct CycleSnapshot {
   double distance_to_goal_m = 0;
   double turn_rate_deg_s = 0;  // commanded A rate after this cycle
   double turn_to_goal_deg = 0;
+  double measured_distance_to_goal_m = 0;  // of the measured TCP (RIst), which lags the commands
+  double measured_turn_to_goal_deg = 0;
   std::uint64_t applied_command_id = 0;
   bool has_target = false, shutting_down = false;
 };

@@ -130,6 +130,28 @@ Eigen::Vector2d MotionLimiter::keep_in_box(const Eigen::Vector2d& v, const Eigen
   return out;
 }
 
+double MotionLimiter::measured_distance_to_goal_m(const CartesianPose& actual) const {
+  return has_goal_ ? (goal_m_ - Eigen::Vector2d(actual.x_mm * 1e-3, actual.y_mm * 1e-3)).norm() : 0.0;
+}
+
+double MotionLimiter::measured_turn_to_goal_deg(const CartesianPose& actual) const {
+  return has_goal_ ? std::abs(std::remainder(goal_a_deg_ - actual.a_deg, 360.0)) : 0.0;
+}
+
+// At rest on a goal for kRestCyclesBeforeResync cycles, every correction sent has reached the
+// controller's set-point (RSI delays them 2 cycles), so a set-point short of the commands is
+// corrections the controller dropped (late replies). Taking the set-point as the commanded
+// position lets the next cycles move the rest: a step then ends on its goal, as settle
+// expects, instead of short by the dropped cycles. Without RSol nothing is known: no resync.
+void MotionLimiter::take_back_dropped_corrections(const RobotFrame& frame) {
+  const bool resting = velocity_m_s_.isZero() && turn_rate_deg_s_ == 0;
+  rest_cycles_ = resting ? rest_cycles_ + 1 : 0;
+  if (!has_goal_ || shutting_down_ || !frame.setpoint || rest_cycles_ < kRestCyclesBeforeResync) return;
+  commanded_m_ = Eigen::Vector2d(frame.setpoint->x_mm * 1e-3, frame.setpoint->y_mm * 1e-3);
+  commanded_a_deg_ += std::remainder(frame.setpoint->a_deg - commanded_a_deg_, 360.0);
+  rest_cycles_ = 0;
+}
+
 Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
   const Eigen::Vector2d actual_m(frame.actual.x_mm * 1e-3, frame.actual.y_mm * 1e-3);
   if (!have_frame_) {
@@ -138,13 +160,16 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
     have_frame_ = true;
   }
   if (pending_ && !shutting_down_) {  // resolve the action against where the TCP is going
-    // At rest, start from where the robot really is: corrections the controller dropped
-    // (late replies are never applied) must not add up over the steps of an episode.
+    // At rest, start from where the controller really has the TCP: corrections it dropped
+    // (late replies are never applied) must not add up over the steps of an episode. That is
+    // its set-point (RSol) where it reports one: the measured TCP (RIst) also lags it (servo),
+    // and starting from RIst would lose that lag at every step.
     // Still on the way to the last goal (a step counts as settled within settle_distance, and
     // the policy answers at once): chain from that goal, or every step loses its last bit.
+    const CartesianPose& controller = frame.setpoint ? *frame.setpoint : frame.actual;
     Eigen::Vector2d from_m = commanded_m_;
     if (velocity_m_s_.isZero())
-      from_m = commanded_m_ = actual_m;
+      from_m = commanded_m_ = Eigen::Vector2d(controller.x_mm * 1e-3, controller.y_mm * 1e-3);
     else if (has_goal_)
       from_m = goal_m_;
     const Eigen::Vector2d goal = from_m + pending_m_;
@@ -152,7 +177,7 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
     // commanded one, so a controller reporting -179 after +181 is the same place).
     double from_a = commanded_a_deg_;
     if (turn_rate_deg_s_ == 0)
-      from_a = commanded_a_deg_ += std::remainder(frame.actual.a_deg - commanded_a_deg_, 360.0);
+      from_a = commanded_a_deg_ += std::remainder(controller.a_deg - commanded_a_deg_, 360.0);
     else if (has_goal_)
       from_a = goal_a_deg_;
     goal_a_deg_ = std::clamp(from_a + pending_a_deg_, limits_.a_min_deg, limits_.a_max_deg);
@@ -165,6 +190,7 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
     has_goal_ = false;
     if ((goal_m_ - commanded_m_).norm() > 1e-9) ++watchdog_stops_;
   }
+  take_back_dropped_corrections(frame);
 
   // 1. acceleration limit, per axis (see axis_accel)
   const double max_dv = axis_accel() * limits_.cycle_s;

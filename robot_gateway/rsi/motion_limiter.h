@@ -71,6 +71,11 @@ class MotionLimiter {
   // The same for the turn: |A goal - A commanded| in degrees (0 without a goal), and its rate.
   double turn_to_goal_deg() const { return has_goal_ ? std::abs(goal_a_deg_ - commanded_a_deg_) : 0.0; }
   double turn_rate_deg_s() const { return turn_rate_deg_s_; }
+  // How far the measured TCP (RIst) is from the current goal, and its A from the goal's (0
+  // without a goal): the arm lags its commands (servo lag, RSI's correction delay), so a
+  // step has settled when it is there, not when the commands are.
+  double measured_distance_to_goal_m(const CartesianPose& actual) const;
+  double measured_turn_to_goal_deg(const CartesianPose& actual) const;
   const MotionLimits& limits() const { return limits_; }
 
  private:
@@ -78,6 +83,9 @@ class MotionLimiter {
   Eigen::Vector2d desired_velocity(double now_s) const;
   Eigen::Vector2d keep_in_box(const Eigen::Vector2d& v, const Eigen::Vector2d& actual_m) const;
   double next_turn_rate(double now_s) const;
+  void take_back_dropped_corrections(const RobotFrame& frame);
+  static constexpr int kRestCyclesBeforeResync = 5;  // > RSI's 2-cycle correction delay
+  int rest_cycles_ = 0;
 
   MotionLimits limits_;
   Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();

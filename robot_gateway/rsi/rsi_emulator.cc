@@ -61,7 +61,12 @@ double percentile(std::vector<double>& v, double q) {
 
 }  // namespace
 
-RsiEmulator::RsiEmulator(EmulatorConfig config) : config_(std::move(config)), tcp_(config_.start_tcp) {
+RsiEmulator::RsiEmulator(EmulatorConfig config)
+    : config_(std::move(config)), tcp_(config_.start_tcp), setpoint_(config_.start_tcp) {
+  if (!(config_.servo_tau_s >= 0 && config_.servo_tau_s <= 0.5))
+    throw std::invalid_argument("EmulatorConfig: servo_tau_s in [0, 0.5]");
+  if (config_.correction_delay_cycles < 0 || config_.correction_delay_cycles > 50)
+    throw std::invalid_argument("EmulatorConfig: correction_delay_cycles in [0, 50]");
   if (!(config_.cycle_s >= 0.001 && config_.cycle_s <= 0.1))
     throw std::invalid_argument("EmulatorConfig: cycle_s in [0.001, 0.1]");
   if (config_.timeout_cycles < 1) throw std::invalid_argument("EmulatorConfig: timeout_cycles >= 1");
@@ -70,6 +75,27 @@ RsiEmulator::RsiEmulator(EmulatorConfig config) : config_(std::move(config)), tc
 
 RsiEmulator::~RsiEmulator() {
   if (socket_ >= 0) close(socket_);
+}
+
+void RsiEmulator::advance_arm(std::uint64_t cycle) {
+  std::erase_if(pending_, [&](const PendingCorrection& p) {
+    if (p.due_cycle > cycle) return false;
+    setpoint_.x_mm += p.correction.x_mm;
+    setpoint_.y_mm += p.correction.y_mm;
+    setpoint_.z_mm += p.correction.z_mm;
+    setpoint_.a_deg += p.correction.a_deg;
+    setpoint_.b_deg += p.correction.b_deg;
+    setpoint_.c_deg += p.correction.c_deg;
+    return true;
+  });
+  const double lag = config_.servo_tau_s > 0 ? 1.0 - std::exp(-config_.cycle_s / config_.servo_tau_s) : 1.0;
+  auto follow = [lag](double& measured, double set) { measured += (set - measured) * lag; };
+  follow(tcp_.x_mm, setpoint_.x_mm);
+  follow(tcp_.y_mm, setpoint_.y_mm);
+  follow(tcp_.z_mm, setpoint_.z_mm);
+  follow(tcp_.a_deg, setpoint_.a_deg);
+  follow(tcp_.b_deg, setpoint_.b_deg);
+  follow(tcp_.c_deg, setpoint_.c_deg);
 }
 
 EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
@@ -114,8 +140,10 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
   for (std::uint64_t k = 0; k < cycles && !stop_requested_; ++k) {
     const std::int64_t deadline = t0 + static_cast<std::int64_t>(k) * cycle_ns;
     sleep_until(deadline);
+    advance_arm(k);
     frame.ipoc = config_.ipoc_start + k * ipoc_step;
     frame.actual = tcp_;
+    frame.setpoint = setpoint_;
     frame.delay = static_cast<int>(std::min<std::uint64_t>(stats.late, 1'000'000));
     format_robot_datagram(frame, datagram);
     if (config_.fuzz && k % static_cast<std::uint64_t>(config_.fuzz_every) == 0) {
@@ -143,12 +171,8 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
         const Correction& c = reply.correction;
         stats.max_abs_correction_mm =
             std::max({stats.max_abs_correction_mm, std::abs(c.x_mm), std::abs(c.y_mm), std::abs(c.z_mm)});
-        tcp_.x_mm += c.x_mm;
-        tcp_.y_mm += c.y_mm;
-        tcp_.z_mm += c.z_mm;
-        tcp_.a_deg += c.a_deg;
-        tcp_.b_deg += c.b_deg;
-        tcp_.c_deg += c.c_deg;
+        const std::uint64_t delay = static_cast<std::uint64_t>(std::max(1, config_.correction_delay_cycles));
+        pending_.push_back({k + delay, c});
       } else if (reply.ipoc >= config_.ipoc_start && reply.ipoc < frame.ipoc &&
                  (reply.ipoc - config_.ipoc_start) % ipoc_step == 0) {
         ++stats.stale_replies;

@@ -3,8 +3,14 @@
 // stand-in for users without a robot. Like the real controller it sends a <Rob> datagram at
 // fixed absolute deadlines (clock_nanosleep TIMER_ABSTIME), expects the reply with the same
 // IPOC before the next cycle's deadline, applies on-time RKorr corrections (relative mode)
-// to a simulated TCP, and stops after `timeout_cycles` consecutive cycles without an
+// to a simulated arm, and stops after `timeout_cycles` consecutive cycles without an
 // on-time reply (RSI's timeout stop). Replies that come later are counted, never applied.
+//
+// The arm, as a KR 6 with RSI at 4 ms moves (the kr6-rsi cell, docs/realism.md): an on-time
+// correction of cycle k enters the set-point (RSol) in cycle k + correction_delay_cycles (the
+// controller interpolates it in k + 1, the axes get it in k + 2), and the measured TCP (RIst)
+// follows the set-point with a first-order lag of servo_tau_s. Each <Rob> carries both.
+// servo_tau_s = 0 and a delay of at most 1 cycle give an ideal arm (RIst = RSol, next cycle).
 
 #include <atomic>
 #include <cstdint>
@@ -29,6 +35,8 @@ struct EmulatorConfig {
   // emulator's own timing trustworthy under load (0: normal scheduling). Needs CAP_SYS_NICE;
   // without it the emulator runs anyway and says so in EmulatorStats::scheduling_warning.
   int realtime_priority = 0;
+  double servo_tau_s = 0.012;       // RIst behind RSol, first order; 0 = none (kr6-rsi: 12 ms)
+  int correction_delay_cycles = 2;  // reply of cycle k -> RSol in cycle k + this (>= 1 in effect)
 };
 
 struct EmulatorStats {
@@ -56,12 +64,20 @@ class RsiEmulator {
   // Throws std::runtime_error when the socket cannot be set up.
   EmulatorStats run(std::uint64_t cycles);
 
-  void stop() { stop_requested_ = true; }            // thread-safe; ends run() within a cycle
-  const CartesianPose& tcp() const { return tcp_; }  // the simulated TCP after run()
+  void stop() { stop_requested_ = true; }                      // thread-safe; ends run() within a cycle
+  const CartesianPose& tcp() const { return tcp_; }            // the measured TCP (RIst) after run()
+  const CartesianPose& setpoint() const { return setpoint_; }  // RSol after run()
 
  private:
+  struct PendingCorrection {
+    std::uint64_t due_cycle;
+    Correction correction;
+  };
+  void advance_arm(std::uint64_t cycle);  // due corrections into RSol, then RIst toward it
+
   EmulatorConfig config_;
-  CartesianPose tcp_;
+  CartesianPose tcp_, setpoint_;
+  std::vector<PendingCorrection> pending_;
   int socket_ = -1;
   std::atomic<bool> stop_requested_{false};
 };

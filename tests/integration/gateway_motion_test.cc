@@ -3,7 +3,8 @@
 // box, the watchdog and shutdown bring it to rest; malformed datagrams are dropped and
 // counted while valid cycles keep being answered; an idle gateway drains other envs'
 // actions so the trainer's writer never blocks; env.heading follow turns the tool toward each
-// step as vpf sim turns its camera. DDS domains 150-155, 157, 158.
+// step as vpf sim turns its camera; env.motion settle waits for the arm at every step and stream
+// does not. DDS domains 150-155, 157, 158, 203.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -79,7 +80,8 @@ TEST(GatewayMotion, ActionsMoveTheTcpByWhatTheyAskWithinTheSpeedLimit) {
   ASSERT_GT(states.size(), 100u);
   for (size_t i = 1; i < states.size(); ++i) {
     EXPECT_GE(states[i].data.tcp().x_m(), states[i - 1].data.tcp().x_m() - 1e-9);
-    EXPECT_LE(states[i].data.tcp().x_m() * 1e3, emulator.tcp().x_mm + 1e-6);
+    // RSI datagrams carry mm to 4 decimals: the reported pose rounds the arm's by up to 5e-5 mm.
+    EXPECT_LE(states[i].data.tcp().x_m() * 1e3, emulator.tcp().x_mm + 1e-4);
   }
   EXPECT_NEAR(states.front().data.tcp().x_m(), 0.5, 1e-6);
   gateway->signal(SIGTERM);
@@ -143,6 +145,48 @@ TEST(GatewayMotion, FollowHeadingTurnsTheToolTowardEachStepLikeTheSim) {
   EXPECT_LT(emulator.tcp().y_mm, -3 * 14.1 * std::sin(37.0 * M_PI / 180));
 }
 
+// The emulator's arm lags (12 ms servo, corrections 2 cycles late). settle: every
+// observation shows the TCP at its step's goal (within settle_distance). stream: steps of
+// 32 ms chain onto each other while the arm moves, so observations show it between goals,
+// and the run ends where the actions add up to once the arm comes to rest.
+TEST(GatewayMotion, SettleWaitsForTheArmAtEveryStepAndStreamDoesNot) {
+  for (const std::string motion : {"settle", "stream"}) {
+    SCOPED_TRACE(motion);
+    const int port = motion == "settle" ? 49662 : 49663;
+    auto gateway = start_gateway(
+        write_gateway_config("motion_" + motion, port, camera_section() + "env:\n  motion: " + motion + "\n"), 203,
+        gateway_temp_file("motion_" + motion + ".json"));
+    EmulatorThread emulator(emulator_for(port), 3000);
+    Participant trainer(test_dds(203));
+    EnvDriver driver(trainer);
+    ASSERT_TRUE(driver.wait_for_gateway(std::chrono::seconds(10)));
+    const std::vector<Sample<msg::Observation>> seen = drive(driver, 12, 0.006, 0.0);  // 12 x 6 mm along +x
+    ASSERT_EQ(seen.size(), 12u);
+    Sample<msg::Observation> last;
+    ASSERT_TRUE(driver.next_observation(last, std::chrono::seconds(5)));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // stream: the arm comes to rest
+    emulator.stop();
+    const gateway::EmulatorStats stats = emulator.join();
+    gateway->signal(SIGTERM);
+    EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
+    // Observation i shows the TCP after i steps: settle puts it at x0 + 6 i mm, stream short of it.
+    const double x0_mm = seen[0].data.tcp().x_m() * 1e3;
+    int short_of_goal = 0;
+    for (size_t i = 1; i < seen.size(); ++i) {
+      const double behind_mm = x0_mm + 6.0 * static_cast<double>(i) - seen[i].data.tcp().x_m() * 1e3;
+      if (motion == "settle") {
+        EXPECT_NEAR(behind_mm, 0.0, 0.6 + 1.0 * static_cast<double>(stats.late)) << "step " << i;
+      }
+      if (behind_mm > 1.0) ++short_of_goal;
+    }
+    if (motion == "stream") {
+      EXPECT_GE(short_of_goal, 6) << "a streaming arm is seen on its way, not at each goal";
+    }
+    // Either way the steps add up: 72 mm (each late cycle may cost up to 1 mm).
+    EXPECT_NEAR(emulator.tcp().x_mm - x0_mm, 72.0, 0.6 + 1.0 * static_cast<double>(stats.late)) << stats.late;
+  }
+}
+
 TEST(GatewayMotion, WorkspaceBoxStopsTheTcpAtItsWall) {
   const int port = 49652;
   auto gateway = start_gateway(
@@ -158,7 +202,7 @@ TEST(GatewayMotion, WorkspaceBoxStopsTheTcpAtItsWall) {
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(5)));
   emulator.stop();
   emulator.join();
-  EXPECT_LE(emulator.tcp().x_mm, 540.0 + 1e-6);
+  EXPECT_LE(emulator.tcp().x_mm, 540.0 + 1e-4);  // RSI datagrams: mm to 4 decimals
   EXPECT_GT(emulator.tcp().x_mm, 539.0);
 }
 

@@ -28,6 +28,8 @@ TEST(GatewayConfig, ShippedExampleLoadsWithTheDocumentedDefaults) {
   EXPECT_TRUE(c.env.path.empty());
   EXPECT_FALSE(c.power.axis_torque_nm_per_a.has_value());
   EXPECT_EQ(c.env.heading, "fixed");
+  EXPECT_EQ(c.env.motion, "settle") << "the paper's robot: each step waits for the arm";
+  EXPECT_DOUBLE_EQ(c.env.control_step_s, 0.032) << "vpf sim's control step, for env.motion stream";
   EXPECT_NEAR(c.env.max_turn_per_step_deg, 4.0 * 0.032 * 180 / M_PI, 1e-3) << "vpf sim's --max-turn x control step";
   EXPECT_DOUBLE_EQ(c.limits.max_turn_deg_s, 90);
   EXPECT_DOUBLE_EQ(c.limits.a_min_deg, -360);
@@ -90,6 +92,8 @@ TEST(GatewayConfig, MistakesNameTheFileLineAndKey) {
             "g.yaml: rsi.sen_type: must be a plain name (it goes into <Sen Type=\"...\">)");
   EXPECT_EQ(error_of("state_every_cycles: 0\n"), "g.yaml:1: top level: state_every_cycles: must be >= 1");
   EXPECT_EQ(error_of("env:\n  heading: sideways\n"), "g.yaml:2: env: heading: must be fixed, follow or action");
+  EXPECT_EQ(error_of("env:\n  motion: streaming\n"), "g.yaml:2: env: motion: must be settle or stream");
+  EXPECT_NE(error_of("env:\n  control_step_s: 0.001\n").find("control_step_s"), std::string::npos);
   EXPECT_NE(error_of("limits:\n  a_range_deg: [30, -30]\n").find("a_min_deg < a_max_deg"), std::string::npos);
 }
 

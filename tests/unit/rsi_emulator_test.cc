@@ -11,6 +11,7 @@
 #include <atomic>
 #include <cmath>
 #include <functional>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -42,6 +43,15 @@ class EchoGateway {
   }
   std::uint16_t port() const { return port_; }
   std::uint64_t rejected() const { return rejected_; }
+  // Per valid <Rob> received, in order: its IPOC, RIst x, RSol x and the x correction answered.
+  struct Seen {
+    std::uint64_t ipoc;
+    double actual_x_mm, setpoint_x_mm, answered_x_mm;
+  };
+  std::vector<Seen> seen() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return seen_;
+  }
   MotionLimiter limiter{MotionLimits{}};  // touched only before the emulator runs
 
  private:
@@ -66,6 +76,10 @@ class EchoGateway {
       const Correction c = limiter.step(frame, t);
       t += 0.004;
       if (skip_ && skip_(frame.ipoc)) continue;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        seen_.push_back({frame.ipoc, frame.actual.x_mm, frame.setpoint ? frame.setpoint->x_mm : NAN, c.x_mm});
+      }
       const std::size_t m = format_sensor_reply(c, frame.ipoc_text, "ImFree", reply, sizeof reply);
       sendto(fd_, reply, m, 0, reinterpret_cast<sockaddr*>(&from), len);
     }
@@ -76,6 +90,8 @@ class EchoGateway {
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> rejected_{0};
   std::thread thread_;
+  mutable std::mutex mutex_;
+  std::vector<Seen> seen_;
 };
 
 EmulatorConfig config_for(const EchoGateway& g) {
@@ -107,6 +123,42 @@ TEST(RsiEmulator, TwoThousandCyclesAnsweredWithTheRightIpoc) {
   EXPECT_NEAR(emulator.tcp().z_mm, 800, 1e-9);
   std::printf("latency p50 %.0f us, p99 %.0f us, max %.0f us, late %llu\n", s.latency_p50_us, s.latency_p99_us,
               s.latency_max_us, static_cast<unsigned long long>(s.late));
+}
+
+// The arm as kr6-rsi models it: a correction answered in cycle k is in RSol from cycle k + 2
+// (never earlier; later only if that reply came late and was dropped), and RIst follows RSol
+// by the 12 ms first-order lag, cycle by cycle, in every <Rob> the controller sends.
+TEST(RsiEmulator, TheArmTakesACorrectionTwoCyclesLaterAndLagsBehindIt) {
+  EchoGateway gateway;
+  MotionLimits no_watchdog;
+  no_watchdog.watchdog_s = 1e9;
+  gateway.limiter = MotionLimiter(no_watchdog);
+  gateway.limiter.set_target(0.01, 0.0, 0);  // 10 mm along +x
+  EmulatorConfig c = config_for(gateway);
+  ASSERT_EQ(c.correction_delay_cycles, 2);
+  ASSERT_DOUBLE_EQ(c.servo_tau_s, 0.012);
+  RsiEmulator emulator(c);
+  const EmulatorStats s = emulator.run(150);
+  const std::vector<EchoGateway::Seen> seen = gateway.seen();
+  ASSERT_GE(seen.size(), 100u);
+  const double lag = 1.0 - std::exp(-0.004 / 0.012);
+  double answered_mm = 0;  // the sum of corrections answered up to two cycles back
+  for (size_t j = 0; j < seen.size(); ++j) {
+    ASSERT_EQ(seen[j].ipoc, 1000 + 4 * j) << "frames arrive in order, none lost on loopback";
+    if (j >= 2) answered_mm += seen[j - 2].answered_x_mm;
+    const double moved_mm = seen[j].setpoint_x_mm - 500.0;
+    EXPECT_LE(moved_mm, answered_mm + 1e-3) << "RSol ahead of the answers at frame " << j;
+    if (s.late == 0) {
+      EXPECT_NEAR(moved_mm, answered_mm, 1e-3) << "frame " << j;
+    }
+    if (j > 0) {  // RIst: one step of the first-order lag toward this cycle's RSol
+      const double expected = seen[j - 1].actual_x_mm + (seen[j].setpoint_x_mm - seen[j - 1].actual_x_mm) * lag;
+      EXPECT_NEAR(seen[j].actual_x_mm, expected, 2e-3) << "frame " << j;
+    }
+  }
+  EXPECT_GT(seen[3].setpoint_x_mm, seen[3].actual_x_mm);  // moving: the measured TCP trails
+  EXPECT_NEAR(emulator.setpoint().x_mm, 510.0, 1.0 + static_cast<double>(s.late));
+  EXPECT_NEAR(emulator.tcp().x_mm, emulator.setpoint().x_mm, 0.01);  // at rest, caught up
 }
 
 TEST(RsiEmulator, CountsMissedRepliesAndStopsAfterTheTimeout) {

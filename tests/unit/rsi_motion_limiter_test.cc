@@ -36,6 +36,33 @@ MotionLimits no_watchdog() {
   return l;
 }
 
+// A controller that drops some corrections (late replies) and reports its set-point (RSol):
+// once the commands have come to rest on the goal, the limiter takes the set-point back as
+// where the TCP is and moves what was dropped, so the step still ends on its goal. Without
+// RSol (a controller that reports only RIst) it cannot know and stops where the commands did.
+TEST(MotionLimiter, CorrectionsTheControllerDroppedAreMovedOnceTheCommandsRest) {
+  for (const bool reports_setpoint : {true, false}) {
+    SCOPED_TRACE(reports_setpoint ? "with RSol" : "RIst only");
+    Rig rig(no_watchdog(), {0, 0, 500, 0, 90, 0});
+    ASSERT_TRUE(rig.limiter.set_target(0.02, 0.0, 0));  // 20 mm along +x
+    for (int cycle = 0; cycle < 400; ++cycle) {
+      if (reports_setpoint) rig.frame.setpoint = rig.frame.actual;
+      const Correction c = rig.limiter.step(rig.frame, rig.t);
+      rig.t += rig.limiter.limits().cycle_s;
+      if (cycle % 7 == 3) continue;  // this reply came late: never applied
+      rig.frame.actual.x_mm += c.x_mm;
+      rig.frame.actual.y_mm += c.y_mm;
+    }
+    if (reports_setpoint) {
+      EXPECT_NEAR(rig.frame.actual.x_mm, 20.0, 1e-6) << "the dropped corrections were moved too";
+      EXPECT_NEAR(rig.limiter.measured_distance_to_goal_m(rig.frame.actual), 0.0, 1e-9);
+    } else {
+      EXPECT_LT(rig.frame.actual.x_mm, 19.0) << "short by what was dropped: nothing tells the limiter";
+    }
+    EXPECT_NEAR(rig.frame.actual.y_mm, 0.0, 1e-9);
+  }
+}
+
 TEST(MotionLimiter, ValidatesLimits) {
   MotionLimits l;
   l.max_speed_m_s = 2.5;
