@@ -1,7 +1,9 @@
 #include "robot_gateway/gateway/gateway_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 
@@ -56,6 +58,22 @@ class Section {
       out << key << ": " << value << " is outside [" << min << ", " << max << "]";
       fail(n, out.str());
     }
+  }
+
+  // One of a few names; anything else (a number, a list, another name) fails with
+  // "KEY: must be CHOICES_TEXT".
+  void read_choice(const std::string& key, std::string& value, std::initializer_list<const char*> choices,
+                   const char* choices_text) {
+    YAML::Node n = take(key);
+    if (!given(n)) return;
+    std::string text;
+    try {
+      text = n.as<std::string>();
+    } catch (const YAML::Exception&) {
+    }
+    if (std::none_of(choices.begin(), choices.end(), [&](const char* c) { return text == c; }))
+      fail(n, key + ": must be " + choices_text);
+    value = text;
   }
 
   template <size_t N>
@@ -170,15 +188,7 @@ void read_camera(Section s, GatewayConfig& c) {
 void read_env(Section s, GatewayConfig& c) {
   s.read("env_id", c.env.env_id);
   s.read_finite("step_timeout_s", c.env.step_timeout_s, 0.01, 600);
-  if (YAML::Node n = s.take("motion"); Section::given(n)) {
-    std::string motion;
-    try {
-      motion = n.as<std::string>();
-    } catch (const YAML::Exception&) {
-    }
-    if (motion != "settle" && motion != "stream") s.fail(n, "motion: must be settle or stream");
-    c.env.motion = motion;
-  }
+  s.read_choice("motion", c.env.motion, {"settle", "stream"}, "settle or stream");
   s.read_finite("control_step_s", c.env.control_step_s, 0.004, 1);
   s.read_finite("settle_speed_m_s", c.env.settle_speed_m_s, 0, 1);
   s.read_finite("settle_distance_m", c.env.settle_distance_m, 0, 0.1);
@@ -189,16 +199,7 @@ void read_env(Section s, GatewayConfig& c) {
   s.read("robot", c.env.robot);
   s.read("move_to_start", c.env.move_to_start);
   s.read_finite("approach_timeout_s", c.env.approach_timeout_s, 0.1, 3600);
-  if (YAML::Node n = s.take("heading"); Section::given(n)) {
-    std::string heading;
-    try {
-      heading = n.as<std::string>();
-    } catch (const YAML::Exception&) {
-    }
-    if (heading != "fixed" && heading != "follow" && heading != "action")
-      s.fail(n, "heading: must be fixed, follow or action");
-    c.env.heading = heading;
-  }
+  s.read_choice("heading", c.env.heading, {"fixed", "follow", "action"}, "fixed, follow or action");
   s.read_finite("max_turn_per_step_deg", c.env.max_turn_per_step_deg, 0, 180);
   s.read_finite("settle_turn_deg", c.env.settle_turn_deg, 0, 10);
   s.finish();

@@ -67,6 +67,11 @@ RsiEmulator::RsiEmulator(EmulatorConfig config)
     throw std::invalid_argument("EmulatorConfig: servo_tau_s in [0, 0.5]");
   if (config_.correction_delay_cycles < 0 || config_.correction_delay_cycles > 50)
     throw std::invalid_argument("EmulatorConfig: correction_delay_cycles in [0, 50]");
+  // Fixed per run, and the cycle loop must not allocate: the lag's fraction per cycle, the
+  // delay in effect, and room for every correction in flight.
+  lag_ = config_.servo_tau_s > 0 ? 1.0 - std::exp(-config_.cycle_s / config_.servo_tau_s) : 1.0;
+  delay_cycles_ = static_cast<std::uint64_t>(std::max(1, config_.correction_delay_cycles));
+  pending_.reserve(delay_cycles_ + 1);
   if (!(config_.cycle_s >= 0.001 && config_.cycle_s <= 0.1))
     throw std::invalid_argument("EmulatorConfig: cycle_s in [0.001, 0.1]");
   if (config_.timeout_cycles < 1) throw std::invalid_argument("EmulatorConfig: timeout_cycles >= 1");
@@ -88,8 +93,7 @@ void RsiEmulator::advance_arm(std::uint64_t cycle) {
     setpoint_.c_deg += p.correction.c_deg;
     return true;
   });
-  const double lag = config_.servo_tau_s > 0 ? 1.0 - std::exp(-config_.cycle_s / config_.servo_tau_s) : 1.0;
-  auto follow = [lag](double& measured, double set) { measured += (set - measured) * lag; };
+  auto follow = [this](double& measured, double set) { measured += (set - measured) * lag_; };
   follow(tcp_.x_mm, setpoint_.x_mm);
   follow(tcp_.y_mm, setpoint_.y_mm);
   follow(tcp_.z_mm, setpoint_.z_mm);
@@ -171,8 +175,7 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
         const Correction& c = reply.correction;
         stats.max_abs_correction_mm =
             std::max({stats.max_abs_correction_mm, std::abs(c.x_mm), std::abs(c.y_mm), std::abs(c.z_mm)});
-        const std::uint64_t delay = static_cast<std::uint64_t>(std::max(1, config_.correction_delay_cycles));
-        pending_.push_back({k + delay, c});
+        pending_.push_back({k + delay_cycles_, c});
       } else if (reply.ipoc >= config_.ipoc_start && reply.ipoc < frame.ipoc &&
                  (reply.ipoc - config_.ipoc_start) % ipoc_step == 0) {
         ++stats.stale_replies;

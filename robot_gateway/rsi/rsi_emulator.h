@@ -78,6 +78,8 @@ class RsiEmulator {
   EmulatorConfig config_;
   CartesianPose tcp_, setpoint_;
   std::vector<PendingCorrection> pending_;
+  double lag_ = 1.0;                // fraction of RSol - RIst that RIst closes per cycle
+  std::uint64_t delay_cycles_ = 1;  // a reply of cycle k reaches RSol in k + this
   int socket_ = -1;
   std::atomic<bool> stop_requested_{false};
 };

@@ -81,6 +81,8 @@ TEST(GatewayMotion, ActionsMoveTheTcpByWhatTheyAskWithinTheSpeedLimit) {
   for (size_t i = 1; i < states.size(); ++i) {
     EXPECT_GE(states[i].data.tcp().x_m(), states[i - 1].data.tcp().x_m() - 1e-9);
     // RSI datagrams carry mm to 4 decimals: the reported pose rounds the arm's by up to 5e-5 mm.
+    // (The bound was 1e-6 while the emulator's TCP moved by whole corrections; its lagging arm
+    // now ends between decimals: 649.0200 reported for 649.01996.)
     EXPECT_LE(states[i].data.tcp().x_m() * 1e3, emulator.tcp().x_mm + 1e-4);
   }
   EXPECT_NEAR(states.front().data.tcp().x_m(), 0.5, 1e-6);
