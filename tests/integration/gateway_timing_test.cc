@@ -16,8 +16,9 @@ TEST(GatewayTiming, TenThousandCyclesAnsweredOnTimeWhileDdsIsFlooded) {
   const uint32_t domain = 156;
   const std::string summary = gateway_temp_file("timing.json");
   auto gateway = start_gateway(write_gateway_config("timing", port, "  realtime_priority: 60\n"), domain, summary);
-  // ~20 k observations/s (240 MB/s) through shared memory for longer than the 40 s below.
-  ChildProcess flood("vpf_bench_observation_delivery", {"--role", "pair", "--profile", "stream", "--count", "2000000",
+  // ~20 k observations/s (240 MB/s) through shared memory for longer than the 40 s below: a
+  // quiet host delivered 2 M in under 40 s, so 10 M (the flood is killed once the cycles end).
+  ChildProcess flood("vpf_bench_observation_delivery", {"--role", "pair", "--profile", "stream", "--count", "10000000",
                                                         "--domain", std::to_string(domain)});
   std::this_thread::sleep_for(std::chrono::seconds(1));
   ASSERT_TRUE(flood.running()) << flood.stderr_text();
