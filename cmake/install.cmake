@@ -21,7 +21,7 @@ install(TARGETS ${vpf_full_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 install(FILES pipeline/profiles/vpf_dds_profiles.xml DESTINATION ${VPF_DATA_DESTINATION}/profiles COMPONENT gateway)
 install(FILES sim_publisher/robots/irb4600.urdf sim_publisher/robots/kr6r900.urdf
         DESTINATION ${VPF_DATA_DESTINATION}/robots COMPONENT gateway)
-install(FILES robot_gateway/config/gateway.yaml DESTINATION ${VPF_DATA_DESTINATION}/config COMPONENT gateway)
+install(FILES robot_gateway/config/gateway.yaml robot_gateway/config/gateway_stream.yaml DESTINATION ${VPF_DATA_DESTINATION}/config COMPONENT gateway)
 install(DIRECTORY robot_gateway/kuka/ DESTINATION ${VPF_DATA_DESTINATION}/kuka COMPONENT gateway)
 install(PROGRAMS robot_gateway/security/make_dds_security.sh DESTINATION ${VPF_DATA_DESTINATION}/security
         COMPONENT gateway)

@@ -62,7 +62,7 @@ bool bring_to_rest(RsiServer& rsi, GatewayNode& node) {
     node.poll();
     if (rsi.snapshot(s) == 0) return true;  // no controller ever talked: nothing moves
     const bool controller_gone = (steady_clock_ns() - s.receive_ns) * 1e-9 > 0.2;
-    if (s.shutting_down && s.speed_m_s == 0) return true;
+    if (s.shutting_down && s.move.speed_m_s == 0) return true;
     if (controller_gone) return true;  // its RSI timeout stops the robot by itself
   }
   return false;

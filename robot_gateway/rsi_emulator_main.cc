@@ -1,5 +1,6 @@
 // vpf rsi-emulator: the project's KUKA controller emulator as a program, for a dry run of the
 // gateway on the robot PC before the real controller talks to it (docs/gateway.md).
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <sstream>
@@ -43,10 +44,13 @@ int main(int argc, char** argv) {
     args.add_option("start", "X,Y,Z,A,B,C", "the TCP at the start, mm and degrees (base frame)", "500,0,800,0,90,0");
     args.add_option("seconds", "S", "run at most this long", "3600");
     args.add_option("timeout-cycles", "N", "consecutive missed replies before the RSI stop", "100");
+    // The arm's defaults are the KR 6 cell's (robot_gateway/rsi/kr6_cell.h), as vpf sim's kr6-rsi.
+    const gateway::CellParameters& cell = gateway::kKr6RsiSettle;
     args.add_option("servo-tau-ms", "MS", "the measured TCP (RIst) behind the set-point (RSol), first order; 0 = none",
-                    "12");
+                    std::to_string(static_cast<int>(std::lround(cell.servo_tau_s * 1e3))));
     args.add_option("correction-delay-cycles", "N",
-                    "cycles from a reply to its correction in RSol (KR C4 at 4 ms: 2; 0 or 1 = the next cycle)", "2");
+                    "cycles from a reply to its correction in RSol (KR C4 at 4 ms: 2; 0 or 1 = the next cycle)",
+                    std::to_string(cell.correction_delay_cycles));
     if (!args.parse(argc, argv)) return kExitOk;
     gateway::EmulatorConfig c;
     c.gateway_host = args.get("host");

@@ -146,10 +146,7 @@ void GatewayBackend::start_scoring() {
 bool GatewayBackend::settled(const CycleSnapshot& s) const {
   const EnvConfig& e = config_.env;
   return s.applied_command_id == command_id_ &&
-         ((s.distance_to_goal_m <= e.settle_distance_m && s.speed_m_s <= e.settle_speed_m_s &&
-           s.turn_to_goal_deg <= e.settle_turn_deg && s.measured_distance_to_goal_m <= e.settle_distance_m &&
-           s.measured_turn_to_goal_deg <= e.settle_turn_deg) ||
-          !s.has_target);
+         gateway::settled(s.move, {e.settle_speed_m_s, e.settle_distance_m, e.settle_turn_deg});
 }
 
 // The next observation must show the robot after the step: a frame grabbed after it settled.

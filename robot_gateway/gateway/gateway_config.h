@@ -49,11 +49,12 @@ struct EnvConfig {
   // settled on its goal, and the next observation is a frame grabbed after that;
   // "stream": a step ends after control_step_s, each action chains onto the previous goal
   // while the arm still moves, and frames are taken while moving.
+  // The defaults are the KR 6 cell's in settle mode (robot_gateway/rsi/kr6_cell.h).
   std::string motion = "settle";
-  double control_step_s = 0.032;      // stream: one step's duration (vpf sim's 32 ms)
-  double step_timeout_s = 2.0;        // an action not reached within this: the step ends anyway
-  double settle_speed_m_s = 0.002;    // an action counts as done once the TCP is this slow...
-  double settle_distance_m = 0.0005;  // ... and this close to its goal
+  double control_step_s = kKr6RsiSettle.control_step_s;      // stream: one step's duration (vpf sim's 32 ms)
+  double step_timeout_s = kKr6RsiSettle.step_timeout_s;      // an action not reached within this: the step ends anyway
+  double settle_speed_m_s = kKr6RsiSettle.settle_speed_m_s;  // an action counts as done once the TCP is this slow...
+  double settle_distance_m = kKr6RsiSettle.settle_distance_m;  // ... and this close to its goal
   // Episode step limit (truncated); 0: as vpf sim, 3 x the path's length / 15 mm (at least
   // waypoints + 10), and 1000 without a path.
   std::uint32_t max_steps = 0;
@@ -70,7 +71,7 @@ struct EnvConfig {
   // (limits.max_turn_deg_s, max_turn_accel_deg_s2, a_range_deg).
   std::string heading = "fixed";
   double max_turn_per_step_deg = 7.3339;
-  double settle_turn_deg = 0.1;   // a step counts as done once A is this close to its goal too
+  double settle_turn_deg = kKr6RsiSettle.settle_turn_deg;  // a step counts as done once A is this close to its goal too
   std::string robot = "kr6r900";  // advertised on vpf/env_info (a note, not a refusal: sim-to-real)
   // With a path, a reset first drives the TCP to the path's start (facing along it, or the
   // fixed view), as vpf sim starts its episodes there; false: episodes start where it stands.

@@ -198,14 +198,9 @@ void RsiServer::handle_datagram(const char* data, std::size_t size, std::int64_t
     s.energy_j += power_w * dt_s;
   }
   s.correction = correction;
-  s.speed_m_s = limiter_.velocity_m_s().norm();
-  s.distance_to_goal_m = limiter_.distance_to_goal_m();
+  s.move = limiter_.progress(frame_.actual);
   s.turn_rate_deg_s = limiter_.turn_rate_deg_s();
-  s.turn_to_goal_deg = limiter_.turn_to_goal_deg();
-  s.measured_distance_to_goal_m = limiter_.measured_distance_to_goal_m(frame_.actual);
-  s.measured_turn_to_goal_deg = limiter_.measured_turn_to_goal_deg(frame_.actual);
   s.applied_command_id = last_command_id_;
-  s.has_target = limiter_.has_target();
   s.shutting_down = shutdown_applied_;
   snapshots_.publish(s);
 }

@@ -41,15 +41,11 @@ struct CycleSnapshot {
   std::array<double, 6> axis_power_w{};  // |k I omega| when motor_power is configured
   double energy_j = 0;                   // accumulated since the gateway started
   bool has_axes = false, has_power = false;
-  Correction correction;  // what this cycle's reply asked for
-  double speed_m_s = 0;   // commanded TCP speed after this cycle
-  double distance_to_goal_m = 0;
+  Correction correction;       // what this cycle's reply asked for
+  MoveProgress move;           // the commanded and the measured TCP against the goal after this cycle
   double turn_rate_deg_s = 0;  // commanded A rate after this cycle
-  double turn_to_goal_deg = 0;
-  double measured_distance_to_goal_m = 0;  // of the measured TCP (RIst), which lags the commands
-  double measured_turn_to_goal_deg = 0;
   std::uint64_t applied_command_id = 0;
-  bool has_target = false, shutting_down = false;
+  bool shutting_down = false;
 };
 
 enum class DropReason : int { kMalformed = 0, kOversized, kDuplicateIpoc, kCount };

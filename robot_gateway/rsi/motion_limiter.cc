@@ -138,6 +138,21 @@ double MotionLimiter::measured_turn_to_goal_deg(const CartesianPose& actual) con
   return has_goal_ ? std::abs(std::remainder(goal_a_deg_ - actual.a_deg, 360.0)) : 0.0;
 }
 
+MoveProgress MotionLimiter::progress(const CartesianPose& actual) const {
+  return {velocity_m_s_.norm(),
+          distance_to_goal_m(),
+          turn_to_goal_deg(),
+          measured_distance_to_goal_m(actual),
+          measured_turn_to_goal_deg(actual),
+          has_target()};
+}
+
+bool settled(const MoveProgress& p, const SettleTolerances& t) {
+  if (!p.has_target) return true;
+  return p.distance_to_goal_m <= t.distance_m && p.speed_m_s <= t.speed_m_s && p.turn_to_goal_deg <= t.turn_deg &&
+         p.measured_distance_to_goal_m <= t.distance_m && p.measured_turn_to_goal_deg <= t.turn_deg;
+}
+
 // At rest on a goal for kRestCyclesBeforeResync cycles, every correction sent has reached the
 // controller's set-point (RSI delays them 2 cycles), so a set-point short of the commands is
 // corrections the controller dropped (late replies). Taking the set-point as the commanded
@@ -166,18 +181,25 @@ Correction MotionLimiter::step(const RobotFrame& frame, double now_s) {
     // and starting from RIst would lose that lag at every step.
     // Still on the way to the last goal (a step counts as settled within settle_distance, and
     // the policy answers at once): chain from that goal, or every step loses its last bit.
+    // Just come to rest, the last corrections are still on their way to RSol (RSI delays
+    // them): until they have arrived the commanded position is the one to start from.
     const CartesianPose& controller = frame.setpoint ? *frame.setpoint : frame.actual;
+    const bool resync = rest_cycles_ >= kRestCyclesBeforeResync;
     Eigen::Vector2d from_m = commanded_m_;
-    if (velocity_m_s_.isZero())
-      from_m = commanded_m_ = Eigen::Vector2d(controller.x_mm * 1e-3, controller.y_mm * 1e-3);
-    else if (has_goal_)
+    if (velocity_m_s_.isZero()) {
+      if (resync) commanded_m_ = Eigen::Vector2d(controller.x_mm * 1e-3, controller.y_mm * 1e-3);
+      from_m = commanded_m_;
+    } else if (has_goal_) {
       from_m = goal_m_;
+    }
     const Eigen::Vector2d goal = from_m + pending_m_;
     // The turn likewise; A stays continuous (the actual angle is taken modulo 360 to the
     // commanded one, so a controller reporting -179 after +181 is the same place).
     double from_a = commanded_a_deg_;
-    if (turn_rate_deg_s_ == 0)
+    if (turn_rate_deg_s_ == 0 && resync)
       from_a = commanded_a_deg_ += std::remainder(controller.a_deg - commanded_a_deg_, 360.0);
+    else if (turn_rate_deg_s_ == 0)
+      from_a = commanded_a_deg_;
     else if (has_goal_)
       from_a = goal_a_deg_;
     goal_a_deg_ = std::clamp(from_a + pending_a_deg_, limits_.a_min_deg, limits_.a_max_deg);

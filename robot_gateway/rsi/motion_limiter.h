@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 
+#include "robot_gateway/rsi/kr6_cell.h"
 #include "robot_gateway/rsi/rsi_message.h"
 
 namespace vpf::gateway {
@@ -25,16 +26,17 @@ struct WorkspaceBox {
   double z_min_mm = 0, z_max_mm = 2000;
 };
 
+// The defaults are the KR 6 cell's in settle mode (kr6_cell.h), as the shipped gateway.yaml.
 struct MotionLimits {
-  double max_speed_m_s = 0.25;  // default; at most 2 m/s (the paper's robot speed)
-  double max_accel_m_s2 = 2.0;
-  double cycle_s = 0.004;  // RSI IPO_FAST; 0.012 (IPO) is also valid
+  double max_speed_m_s = kKr6RsiSettle.max_speed_m_s;  // at most 2 m/s (the paper's robot speed)
+  double max_accel_m_s2 = kKr6RsiSettle.max_accel_m_s2;
+  double cycle_s = kKr6RsiSettle.rsi_cycle_s;  // RSI IPO_FAST; 0.012 (IPO) is also valid
   WorkspaceBox box;
   double watchdog_s = 0.5;  // no action for this long -> come to rest (> one step's travel)
   // The tool's turn about z (A). Rate and acceleration are safety defaults well below a
   // KR 6's wrist (A6 ~ 700 deg/s); the range is on A as commanded, continuous from the start.
-  double max_turn_deg_s = 90;
-  double max_turn_accel_deg_s2 = 720;
+  double max_turn_deg_s = kKr6RsiSettle.max_turn_deg_s;
+  double max_turn_accel_deg_s2 = kKr6RsiSettle.max_turn_accel_deg_s2;
   double a_min_deg = -360, a_max_deg = 360;
 };
 
@@ -42,6 +44,28 @@ struct MotionLimits {
 // [0.001, 0.1], box min < max on every axis, watchdog > 0, turn rate in (0, 720], turn
 // accel > 0, a_min < a_max within [-360, 360], all finite.
 void validate(const MotionLimits& limits);
+
+// Where a move stands after a cycle: the commanded TCP (speed, distance and turn to the goal)
+// and the measured one (RIst), which lags the commands by the servo and RSI's delay.
+struct MoveProgress {
+  double speed_m_s = 0;  // commanded
+  double distance_to_goal_m = 0;
+  double turn_to_goal_deg = 0;
+  double measured_distance_to_goal_m = 0;
+  double measured_turn_to_goal_deg = 0;
+  bool has_target = false;
+};
+
+// When a step counts as done in settle mode (kr6_cell.h), in the gateway as in the sim.
+struct SettleTolerances {
+  double speed_m_s = kKr6RsiSettle.settle_speed_m_s;
+  double distance_m = kKr6RsiSettle.settle_distance_m;
+  double turn_deg = kKr6RsiSettle.settle_turn_deg;
+};
+
+// Settled: no target any more (watchdog, shutdown), or the commands are there and slow and
+// the arm has arrived too (a frame grabbed before would show it still moving).
+bool settled(const MoveProgress& progress, const SettleTolerances& tolerances);
 
 class MotionLimiter {
  public:
@@ -76,6 +100,10 @@ class MotionLimiter {
   // step has settled when it is there, not when the commands are.
   double measured_distance_to_goal_m(const CartesianPose& actual) const;
   double measured_turn_to_goal_deg(const CartesianPose& actual) const;
+  MoveProgress progress(const CartesianPose& actual) const;
+  // The goal the last action resolved to (workbench or base frame, metres; A in degrees).
+  Eigen::Vector2d goal_m() const { return goal_m_; }
+  double goal_a_deg() const { return goal_a_deg_; }
   const MotionLimits& limits() const { return limits_; }
 
  private:
@@ -85,7 +113,7 @@ class MotionLimiter {
   double next_turn_rate(double now_s) const;
   void take_back_dropped_corrections(const RobotFrame& frame);
   static constexpr int kRestCyclesBeforeResync = 5;  // > RSI's 2-cycle correction delay
-  int rest_cycles_ = 0;
+  int rest_cycles_ = kRestCyclesBeforeResync;        // nothing in flight yet
 
   MotionLimits limits_;
   Eigen::Vector2d velocity_m_s_ = Eigen::Vector2d::Zero();

@@ -62,16 +62,9 @@ double percentile(std::vector<double>& v, double q) {
 }  // namespace
 
 RsiEmulator::RsiEmulator(EmulatorConfig config)
-    : config_(std::move(config)), tcp_(config_.start_tcp), setpoint_(config_.start_tcp) {
-  if (!(config_.servo_tau_s >= 0 && config_.servo_tau_s <= 0.5))
-    throw std::invalid_argument("EmulatorConfig: servo_tau_s in [0, 0.5]");
-  if (config_.correction_delay_cycles < 0 || config_.correction_delay_cycles > 50)
-    throw std::invalid_argument("EmulatorConfig: correction_delay_cycles in [0, 50]");
-  // Fixed per run, and the cycle loop must not allocate: the lag's fraction per cycle, the
-  // delay in effect, and room for every correction in flight.
-  lag_ = config_.servo_tau_s > 0 ? 1.0 - std::exp(-config_.cycle_s / config_.servo_tau_s) : 1.0;
-  delay_cycles_ = static_cast<std::uint64_t>(std::max(1, config_.correction_delay_cycles));
-  pending_.reserve(delay_cycles_ + 1);
+    : config_(std::move(config)),
+      arm_(ArmParams{config_.cycle_s, config_.servo_tau_s, config_.correction_delay_cycles}) {
+  arm_.reset(config_.start_tcp);
   if (!(config_.cycle_s >= 0.001 && config_.cycle_s <= 0.1))
     throw std::invalid_argument("EmulatorConfig: cycle_s in [0.001, 0.1]");
   if (config_.timeout_cycles < 1) throw std::invalid_argument("EmulatorConfig: timeout_cycles >= 1");
@@ -80,26 +73,6 @@ RsiEmulator::RsiEmulator(EmulatorConfig config)
 
 RsiEmulator::~RsiEmulator() {
   if (socket_ >= 0) close(socket_);
-}
-
-void RsiEmulator::advance_arm(std::uint64_t cycle) {
-  std::erase_if(pending_, [&](const PendingCorrection& p) {
-    if (p.due_cycle > cycle) return false;
-    setpoint_.x_mm += p.correction.x_mm;
-    setpoint_.y_mm += p.correction.y_mm;
-    setpoint_.z_mm += p.correction.z_mm;
-    setpoint_.a_deg += p.correction.a_deg;
-    setpoint_.b_deg += p.correction.b_deg;
-    setpoint_.c_deg += p.correction.c_deg;
-    return true;
-  });
-  auto follow = [this](double& measured, double set) { measured += (set - measured) * lag_; };
-  follow(tcp_.x_mm, setpoint_.x_mm);
-  follow(tcp_.y_mm, setpoint_.y_mm);
-  follow(tcp_.z_mm, setpoint_.z_mm);
-  follow(tcp_.a_deg, setpoint_.a_deg);
-  follow(tcp_.b_deg, setpoint_.b_deg);
-  follow(tcp_.c_deg, setpoint_.c_deg);
 }
 
 EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
@@ -144,10 +117,10 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
   for (std::uint64_t k = 0; k < cycles && !stop_requested_; ++k) {
     const std::int64_t deadline = t0 + static_cast<std::int64_t>(k) * cycle_ns;
     sleep_until(deadline);
-    advance_arm(k);
+    arm_.advance();
     frame.ipoc = config_.ipoc_start + k * ipoc_step;
-    frame.actual = tcp_;
-    frame.setpoint = setpoint_;
+    frame.actual = arm_.measured();
+    frame.setpoint = arm_.setpoint();
     frame.delay = static_cast<int>(std::min<std::uint64_t>(stats.late, 1'000'000));
     format_robot_datagram(frame, datagram);
     if (config_.fuzz && k % static_cast<std::uint64_t>(config_.fuzz_every) == 0) {
@@ -175,7 +148,7 @@ EmulatorStats RsiEmulator::run(std::uint64_t cycles) {
         const Correction& c = reply.correction;
         stats.max_abs_correction_mm =
             std::max({stats.max_abs_correction_mm, std::abs(c.x_mm), std::abs(c.y_mm), std::abs(c.z_mm)});
-        pending_.push_back({k + delay_cycles_, c});
+        arm_.correct(c);
       } else if (reply.ipoc >= config_.ipoc_start && reply.ipoc < frame.ipoc &&
                  (reply.ipoc - config_.ipoc_start) % ipoc_step == 0) {
         ++stats.stale_replies;

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "robot_gateway/rsi/arm_model.h"
+#include "robot_gateway/rsi/kr6_cell.h"
 #include "robot_gateway/rsi/rsi_message.h"
 
 namespace vpf::gateway {
@@ -35,8 +37,9 @@ struct EmulatorConfig {
   // emulator's own timing trustworthy under load (0: normal scheduling). Needs CAP_SYS_NICE;
   // without it the emulator runs anyway and says so in EmulatorStats::scheduling_warning.
   int realtime_priority = 0;
-  double servo_tau_s = 0.012;       // RIst behind RSol, first order; 0 = none (kr6-rsi: 12 ms)
-  int correction_delay_cycles = 2;  // reply of cycle k -> RSol in cycle k + this (>= 1 in effect)
+  // The arm (arm_model.h); the defaults are the KR 6 cell's (kr6_cell.h).
+  double servo_tau_s = kKr6RsiSettle.servo_tau_s;                       // RIst behind RSol; 0 = none
+  int correction_delay_cycles = kKr6RsiSettle.correction_delay_cycles;  // reply of k -> RSol in k + this
 };
 
 struct EmulatorStats {
@@ -64,22 +67,13 @@ class RsiEmulator {
   // Throws std::runtime_error when the socket cannot be set up.
   EmulatorStats run(std::uint64_t cycles);
 
-  void stop() { stop_requested_ = true; }                      // thread-safe; ends run() within a cycle
-  const CartesianPose& tcp() const { return tcp_; }            // the measured TCP (RIst) after run()
-  const CartesianPose& setpoint() const { return setpoint_; }  // RSol after run()
+  void stop() { stop_requested_ = true; }                            // thread-safe; ends run() within a cycle
+  const CartesianPose& tcp() const { return arm_.measured(); }       // the measured TCP (RIst) after run()
+  const CartesianPose& setpoint() const { return arm_.setpoint(); }  // RSol after run()
 
  private:
-  struct PendingCorrection {
-    std::uint64_t due_cycle;
-    Correction correction;
-  };
-  void advance_arm(std::uint64_t cycle);  // due corrections into RSol, then RIst toward it
-
   EmulatorConfig config_;
-  CartesianPose tcp_, setpoint_;
-  std::vector<PendingCorrection> pending_;
-  double lag_ = 1.0;                // fraction of RSol - RIst that RIst closes per cycle
-  std::uint64_t delay_cycles_ = 1;  // a reply of cycle k reaches RSol in k + this
+  ArmModel arm_;
   int socket_ = -1;
   std::atomic<bool> stop_requested_{false};
 };

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <set>
+#include <stdexcept>
 
 #include "pipeline/errors.h"
 
@@ -12,6 +13,19 @@ namespace vpf::sim {
 namespace {
 
 const char* kOption = "option '--realism'";
+const char* kMotionKey = "motion";  // the one key that takes a word
+
+gateway::MotionMode parse_motion(const std::string& text) {
+  try {
+    return gateway::parse_motion_mode(text);
+  } catch (const std::invalid_argument&) {
+    throw UsageError(std::string(kOption) + ": key 'motion' must be settle or stream, got '" + text + "'");
+  }
+}
+
+std::string motion_text(const RealismProfile& profile) {
+  return std::string(gateway::motion_mode_name(profile.motion));
+}
 
 std::string number_text(double value) {
   char text[32];
@@ -40,8 +54,8 @@ const RealismPreset& preset_named(const std::string& name) {
 const RealismParameter& parameter_named(const std::string& key) {
   for (const auto& p : realism_parameters())
     if (key == p.key) return p;
-  std::string keys;
-  for (const auto& p : realism_parameters()) keys += std::string(keys.empty() ? "" : ", ") + p.key;
+  std::string keys = kMotionKey;
+  for (const auto& p : realism_parameters()) keys += std::string(", ") + p.key;
   throw UsageError(std::string(kOption) + ": unknown key '" + key + "'; keys: " + keys);
 }
 
@@ -61,6 +75,11 @@ void apply_override(RealismProfile& profile, const std::string& item, std::set<s
   if (eq == std::string::npos)
     throw UsageError(std::string(kOption) + ": expected KEY=VALUE after the profile name, got '" + item + "'");
   const std::string key = item.substr(0, eq);
+  if (key == kMotionKey) {
+    if (!seen.insert(key).second) throw UsageError(std::string(kOption) + ": key '" + key + "' given twice");
+    profile.motion = parse_motion(item.substr(eq + 1));
+    return;
+  }
   const RealismParameter& p = parameter_named(key);
   if (!seen.insert(key).second) throw UsageError(std::string(kOption) + ": key '" + key + "' given twice");
   profile.*p.field = parse_value(p, item.substr(eq + 1));
@@ -75,9 +94,10 @@ std::string source_of(const RealismPreset& preset, const char* key) {
 }  // namespace
 
 bool RealismProfile::is_ideal() const {
-  return max_speed_m_s == 0 && max_accel_m_s2 == 0 && servo_tau_s == 0 && delay_s == 0 && exposure_s == 0 &&
-         mount_x_m == 0 && mount_y_m == 0 && mount_yaw_rad == 0 && mount_jitter_m == 0 && mount_jitter_rad == 0 &&
-         light_drift == 0 && light_jitter == 0;
+  return motion == gateway::MotionMode::kSettle && max_speed_m_s == 0 && max_accel_m_s2 == 0 && max_turn_deg_s == 0 &&
+         max_turn_accel_deg_s2 == 0 && servo_tau_s == 0 && correction_delay_cycles == 0 && delay_s == 0 &&
+         exposure_s == 0 && mount_x_m == 0 && mount_y_m == 0 && mount_yaw_rad == 0 && mount_jitter_m == 0 &&
+         mount_jitter_rad == 0 && light_drift == 0 && light_jitter == 0;
 }
 
 RealismProfile parse_realism(const std::string& text) {
@@ -103,17 +123,26 @@ std::string realism_help_text() {
       "the kinematic robot model stays --robot's (the KR6 reaches only 1.0 x 0.44 m of the bench).\n\n"
       "parameters (key, range, meaning):\n";
   char line[512];
+  std::snprintf(line, sizeof line, "  %-23s %-29s %s\n", kMotionKey, "settle | stream",
+                "settle: each step waits until the arm has arrived, the image shows it at rest (vpf gateway's "
+                "default); stream: an action every control step, the image taken while moving");
+  out += line;
   for (const auto& p : realism_parameters()) {
-    std::snprintf(line, sizeof line, "  %-17s %-29s %s\n", p.key, range_text(p).c_str(), p.meaning);
+    std::snprintf(line, sizeof line, "  %-23s %-29s %s\n", p.key, range_text(p).c_str(), p.meaning);
     out += line;
   }
   for (const auto& preset : realism_presets()) {
     out += "\nprofile " + preset.profile.name + ": " + preset.summary + "\n";
     const bool one_source = preset.sources.size() == 1 && std::string(preset.sources[0].key) == "*";
     if (one_source) out += std::string("  source of every value: ") + preset.sources[0].source + "\n";
+    std::snprintf(line, sizeof line, "  %-23s = %-14s %s", kMotionKey, motion_text(preset.profile).c_str(),
+                  one_source ? "" : source_of(preset, kMotionKey).c_str());
+    std::string motion_line = line;
+    motion_line.erase(motion_line.find_last_not_of(' ') + 1);
+    out += motion_line + "\n";
     for (const auto& p : realism_parameters()) {
       const std::string value = number_text(preset.profile.*p.field) + " " + p.unit;
-      std::snprintf(line, sizeof line, "  %-17s = %-14s %s", p.key, value.c_str(),
+      std::snprintf(line, sizeof line, "  %-23s = %-14s %s", p.key, value.c_str(),
                     one_source ? "" : source_of(preset, p.key).c_str());
       std::string text = line;
       text.erase(text.find_last_not_of(' ') + 1);
@@ -125,7 +154,7 @@ std::string realism_help_text() {
 
 std::string describe(const RealismProfile& profile) {
   if (profile.is_ideal()) return "realism " + profile.name + " (exact servo, image at rest, no delay, exact mount)";
-  std::string out = "realism " + profile.name + ":";
+  std::string out = "realism " + profile.name + ": motion=" + motion_text(profile);
   for (const auto& p : realism_parameters()) out += std::string(" ") + p.key + "=" + number_text(profile.*p.field);
   return out;
 }

@@ -1,13 +1,14 @@
 #pragma once
 // Realism profiles: how far the simulated cell departs from an ideal one. A profile sets the
-// servo dynamics, the image-to-motion delay, the camera exposure (motion blur), the camera
-// mount error, the sensor noise and the lighting drift. It never changes the kinematic robot
+// motion mode and the arm's dynamics (the gateway's, cell_motion.h), the image-to-motion delay, the camera exposure
+// (motion blur), the camera mount error, the sensor noise and the lighting drift. It never changes the kinematic robot
 // model: that is --robot's (the KR 6 R900 reaches only 1.0 x 0.44 m of the bench).
 //
 // Contract:
 // - `ideal` (the default) leaves every effect off; SimWorld then runs exactly as it did before
 //   profiles existed (bit-identical images and outcomes). is_ideal() says whether a profile,
 //   after overrides, is in that state (noise_sd aside: the plain camera has noise too).
+// - `motion` is the one key that takes a word (settle | stream); every other key a number.
 // - parse_realism("NAME[:key=value,...]") returns the named profile with the overrides applied,
 //   or throws one UsageError naming --realism, the key and its allowed range.
 // - Every parameter has a unit in its key, a documented range and, per profile, a source
@@ -16,18 +17,37 @@
 #include <string>
 #include <vector>
 
+#include "robot_gateway/rsi/kr6_cell.h"
+
 namespace vpf::sim {
 
 struct RealismProfile {
   std::string name = "ideal";
-  // Servo (sim_publisher/env/servo_model.h): the set-point moves toward the goal every
-  // RSI cycle within a speed and an acceleration limit; the measured TCP lags it.
-  double rsi_cycle_s = 0.004;  // set-point update period
-  double max_speed_m_s = 0;    // set-point speed limit; 0 = unlimited
-  double max_accel_m_s2 = 0;   // set-point acceleration limit; 0 = unlimited
-  double servo_tau_s = 0;      // first-order lag of the measured TCP; 0 = none
-  // Image timing: the image shows the TCP delay_s before the step's motion begins (middle of
-  // the exposure), blurred over exposure_s with blur_samples renders.
+  // How a step moves the arm, as `vpf gateway`'s env.motion (robot_gateway/rsi/kr6_cell.h):
+  // settle waits until the arm has arrived and shows it at rest; stream chains every action
+  // onto the goal each control step and shows the arm moving.
+  gateway::MotionMode motion = gateway::MotionMode::kSettle;
+  // The arm (sim_publisher/env/cell_motion.h, the gateway's own motion limiter and arm
+  // model): every RSI cycle the commanded TCP moves toward the goal within a speed, an
+  // acceleration and a turn limit; a correction reaches the set-point correction_delay_cycles
+  // later and the measured TCP lags the set-point by a first-order servo_tau_s.
+  double rsi_cycle_s = 0.004;          // correction cycle
+  double max_speed_m_s = 0;            // 0 = the most the gateway allows (2 m/s)
+  double max_accel_m_s2 = 0;           // 0 = none
+  double max_turn_deg_s = 0;           // 0 = the most the gateway allows (720 deg/s)
+  double max_turn_accel_deg_s2 = 0;    // 0 = none
+  double servo_tau_s = 0;              // 0 = none
+  double correction_delay_cycles = 0;  // an integer (kept as double for the shared table)
+  // settle: a step is done once the commanded TCP is this slow and commands and measured
+  // TCP this close to the goal (or after step_timeout_s).
+  double settle_speed_m_s = gateway::kKr6RsiSettle.settle_speed_m_s;
+  double settle_distance_m = gateway::kKr6RsiSettle.settle_distance_m;
+  double settle_turn_deg = gateway::kKr6RsiSettle.settle_turn_deg;
+  double step_timeout_s = gateway::kKr6RsiSettle.step_timeout_s;
+  // Image timing: the action answers an image delay_s old (camera transfer + inference).
+  // stream: the image shows the TCP delay_s before the step's motion begins (middle of the
+  // exposure); settle: it shows the arm at rest, and the step lasts delay_s longer.
+  // Blurred over exposure_s with blur_samples renders.
   double delay_s = 0;
   double exposure_s = 0;
   double blur_samples = 1;  // an integer, kept as double for the shared parameter table

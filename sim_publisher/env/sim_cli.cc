@@ -129,8 +129,9 @@ void add_sim_options(CliArgs& a, SimOptionScope scope) {
   a.add_option("workbench-scale", "PX/M", "scale of --workbench-image", "1000");
   a.add_option("workbench-origin", "COL,ROW", "pixel of the workbench centre in --workbench-image", "0,0");
   a.add_option("realism", "NAME[:KEY=V,...]",
-               "cell realism: ideal | kr6-rsi | harsh, optional overrides e.g. kr6-rsi:delay_s=0.02; sets servo lag, "
-               "image delay, blur, camera mount, noise, lighting, not the robot model (--robot); 'help' lists all",
+               "cell realism: ideal | kr6-rsi (the gateway, settle) | kr6-rsi-stream | harsh, optional overrides e.g. "
+               "kr6-rsi:delay_s=0.02; sets motion mode, arm dynamics, image delay, blur, camera mount, noise, "
+               "lighting, not the robot model (--robot); 'help' lists all",
                d.realism.name);
   a.add_switch("quiet", "no progress lines");
   if (!publishing) return;

@@ -21,7 +21,9 @@ Conventions sim_conventions(const SimConfig& c) {
   conventions.heading = heading_name(c.heading);
   conventions.camera_footprint_m = c.camera.footprint_m;
   conventions.image_width_px = conventions.image_height_px = static_cast<uint32_t>(c.camera.resolution_px);
-  conventions.control_step_s = c.control_step_s;
+  // A realistic settle step lasts until the arm has arrived (0, as vpf gateway's settle says).
+  const bool settles = !c.realism.is_ideal() && c.realism.motion == gateway::MotionMode::kSettle;
+  conventions.control_step_s = settles ? 0 : c.control_step_s;
   conventions.max_turn_per_step_rad = c.max_turn_rad_s * c.control_step_s;
   conventions.robot = c.robot;
   return conventions;

@@ -11,7 +11,7 @@
 #include "sim_publisher/camera/workbench.h"
 #include "sim_publisher/camera/workbench_randomisation.h"
 #include "sim_publisher/env/blur_camera.h"
-#include "sim_publisher/env/servo_model.h"
+#include "sim_publisher/env/cell_motion.h"
 #include "sim_publisher/robot/kinematics.h"
 #include "task/path/builtin_paths.h"
 #include "task/path/generated_paths.h"
@@ -212,9 +212,13 @@ bool SimWorld::expert_done() const {
 
 double SimWorld::tcp_height_m() const { return placement_.tool_height_m; }
 
-double SimWorld::step_start_s() const { return static_cast<double>(tracker_.steps()) * config_.control_step_s; }
+double SimWorld::step_start_s() const {
+  if (realistic_ && cell_) return cell_->time_s();
+  return static_cast<double>(tracker_.steps()) * config_.control_step_s;
+}
 
 int64_t SimWorld::sim_time_ns() const {
+  if (realistic_ && cell_) return std::llround(cell_->time_s() * 1e9);
   return static_cast<int64_t>(tracker_.steps()) * std::llround(config_.control_step_s * 1e9);
 }
 

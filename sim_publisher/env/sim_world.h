@@ -8,13 +8,15 @@
 // reward (Eq. 9), the distance to the path (Eq. 10) and whether the episode ended.
 //
 // Realism (config.realism, realism.h; `ideal` = all of this off, the code path of before):
-// an action's step is added to the goal (chained from the previous goal); the set-point
-// moves toward it every RSI cycle within speed and acceleration limits and the measured
-// TCP lags it (servo_model.h), so the TCP is generally still moving when a step ends.
-// observe() then shows the TCP where it was delay_s before the next step's motion begins,
-// blurred over the exposure, through a camera mount that is off by a fixed (and per-episode
-// jittered) offset and rotation, under drifting light. Reward and distance stay the TCP's;
-// expert labels are the step from the goal to the next waypoint.
+// an action's step is added to the goal (chained from the previous goal) and the gateway's
+// motion limiter and arm model move the TCP toward it every RSI cycle (cell_motion.h).
+// settle: the step lasts until commands and arm have arrived, and observe() shows the arm
+// at rest; stream: the step lasts one control step, the TCP is generally still moving when
+// it ends, and observe() shows it where it was delay_s before the next step's motion begins.
+// Images are blurred over the exposure, through a camera mount that is off by a fixed (and
+// per-episode jittered) offset and rotation, under drifting light. Reward and distance stay
+// the TCP's; expert labels are the step from the goal to the next waypoint. The sim's clock
+// then runs with the cycles (a settle step takes as long as the arm needs).
 
 #include <cstdint>
 #include <memory>
@@ -37,7 +39,7 @@
 namespace vpf::sim {
 
 class BlurCamera;
-class ServoModel;
+class CellMotion;
 class TcpCamera;
 struct WorkbenchTexture;
 
@@ -105,6 +107,9 @@ class SimWorld {
   task::StepOutcome apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad);
   void observe_realistic(const PlanarPose& shift, uint8_t* rgb_out);
   int servo_cycles() const;
+  bool settle_mode() const;
+  double run_cell_cycle();
+  double move_bullet_to_cell();
 
   SimConfig config_;
   RobotModel model_;
@@ -123,7 +128,8 @@ class SimWorld {
   task::EpisodeTracker tracker_;
   // Realism state (unused when ideal).
   bool realistic_ = false;
-  std::unique_ptr<ServoModel> servo_;
+  std::unique_ptr<CellMotion> cell_;
+  int cycles_since_bullet_ = 0;
   std::unique_ptr<BlurCamera> blur_camera_;
   JointVector q_goal_;  // IK of the goal: the reach check and the seed for the next goal
   PoseHistory history_;

@@ -1,11 +1,11 @@
 // SimWorld under a realism profile other than `ideal` (see sim_world.h and realism.h): the
-// goal / set-point / measured-TCP servo, the delayed and blurred image, the camera mount
-// and the lighting of the episode.
+// gateway's motion (cell_motion.h) in settle or stream mode, the delayed and blurred image,
+// the camera mount and the lighting of the episode.
 #include <algorithm>
 #include <cmath>
 
 #include "sim_publisher/env/blur_camera.h"
-#include "sim_publisher/env/servo_model.h"
+#include "sim_publisher/env/cell_motion.h"
 #include "sim_publisher/env/sim_world.h"
 #include "sim_publisher/robot/kinematics.h"
 
@@ -15,13 +15,13 @@ int SimWorld::servo_cycles() const {
   return std::max(1, static_cast<int>(std::lround(config_.control_step_s / config_.realism.rsi_cycle_s)));
 }
 
+bool SimWorld::settle_mode() const { return config_.realism.motion == gateway::MotionMode::kSettle; }
+
 void SimWorld::begin_realism(uint64_t seed) {
   const RealismProfile& r = config_.realism;
-  if (!servo_) {
-    servo_ = std::make_unique<ServoModel>(ServoParams{config_.control_step_s / servo_cycles(), r.max_speed_m_s,
-                                                      r.max_accel_m_s2, config_.max_turn_rad_s, r.servo_tau_s});
-  }
-  servo_->reset(commanded_tcp_);
+  if (!cell_) cell_ = std::make_unique<CellMotion>(cell_motion_params(r));
+  cell_->reset(commanded_tcp_);
+  cycles_since_bullet_ = 0;
   q_goal_ = q_command_;
   // Long enough for the oldest pose an image can show, with a step to spare.
   history_ = PoseHistory(r.delay_s + r.exposure_s + 2 * config_.control_step_s);
@@ -34,41 +34,68 @@ void SimWorld::begin_realism(uint64_t seed) {
   lighting_ = draw_lighting(r, config_.camera.brightness_gain, rng);
 }
 
+// One RSI cycle of the cell; every control step's worth of cycles Bullet follows. Returns
+// the energy of the joints Bullet moved (0 when it did not).
+double SimWorld::run_cell_cycle() {
+  cell_->cycle();
+  history_.push(cell_->time_s(), cell_->measured());
+  return ++cycles_since_bullet_ >= servo_cycles() ? move_bullet_to_cell() : 0.0;
+}
+
+// Bullet takes the joints to where the arm put the TCP since it last did (one IK).
+double SimWorld::move_bullet_to_cell() {
+  if (cycles_since_bullet_ == 0) return 0;
+  const double moved_s = cycles_since_bullet_ * cell_->cycle_s();
+  cycles_since_bullet_ = 0;
+  const PlanarPose tcp = cell_->measured();
+  const IkResult ik = solve_tool_down(model_, placement_, tcp.x_m, tcp.y_m, tcp.yaw_rad, q_command_);
+  if (ik.converged) q_command_ = ik.q;
+  bullet_->step(q_command_);
+  read_joints(tcp.yaw_rad);
+  return axes_.power_w.sum() * moved_s;
+}
+
 task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
-  // The step is added to the goal, chained from the previous goal as the robot gateway does
-  // while the TCP still moves. An unreachable goal is not taken (the TCP stops short).
+  const RealismProfile& r = config_.realism;
+  const double start_s = cell_->time_s();
+  double energy_j = 0;
+  // settle: the action answers an image taken at rest delay_s ago (camera, inference); the
+  // arm holds its goal meanwhile.
+  const int latency_cycles = settle_mode() ? static_cast<int>(std::lround(r.delay_s / cell_->cycle_s())) : 0;
+  for (int k = 0; k < latency_cycles; ++k) energy_j += run_cell_cycle();
+  // The step is added to the goal, chained from the previous goal as the gateway does while
+  // the TCP still moves. An unreachable goal is not taken (the TCP stops short).
   const Eigen::Vector2d step_workbench =
       camera_frame ? task::camera_to_workbench(step_m, commanded_tcp_.yaw_rad) : step_m;
   const PlanarPose wanted = advance(commanded_tcp_, step_workbench, dyaw_rad, config_.heading, motion_limits(config_));
   const IkResult goal_ik = solve_tool_down(model_, placement_, wanted.x_m, wanted.y_m, wanted.yaw_rad, q_goal_);
   if (goal_ik.converged) {
-    commanded_tcp_ = wanted;
+    cell_->command(wanted.position_m() - commanded_tcp_.position_m(), wanted.yaw_rad - commanded_tcp_.yaw_rad);
     q_goal_ = goal_ik.q;
   }
-  // The RSI cycles of this control step; the history keeps every cycle's measured pose.
-  const int cycles = servo_cycles();
-  const double t0_s = step_start_s();
-  const double cycle_s = config_.control_step_s / cycles;
-  for (int k = 1; k <= cycles; ++k) {
-    servo_->cycle(commanded_tcp_);
-    if (k < cycles) history_.push(t0_s + k * cycle_s, servo_->measured());
+  if (settle_mode()) {
+    // As the gateway: the step ends once commands and arm have arrived, or at the timeout.
+    const int max_cycles = static_cast<int>(std::ceil(r.step_timeout_s / cell_->cycle_s()));
+    // (The first cycle resolves the action into a goal: settled() before it is the last step's.)
+    for (int k = 1; k <= max_cycles; ++k) {
+      energy_j += run_cell_cycle();
+      if (cell_->settled()) break;
+    }
+  } else {
+    for (int k = 1; k <= servo_cycles(); ++k) energy_j += run_cell_cycle();
   }
-  // Bullet takes the joints to where the lagging servo put the TCP (one IK per step).
-  const PlanarPose& servo_tcp = servo_->measured();
-  const IkResult ik = solve_tool_down(model_, placement_, servo_tcp.x_m, servo_tcp.y_m, servo_tcp.yaw_rad, q_command_);
-  if (ik.converged) q_command_ = ik.q;
-  bullet_->step(q_command_);
-  read_joints(servo_tcp.yaw_rad);
-  history_.push(t0_s + config_.control_step_s, measured_tcp_);
+  energy_j += move_bullet_to_cell();
+  if (goal_ik.converged) commanded_tcp_ = cell_->goal();  // as the limiter resolved it (A range)
   if (next_waypoint_ < path_.waypoints_m.size()) ++next_waypoint_;
-  return tracker_.on_step(measured_tcp_.position_m(), config_.control_step_s,
-                          axes_.power_w.sum() * config_.control_step_s);
+  return tracker_.on_step(measured_tcp_.position_m(), cell_->time_s() - start_s, energy_j);
 }
 
 void SimWorld::observe_realistic(const PlanarPose& shift, uint8_t* rgb_out) {
   const RealismProfile& r = config_.realism;
-  // The middle of the exposure, delay_s before the next step's motion begins.
-  const double t_mid_s = step_start_s() - r.delay_s;
+  // stream: the middle of the exposure, delay_s before the next step's motion begins;
+  // settle: the exposure ends as the arm has settled (the next action comes delay_s later).
+  const double now_s = cell_->time_s();
+  const double t_mid_s = settle_mode() ? now_s - r.exposure_s / 2 : now_s - r.delay_s;
   auto camera_at = [&](double t_s) {
     PlanarPose tcp = history_.at(t_s);
     tcp.x_m += shift.x_m;

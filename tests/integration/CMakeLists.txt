@@ -36,7 +36,7 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
   # Hard real-time measurements run alone, and so do the gateway's motion cases: they check
   # where 4 ms RSI cycles took the TCP, and beside a training test on a 2-core machine (ctest
   # -j2 in CI) replies came late enough to miss millimetres and degrees.
-  if(test_name MATCHES "timing|^gateway_motion_test$")
+  if(test_name MATCHES "timing|^gateway_(motion|parity)_test$")
     set(serial TRUE)
   endif()
   # ctest runs every test case as its own process; cases of one file share its DDS domains
@@ -51,7 +51,7 @@ foreach(test_source ${VPF_INTEGRATION_TESTS})
     set(label cpu_dependent)
   endif()
   set(lock vpf_it_${test_name})
-  if(test_name MATCHES "^(gateway_motion|dds_security|install|eval_cli|eval_robot_loop|hosts_.*)_test$")
+  if(test_name MATCHES "^(gateway_motion|gateway_parity|dds_security|install|eval_cli|eval_robot_loop|hosts_.*)_test$")
     set(lock vpf_rsi_cell)
   endif()
   # ctest's own timeout (scripts/test.sh: 300 s) unless a file's cases need more on a slow or

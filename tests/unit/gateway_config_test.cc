@@ -1,5 +1,8 @@
 // gateway.yaml: the shipped example loads with the documented defaults; every kind of
 // mistake is one InputError naming the file, the line and the key.
+#include <string>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 #include "pipeline/errors.h"
@@ -36,6 +39,30 @@ TEST(GatewayConfig, ShippedExampleLoadsWithTheDocumentedDefaults) {
   EXPECT_DOUBLE_EQ(c.camera.footprint_mm, 96) << "vpf sim's --camera-footprint";
   EXPECT_DOUBLE_EQ(c.camera.frame_timeout_s, 1.0);
   EXPECT_EQ(c.env.robot, "kr6r900");
+}
+
+// The shipped configs are rows of the one cell table (robot_gateway/rsi/kr6_cell.h) that
+// `vpf sim --realism kr6-rsi | kr6-rsi-stream` simulates: the two cannot drift apart.
+void expect_cell(const GatewayConfig& c, const CellParameters& cell, const std::string& file) {
+  EXPECT_EQ(c.env.motion, std::string(motion_mode_name(cell.motion))) << file;
+  EXPECT_DOUBLE_EQ(c.limits.cycle_s, cell.rsi_cycle_s) << file;
+  EXPECT_DOUBLE_EQ(c.limits.max_speed_m_s, cell.max_speed_m_s) << file;
+  EXPECT_DOUBLE_EQ(c.limits.max_accel_m_s2, cell.max_accel_m_s2) << file;
+  EXPECT_DOUBLE_EQ(c.limits.max_turn_deg_s, cell.max_turn_deg_s) << file;
+  EXPECT_DOUBLE_EQ(c.limits.max_turn_accel_deg_s2, cell.max_turn_accel_deg_s2) << file;
+  EXPECT_DOUBLE_EQ(c.env.settle_speed_m_s, cell.settle_speed_m_s) << file;
+  EXPECT_DOUBLE_EQ(c.env.settle_distance_m, cell.settle_distance_m) << file;
+  EXPECT_DOUBLE_EQ(c.env.settle_turn_deg, cell.settle_turn_deg) << file;
+  EXPECT_DOUBLE_EQ(c.env.step_timeout_s, cell.step_timeout_s) << file;
+  EXPECT_DOUBLE_EQ(c.env.control_step_s, cell.control_step_s) << file;
+}
+
+TEST(GatewayConfig, TheShippedConfigsAndTheDefaultsAreTheKr6CellTable) {
+  expect_cell(GatewayConfig{}, kKr6RsiSettle, "the defaults");
+  for (const auto& [file, cell] : {std::pair{"gateway.yaml", kKr6RsiSettle}, {"gateway_stream.yaml", kKr6RsiStream}}) {
+    const std::string path = std::string(VPF_SOURCE_DIR) + "/robot_gateway/config/" + file;
+    expect_cell(load_gateway_config(path), cell, file);
+  }
 }
 
 TEST(GatewayConfig, ACameraOverDdsWithItsFootprintAndTimeout) {

@@ -2,6 +2,9 @@
 // kind of bad input; the option itself through vpf sim's flags.
 #include "sim_publisher/env/realism.h"
 
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "pipeline/cli_args.h"
@@ -30,13 +33,53 @@ TEST(Realism, IdealIsTheDefaultAndIdeal) {
   EXPECT_FALSE(parse_realism("harsh").is_ideal());
 }
 
-TEST(Realism, Kr6RsiValues) {
-  const RealismProfile p = parse_realism("kr6-rsi");
-  EXPECT_EQ(p.name, "kr6-rsi");
-  EXPECT_DOUBLE_EQ(p.rsi_cycle_s, 0.004);
-  EXPECT_DOUBLE_EQ(p.max_speed_m_s, 2.0);
-  EXPECT_DOUBLE_EQ(p.delay_s, 0.030);
-  EXPECT_DOUBLE_EQ(p.servo_tau_s, 0.012);
+// Both KR 6 profiles come from the one cell table the gateway's defaults come from.
+void expect_cell(const RealismProfile& p, const gateway::CellParameters& c) {
+  EXPECT_EQ(p.motion, c.motion) << p.name;
+  EXPECT_DOUBLE_EQ(p.rsi_cycle_s, c.rsi_cycle_s) << p.name;
+  EXPECT_DOUBLE_EQ(p.max_speed_m_s, c.max_speed_m_s) << p.name;
+  EXPECT_DOUBLE_EQ(p.max_accel_m_s2, c.max_accel_m_s2) << p.name;
+  EXPECT_DOUBLE_EQ(p.max_turn_deg_s, c.max_turn_deg_s) << p.name;
+  EXPECT_DOUBLE_EQ(p.max_turn_accel_deg_s2, c.max_turn_accel_deg_s2) << p.name;
+  EXPECT_DOUBLE_EQ(p.servo_tau_s, c.servo_tau_s) << p.name;
+  EXPECT_DOUBLE_EQ(p.correction_delay_cycles, c.correction_delay_cycles) << p.name;
+  EXPECT_DOUBLE_EQ(p.settle_speed_m_s, c.settle_speed_m_s) << p.name;
+  EXPECT_DOUBLE_EQ(p.settle_distance_m, c.settle_distance_m) << p.name;
+  EXPECT_DOUBLE_EQ(p.settle_turn_deg, c.settle_turn_deg) << p.name;
+  EXPECT_DOUBLE_EQ(p.step_timeout_s, c.step_timeout_s) << p.name;
+  EXPECT_DOUBLE_EQ(p.delay_s, c.camera_latency_s) << p.name;
+}
+
+TEST(Realism, Kr6RsiIsTheShippedGatewayAndKr6RsiStreamTheSameCellStreaming) {
+  const RealismProfile settle = parse_realism("kr6-rsi");
+  EXPECT_EQ(settle.name, "kr6-rsi");
+  expect_cell(settle, gateway::kKr6RsiSettle);
+  const RealismProfile stream = parse_realism("kr6-rsi-stream");
+  expect_cell(stream, gateway::kKr6RsiStream);
+  // The values outside checks rely on: settle at gateway.yaml's 0.25 m/s and 2 m/s^2, stream
+  // at >= 0.4 m/s, a 12 ms servo lag and RSI's 2-cycle delay in both.
+  EXPECT_EQ(settle.motion, gateway::MotionMode::kSettle);
+  EXPECT_DOUBLE_EQ(settle.max_speed_m_s, 0.25);
+  EXPECT_DOUBLE_EQ(settle.max_accel_m_s2, 2.0);
+  EXPECT_EQ(stream.motion, gateway::MotionMode::kStream);
+  EXPECT_GE(stream.max_speed_m_s, 0.4);
+  for (const RealismProfile& p : {settle, stream}) {
+    EXPECT_DOUBLE_EQ(p.servo_tau_s, 0.012);
+    EXPECT_DOUBLE_EQ(p.correction_delay_cycles, 2);
+    EXPECT_DOUBLE_EQ(p.exposure_s, 0.008);  // the same camera on both
+  }
+}
+
+TEST(Realism, MotionIsAWordAndAnythingElseIsOneError) {
+  EXPECT_EQ(parse_realism("kr6-rsi:motion=stream").motion, gateway::MotionMode::kStream);
+  EXPECT_EQ(parse_realism("kr6-rsi-stream:motion=settle").motion, gateway::MotionMode::kSettle);
+  EXPECT_FALSE(parse_realism("ideal:motion=stream").is_ideal());
+  const std::string e = usage_error("kr6-rsi:motion=fast");
+  EXPECT_NE(e.find("--realism"), std::string::npos) << e;
+  EXPECT_NE(e.find("key 'motion' must be settle or stream, got 'fast'"), std::string::npos) << e;
+  EXPECT_NE(usage_error("kr6-rsi:motion=stream,motion=settle").find("given twice"), std::string::npos);
+  EXPECT_NE(usage_error("kr6-rsi:correction_delay_cycles=1.5").find("an integer in [0, 10] cycles"), std::string::npos);
+  EXPECT_NE(usage_error("kr6-rsi:max_speed_m_s=3").find("[0, 2] m/s"), std::string::npos);
 }
 
 TEST(Realism, OverridesChangeOnlyTheirKeys) {
@@ -54,7 +97,7 @@ TEST(Realism, UnknownProfileNamesTheProfiles) {
   const std::string e = usage_error("kr7");
   EXPECT_NE(e.find("--realism"), std::string::npos) << e;
   EXPECT_NE(e.find("'kr7'"), std::string::npos) << e;
-  EXPECT_NE(e.find("ideal, kr6-rsi, harsh"), std::string::npos) << e;
+  EXPECT_NE(e.find("ideal, kr6-rsi, kr6-rsi-stream, harsh"), std::string::npos) << e;
 }
 
 TEST(Realism, UnknownKeyNamesTheKeys) {
@@ -95,13 +138,17 @@ TEST(Realism, HelpListsEveryProfileParameterUnitAndSource) {
   EXPECT_NE(help.find("KUKA.RSI manual"), std::string::npos);
   EXPECT_NE(help.find("[ours]"), std::string::npos);
   EXPECT_NE(help.find("--robot"), std::string::npos);  // the kinematic model is not a profile's
-  // Every kr6-rsi parameter has a source of its own.
+  EXPECT_NE(help.find("motion"), std::string::npos);
+  EXPECT_NE(help.find("settle | stream"), std::string::npos);
+  // Every parameter of a built-in KR 6 profile (and its motion) has a source of its own.
   for (const auto& preset : realism_presets()) {
-    if (preset.profile.name != "kr6-rsi") continue;
-    for (const auto& p : realism_parameters()) {
+    if (preset.profile.name == "ideal") continue;
+    std::vector<std::string> keys = {"motion"};
+    for (const auto& p : realism_parameters()) keys.push_back(p.key);
+    for (const auto& key : keys) {
       bool found = false;
-      for (const auto& s : preset.sources) found = found || std::string(s.key) == p.key;
-      EXPECT_TRUE(found) << p.key;
+      for (const auto& s : preset.sources) found = found || (s.key == key && std::string(s.source).size() > 3);
+      EXPECT_TRUE(found) << preset.profile.name << " " << key;
     }
   }
 }
@@ -132,7 +179,7 @@ TEST(RealismCli, ProfileSetsNoiseUnlessNoiseIsGiven) {
   const SimConfig quiet = config_from({"--realism", "kr6-rsi", "--noise", "0"});
   EXPECT_DOUBLE_EQ(quiet.camera.noise_sd, 0.0);
   EXPECT_DOUBLE_EQ(quiet.realism.noise_sd, 0.0);  // the banner shows what is used
-  EXPECT_NE(describe(kr6).find("realism kr6-rsi: rsi_cycle_s=0.004"), std::string::npos) << describe(kr6);
+  EXPECT_NE(describe(kr6).find("realism kr6-rsi: motion=settle rsi_cycle_s=0.004"), std::string::npos) << describe(kr6);
   EXPECT_NE(describe(kr6).find("delay_s=0.02 "), std::string::npos);
   EXPECT_NE(describe(config_from({})).find("realism ideal"), std::string::npos);
 }

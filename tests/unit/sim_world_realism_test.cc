@@ -1,6 +1,7 @@
 // SimWorld under realism profiles: `ideal` is the world of before, kr6-rsi changes what the
 // camera sees and where the TCP goes, repeatably per seed; the expert still completes the
 // training and test paths; the image shows the TCP a delay earlier, through the mount.
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -69,12 +70,39 @@ TEST(SimWorldRealism, Kr6RsiChangesOutcomesAndRepeatsPerSeed) {
   EXPECT_NE(a.numbers, ideal.numbers);
 }
 
-TEST(SimWorldRealism, TheTcpLagsTheGoalAndIsStillMovingAtTheEndOfAStep) {
-  SimWorld world(with_realism("kr6-rsi"));
+TEST(SimWorldRealism, StreamingTheTcpLagsTheGoalAndIsStillMovingAtTheEndOfAStep) {
+  SimWorld world(with_realism("kr6-rsi-stream"));
   world.begin_episode("test", +1, 1);
   for (int k = 0; k < 20; ++k) world.apply(world.expert_step(true), true, 0.0);
   EXPECT_GT((world.goal().position_m() - world.tcp().position_m()).norm(), 1e-3);
   EXPECT_GT(world.axes().velocity_rad_s.norm(), 0.01);
+  EXPECT_EQ(world.sim_time_ns(), 20 * 32'000'000);  // a step is a control step
+}
+
+// kr6-rsi is the shipped gateway in settle mode: every step ends with the commands and the
+// arm on the goal (0.5 mm), and lasts as long as the arm needs at 0.25 m/s and 2 m/s^2, plus
+// the camera's 22 ms; the frame after it shows the arm at rest.
+TEST(SimWorldRealism, SettlingEveryStepEndsOnItsGoalAtRestAndTakesTheArmsTime) {
+  SimWorld world(with_realism("kr6-rsi:noise_sd=0"));
+  world.begin_episode("test", +1, 1);
+  int64_t before_ns = world.sim_time_ns();
+  std::vector<uint8_t> image(12288), again(12288);
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::Vector2d step = world.expert_step(true);
+    world.apply(step, true, 0.0);
+    EXPECT_LE((world.goal().position_m() - world.tcp().position_m()).norm(), 0.0005 + 1e-6) << k;
+    const double step_s = (world.sim_time_ns() - before_ns) * 1e-9;
+    before_ns = world.sim_time_ns();
+    // At least the time of a triangle profile under 2 m/s^2 (the ~10 mm steps of the test
+    // path stay under 0.25 m/s) and the camera's; well under the 2 s step timeout.
+    const double distance_m = step.norm();
+    EXPECT_GE(step_s, 2 * std::sqrt(distance_m / 2.0) + 0.022 - 1e-9) << k;
+    EXPECT_LT(step_s, 0.5) << k;
+    world.observe(image.data());
+    world.observe(again.data());
+    EXPECT_EQ(image, again);  // at rest: no blur, and nothing moves between two looks
+  }
+  std::printf("kr6-rsi (settle): 20 expert steps in %.3f s of sim time\n", world.sim_time_ns() * 1e-9);
 }
 
 // Run the expert as `vpf eval --expert` does (until the episode ends) and return the mean
@@ -88,12 +116,12 @@ double expert_mean_distance_m(const SimConfig& config, const std::string& path, 
 }
 
 TEST(SimWorldRealism, TheExpertCompletesTrainingAndTestPathsUnderEveryProfile) {
-  for (const char* profile : {"ideal", "kr6-rsi", "harsh"}) {
+  for (const char* profile : {"ideal", "kr6-rsi", "kr6-rsi-stream", "harsh"}) {
     for (const char* path : {"train", "test"}) {
       for (int direction : {+1, -1}) {
         msg::EndReason end = msg::END_NONE;
         const double mean_m = expert_mean_distance_m(with_realism(profile), path, direction, end);
-        std::printf("expert, %-8s %-5s %s: mean distance %.4f mm, %s\n", profile, path, direction > 0 ? "+x" : "-x",
+        std::printf("expert, %-14s %-5s %s: mean distance %.4f mm, %s\n", profile, path, direction > 0 ? "+x" : "-x",
                     mean_m * 1e3, end == msg::END_PATH_COMPLETE ? "complete" : "NOT complete");
         EXPECT_EQ(end, msg::END_PATH_COMPLETE) << profile << " " << path << " " << direction;
         EXPECT_LT(mean_m, 0.01) << profile << " " << path;  // within Eq. 9's best band
@@ -138,8 +166,9 @@ TEST(SimWorldRealism, TheKr6UnderKr6RsiFollowsTheTestPathSqueezedIntoItsReach) {
 }
 
 TEST(SimWorldRealism, TheImageShowsTheTcpADelayEarlier) {
-  // An exact servo and only a one-step delay: the image at step k is the ideal image at k - 1.
-  SimWorld delayed(with_realism("ideal:delay_s=0.032"));
+  // Streaming with an unlimited arm and only a one-step delay: the image at step k is the
+  // ideal image at k - 1.
+  SimWorld delayed(with_realism("ideal:motion=stream,delay_s=0.032"));
   SimWorld ideal(SimConfig{});
   delayed.begin_episode("test", +1, 1);
   ideal.begin_episode("test", +1, 1);
@@ -185,36 +214,40 @@ TEST(SimWorldRealism, CorrectiveSamplesShiftTheRealisticView) {
   EXPECT_NEAR((back - world.expert_step(false)).norm(), 0.01, 1e-9);
 }
 
-// A policy that reads the TCP pose perfectly off the image it is shown (the pose delay_s
-// earlier) and steps from there to the next waypoint. Its steps chain onto the goal, which
-// runs ahead of the lagging TCP: what the delay and the lag cost a view-only policy.
+// A policy that reads the TCP pose perfectly off the image it is shown (stream: the pose
+// delay_s earlier; settle: the arm at rest) and steps from there to the next waypoint. Its
+// steps chain onto the goal, which streaming runs ahead of the lagging TCP: what the delay
+// and the lag cost a view-only policy, and what settling saves it.
 double view_only_policy_mean_distance_m(const std::string& profile, int direction, msg::EndReason& end) {
   const SimConfig config = with_realism(profile);
+  const bool settles = config.realism.motion == gateway::MotionMode::kSettle;
   SimWorld world(config);
   world.begin_episode("test", direction, 1);
   PoseHistory shown(1.0);
   shown.reset(0.0, world.tcp());
   const auto& waypoints = world.path().waypoints_m;
   for (size_t next = 1; !world.episode().ended(); ++next) {
-    const double t_s = world.episode().steps() * config.control_step_s;
-    const Eigen::Vector2d seen_m = shown.at(t_s - config.realism.delay_s).position_m();
+    const double t_s = world.sim_time_ns() * 1e-9;
+    const Eigen::Vector2d seen_m = shown.at(settles ? t_s : t_s - config.realism.delay_s).position_m();
     world.apply(waypoints[std::min(next, waypoints.size() - 1)] - seen_m, false, 0.0);
-    shown.push(t_s + config.control_step_s, world.tcp());
+    shown.push(world.sim_time_ns() * 1e-9, world.tcp());
   }
   end = world.episode().end_reason();
   return world.episode().mean_distance_m();
 }
 
-TEST(SimWorldRealism, AViewOnlyPolicyFeelsTheDelayAndTheLag) {
+TEST(SimWorldRealism, AViewOnlyPolicyFeelsTheDelayAndTheLagWhenStreamingAndNotWhenSettling) {
   msg::EndReason end = msg::END_NONE;
   double ideal_m = 0;
-  for (const char* profile : {"ideal", "kr6-rsi:delay_s=0", "kr6-rsi", "harsh"}) {
+  for (const char* profile : {"ideal", "kr6-rsi", "kr6-rsi-stream", "harsh"}) {
     const double mean_m = view_only_policy_mean_distance_m(profile, +1, end);
     std::printf("view-only policy, %-18s test +x: mean distance %.2f mm, %s\n", profile, mean_m * 1e3,
                 end == msg::END_PATH_COMPLETE ? "complete" : "NOT complete");
-    if (std::string(profile) == "ideal") ideal_m = mean_m;
-    if (std::string(profile) != "kr6-rsi" && std::string(profile) != "harsh") {
+    const std::string name = profile;
+    if (name == "ideal") ideal_m = mean_m;
+    if (name == "ideal" || name == "kr6-rsi") {
       EXPECT_EQ(end, msg::END_PATH_COMPLETE) << profile;
+      EXPECT_LT(mean_m, ideal_m + 0.5e-3) << profile;  // settling: the arm within 0.5 mm of each goal
     } else {
       EXPECT_GT(mean_m, 10 * ideal_m + 1e-3) << profile;
     }
