@@ -137,7 +137,7 @@ void GatewayBackend::start_scoring() {
   episode_energy_start_j_ = step_energy_start_j_ = s.energy_j;
   state_energy_start_j_ = s.energy_j;
   if (has_path_) tracker_.begin(path_, gateway_episode_rules(config_, max_steps_), to_workbench_m(s.actual));
-  episode_start_ns_ = settled_ns_ = steady_clock_ns();
+  episode_start_ns_ = settled_ns_ = frame_after_ns_ = steady_clock_ns();
   phase_ = Phase::kAwaitFrame;
 }
 
@@ -149,7 +149,10 @@ bool GatewayBackend::settled(const CycleSnapshot& s) const {
          gateway::settled(s.move, {e.settle_speed_m_s, e.settle_distance_m, e.settle_turn_deg});
 }
 
-// The next observation must show the robot after the step: a frame grabbed after it settled.
+// The next observation must show the robot after the step: settle, a frame grabbed after it
+// settled; stream, the latest frame grabbed while the step moved the arm (waiting for one after
+// the step's end would make every step longer than env.control_step_s by the frame wait, and
+// the arm run ahead of what vpf sim's kr6-rsi-stream predicts).
 env::Readiness GatewayBackend::observe(const msg::StepKey& key, msg::Observation& out,
                                        std::optional<msg::PathState>& path_state) {
   state_key_.store((static_cast<std::uint64_t>(key.episode()) << 32) | key.step(), std::memory_order_relaxed);
@@ -158,7 +161,7 @@ env::Readiness GatewayBackend::observe(const msg::StepKey& key, msg::Observation
     if (r != env::Readiness::kReady) return r;
   }
   CameraFrame frame;
-  if (!camera_->latest(frame) || frame.grab_ns <= settled_ns_ || !frame.has_pose) {
+  if (!camera_->latest(frame) || frame.grab_ns <= frame_after_ns_ || !frame.has_pose) {
     if (camera_stopped()) return env::Readiness::kFailed;
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
     return env::Readiness::kNotYet;
@@ -252,6 +255,7 @@ std::optional<env::StepReport> GatewayBackend::finish_step() {
   }
   const env::StepReport report = score_step(s);
   settled_ns_ = steady_clock_ns();
+  frame_after_ns_ = config_.env.motion == "stream" ? phase_start_ns_ : settled_ns_;
   phase_ = Phase::kAwaitFrame;
   return report;
 }

@@ -106,6 +106,7 @@ class GatewayBackend : public env::EnvBackend {
   std::uint64_t watchdog_stops_seen_ = 0;  // to warn when a step is cut short
   double step_energy_start_j_ = 0, episode_energy_start_j_ = 0;
   std::int64_t phase_start_ns_ = 0, settled_ns_ = 0, episode_start_ns_ = 0;
+  std::int64_t frame_after_ns_ = 0;  // the next observation's frame must be grabbed after this
   env::EpisodeMeasures measures_;
   BackendCounters counters_;
 

@@ -30,7 +30,7 @@ class ArmModel {
  public:
   explicit ArmModel(const ArmParams& params);  // validates
   void reset(const CartesianPose& pose);
-  void advance();                          // one cycle
+  void advance();                              // one cycle
   void correct(const Correction& correction);  // this cycle's on-time correction
 
   const CartesianPose& setpoint() const { return setpoint_; }  // RSol

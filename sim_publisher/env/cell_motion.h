@@ -39,7 +39,7 @@ class CellMotion {
   void command(const Eigen::Vector2d& step_m, double turn_rad);
   void cycle();
 
-  bool settled() const;      // as the gateway's settle mode decides a step is done
+  bool settled() const;         // as the gateway's settle mode decides a step is done
   PlanarPose measured() const;  // RIst
   PlanarPose goal() const;      // where the last action leads, as the limiter resolved it
   double time_s() const { return time_s_; }
