@@ -5,13 +5,16 @@
 // does in vpf's own simulation. A camera that stops brakes the arm and ends the run with one
 // clear error; a checkpoint trained under other conventions is refused by eval and by the
 // gateway itself.
-// DDS domains: 180 (training the checkpoint, then eval's own sims), 181-183 (one gateway each); RSI ports 49665-49667.
+// DDS domains: 180 (training the checkpoint, then eval's own sims), 181-183 and 208 (one gateway each); RSI ports
+// 49665-49667, 49669.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -21,6 +24,7 @@
 #include "pipeline/participant.h"
 #include "pipeline/reader.h"
 #include "pipeline/writer.h"
+#include "robot_gateway/rsi/kr6_cell.h"
 #include "tests/integration/child_process.h"
 #include "tests/integration/dds_test_support.h"
 #include "tests/integration/gateway_test_support.h"
@@ -150,6 +154,72 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   EXPECT_EQ(summary_value(summary, "camera_stops"), 0) << summary;
   EXPECT_EQ(summary_value(summary, "episodes"), 2) << summary;
   fs::remove_all(dir);
+}
+
+// The same policy in vpf's realistic cell and on the robot loop (the gateway, the emulator's
+// arm, the camera twin with the same camera effects). Settle: kr6-rsi is the shipped gateway,
+// so its mean error predicts the loop's within 20 % (and 0.3 mm, for runs whose error is a
+// millimetre or two); stream: kr6-rsi-stream against gateway_stream.yaml's limits, within
+// 50 % (the loop's camera frames come at 60 fps, the sim's image is always 22 ms old). The
+// cells' per-episode draws (mount and light jitter) are off in both: the sim's episode seeds
+// are not the camera twin's.
+double mean_error_mm(const std::vector<double>& runs) { return mean_of(runs); }
+
+void expect_cell_predicts_robot_loop(const std::string& profile, const std::string& gateway_env, double tolerance,
+                                     int port) {
+  const fs::path dir = temp_dir(profile);
+  const std::string path = write_bend_path(dir);
+  const std::string realism = profile + ":mount_jitter_m=0,mount_jitter_rad=0,light_jitter=0";
+  std::string err, out;
+  const fs::path sim_json = dir / "sim.json";
+  ASSERT_EQ(run_to_end("vpf-eval",
+                       {"--policy", checkpoint(), "--path", path, "--runs", "2", "--realism", realism, "--json",
+                        sim_json.string(), "--quiet", "--domain", "180"},
+                       &err, &out, std::chrono::seconds(90)),
+            0)
+      << err;
+  const std::vector<double> sim_mm = numbers_after(read_text(sim_json), "mean_error_mm");
+  ASSERT_EQ(sim_mm.size(), 2u);
+
+  auto gateway = start_gateway(dds_camera_config(profile, port, path, "  heading: follow\n" + gateway_env), 208,
+                               (dir / "gateway.json").string());
+  EmulatorThread emulator(emulator_for(port), 60000);
+  ChildProcess camera("vpf-sim", {"--mode", "camera", "--env-id", "0", "--path", path, "--realism", realism, "--domain",
+                                  "208", "--quiet"});
+  const fs::path robot_json = dir / "robot.json";
+  const int code = run_to_end("vpf-eval",
+                              {"--policy", checkpoint(), "--drive-env", "0", "--domain", "208", "--path", path,
+                               "--runs", "2", "--direction", "both", "--json", robot_json.string()},
+                              &err, &out, std::chrono::seconds(150));
+  camera.signal(SIGTERM);
+  EXPECT_EQ(camera.wait(std::chrono::seconds(10)), 0) << camera.stderr_text();
+  gateway->signal(SIGTERM);
+  EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
+  emulator.stop();
+  emulator.join();
+  ASSERT_EQ(code, 0) << err << gateway->stderr_text();
+  const std::vector<double> robot_mm = numbers_after(read_text(robot_json), "mean_error_mm");
+  ASSERT_EQ(robot_mm.size(), 2u);
+  std::printf("%s: sim %.2f, %.2f mm; robot loop %.2f, %.2f mm (mean error, +x, -x)\n", profile.c_str(), sim_mm[0],
+              sim_mm[1], robot_mm[0], robot_mm[1]);
+  EXPECT_LE(std::abs(mean_error_mm(robot_mm) - mean_error_mm(sim_mm)), tolerance * mean_error_mm(sim_mm) + 0.3)
+      << profile << ": robot " << robot_mm[0] << ", " << robot_mm[1] << " mm vs sim " << sim_mm[0] << ", " << sim_mm[1]
+      << " mm";
+  fs::remove_all(dir);
+}
+
+TEST_F(RobotLoop, TheErrorInTheKr6RsiCellPredictsTheRobotLoops) {
+  expect_cell_predicts_robot_loop("kr6-rsi", "", 0.2, 49669);
+}
+
+TEST_F(RobotLoop, TheErrorInTheKr6RsiStreamCellPredictsTheStreamingRobotLoops) {
+  char limits[300];  // gateway_stream.yaml's (robot_gateway/rsi/kr6_cell.h)
+  std::snprintf(limits, sizeof limits,
+                "  motion: stream\nlimits:\n  max_speed_m_s: %g\n  max_accel_m_s2: %g\n  max_turn_deg_s: %g\n"
+                "  max_turn_accel_deg_s2: %g\n",
+                gateway::kKr6RsiStream.max_speed_m_s, gateway::kKr6RsiStream.max_accel_m_s2,
+                gateway::kKr6RsiStream.max_turn_deg_s, gateway::kKr6RsiStream.max_turn_accel_deg_s2);
+  expect_cell_predicts_robot_loop("kr6-rsi-stream", limits, 0.5, 49669);
 }
 
 TEST_F(RobotLoop, ACameraThatStopsBrakesTheArmAndIsOneClearError) {

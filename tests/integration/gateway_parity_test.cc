@@ -120,9 +120,8 @@ std::string gateway_yaml(const gateway::CellParameters& cell, const std::string&
                 cell.max_speed_m_s, cell.max_accel_m_s2, cell.max_turn_deg_s, cell.max_turn_accel_deg_s2);
   // heading fixed: vpf sim's fixed view has image up = workbench +y, the emulator starts at A 0.
   return std::string(limits) + "camera:\n  source: " + write_camera_image() +
-         "\n  fps: 100\n  yaw_offset_deg: 90\nenv:\n  motion: " +
-         std::string(gateway::motion_mode_name(cell.motion)) + "\n  path: " + path +
-         "\n  workbench_origin_mm: [500, 0]\n";
+         "\n  fps: 100\n  yaw_offset_deg: 90\nenv:\n  motion: " + std::string(gateway::motion_mode_name(cell.motion)) +
+         "\n  path: " + path + "\n  workbench_origin_mm: [500, 0]\n";
 }
 
 double max_gap_mm(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
@@ -142,9 +141,10 @@ TEST(GatewayParity, SettlingTheSimAndTheRobotLoopMoveTheTcpAlongTheSameTrack) {
     EXPECT_LE((sim[i] - robot.track[i]).norm() * 1e3, allowed_mm)
         << "step " << i << ": sim (" << sim[i].x() * 1e3 << ", " << sim[i].y() * 1e3 << ") mm, robot ("
         << robot.track[i].x() * 1e3 << ", " << robot.track[i].y() * 1e3 << ") mm; late cycles " << robot.late_cycles;
-  std::printf("settle: largest gap between the sim's and the robot loop's TCP after a step %.3f mm (%d steps, "
-              "%llu late cycles)\n",
-              max_gap_mm(sim, robot.track), kSteps, static_cast<unsigned long long>(robot.late_cycles));
+  std::printf(
+      "settle: largest gap between the sim's and the robot loop's TCP after a step %.3f mm (%d steps, "
+      "%llu late cycles)\n",
+      max_gap_mm(sim, robot.track), kSteps, static_cast<unsigned long long>(robot.late_cycles));
 }
 
 TEST(GatewayParity, StreamingTheTracksDifferOnlyByTheRobotLoopsStepTiming) {
@@ -157,9 +157,10 @@ TEST(GatewayParity, StreamingTheTracksDifferOnlyByTheRobotLoopsStepTiming) {
   for (int i = 0; i < kSteps; ++i)
     std::printf("step %2d: sim %7.2f %6.2f  robot %7.2f %6.2f mm\n", i, sim[i].x() * 1e3, sim[i].y() * 1e3,
                 robot.track[i].x() * 1e3, robot.track[i].y() * 1e3);
-  std::printf("stream: largest gap between the sim's and the robot loop's TCP after a step %.3f mm (%d steps, "
-              "%llu late cycles)\n",
-              gap_mm, kSteps, static_cast<unsigned long long>(robot.late_cycles));
+  std::printf(
+      "stream: largest gap between the sim's and the robot loop's TCP after a step %.3f mm (%d steps, "
+      "%llu late cycles)\n",
+      gap_mm, kSteps, static_cast<unsigned long long>(robot.late_cycles));
   // A few ms of step timing, never a step (~10 mm): a gateway that waited for a frame after
   // each step's end ran 10 mm ahead.
   EXPECT_LE(gap_mm, 3.0 + 1.0 * static_cast<double>(robot.late_cycles));
