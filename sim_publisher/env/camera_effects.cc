@@ -1,5 +1,7 @@
 #include "sim_publisher/env/camera_effects.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace vpf::sim {
@@ -7,6 +9,23 @@ namespace vpf::sim {
 PlanarPose camera_pose(const PlanarPose& tcp, const CameraMount& mount) {
   const Eigen::Vector2d offset_m = task::camera_to_workbench({mount.x_m, mount.y_m}, tcp.yaw_rad);
   return {tcp.x_m + offset_m.x(), tcp.y_m + offset_m.y(), tcp.yaw_rad + mount.yaw_rad};
+}
+
+CameraConfig with_scale_error(const CameraConfig& camera, const RealismProfile& profile) {
+  CameraConfig scaled = camera;
+  scaled.footprint_m *= 1 + profile.camera_scale_error;
+  return scaled;
+}
+
+FrameTiming draw_frame_timing(const RealismProfile& p, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double jitter = 2 * unit(rng) - 1, drop = unit(rng), repeat = unit(rng);
+  const double frame_s = 1.0 / p.camera_fps;
+  FrameTiming t;
+  t.delay_s = std::max(0.0, p.delay_s + p.delay_jitter_s * jitter);
+  t.wait_s = drop < p.frame_drop_p ? frame_s : 0.0;
+  t.older_s = repeat < p.frame_repeat_p ? frame_s : 0.0;
+  return t;
 }
 
 CameraMount draw_mount(const RealismProfile& p, std::mt19937& rng) {

@@ -35,6 +35,20 @@ struct Lighting {  // gain(t) = base x (1 + drift sin(2 pi t / period + phase))
 // base_gain x (1 + u), u uniform in +-light_jitter, phase uniform in [0, 2 pi): two draws.
 Lighting draw_lighting(const RealismProfile& profile, double base_gain, std::mt19937& rng);
 
+// The camera a profile's cell really has: its footprint camera_scale_error larger (the camera
+// sits higher or lower above the bench than measured), the rest as configured.
+CameraConfig with_scale_error(const CameraConfig& camera, const RealismProfile& profile);
+
+// What the camera does to one step's image (realism.h): its age delay_s +- the jitter, a lost
+// frame (the image comes a frame period later) and a repeated one (a frame period older).
+struct FrameTiming {
+  double delay_s = 0;  // from the image to the action that answers it
+  double wait_s = 0;   // extra time before the image (a lost frame)
+  double older_s = 0;  // the image shows the arm this much earlier (a repeated frame)
+};
+// Three draws from rng whatever the profile, so one episode's stream stays fixed.
+FrameTiming draw_frame_timing(const RealismProfile& profile, std::mt19937& rng);
+
 // samples times spread evenly over [t_mid - exposure/2, t_mid + exposure/2] (cell centres);
 // one sample (t_mid) when samples <= 1 or exposure_s <= 0.
 std::vector<double> exposure_times(double t_mid_s, double exposure_s, int samples);

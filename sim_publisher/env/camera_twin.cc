@@ -62,7 +62,7 @@ class CameraTwin {
     const WorkbenchTexture texture = twin_workbench(config);
     realistic_ = !config.realism.is_ideal();
     if (realistic_) {
-      blur_ = std::make_unique<BlurCamera>(texture, config.camera);
+      blur_ = std::make_unique<BlurCamera>(texture, with_scale_error(config.camera, config.realism));
       mount_ = draw_mount(config.realism, rng_);
       lighting_ = draw_lighting(config.realism, config.camera.brightness_gain, rng_);
     } else {

@@ -96,6 +96,7 @@ std::string source_of(const RealismPreset& preset, const char* key) {
 bool RealismProfile::is_ideal() const {
   return motion == gateway::MotionMode::kSettle && max_speed_m_s == 0 && max_accel_m_s2 == 0 && max_turn_deg_s == 0 &&
          max_turn_accel_deg_s2 == 0 && servo_tau_s == 0 && correction_delay_cycles == 0 && delay_s == 0 &&
+         delay_jitter_s == 0 && frame_drop_p == 0 && frame_repeat_p == 0 && camera_scale_error == 0 &&
          exposure_s == 0 && mount_x_m == 0 && mount_y_m == 0 && mount_yaw_rad == 0 && mount_jitter_m == 0 &&
          mount_jitter_rad == 0 && light_drift == 0 && light_jitter == 0;
 }

@@ -49,6 +49,15 @@ struct RealismProfile {
   // exposure); settle: it shows the arm at rest, and the step lasts delay_s longer.
   // Blurred over exposure_s with blur_samples renders.
   double delay_s = 0;
+  // What a real camera adds to that: per step, a uniform +-delay_jitter_s on delay_s; a frame
+  // lost with frame_drop_p (the image comes one frame period, 1 / camera_fps, later: the arm
+  // moves on meanwhile); a frame delivered twice with frame_repeat_p (the image shows the arm
+  // one frame period earlier). And a camera mounted higher or lower than measured: it sees a
+  // footprint camera_scale_error larger (a fraction) than --camera-footprint says.
+  double delay_jitter_s = 0;
+  double frame_drop_p = 0, frame_repeat_p = 0;
+  double camera_fps = 60;
+  double camera_scale_error = 0;
   double exposure_s = 0;
   double blur_samples = 1;  // an integer, kept as double for the shared parameter table
   // Camera mount relative to the TCP (tool frame: x = image right, y = image up), plus a

@@ -31,6 +31,16 @@ const std::vector<RealismParameter>& realism_parameters() {
        "image to action (camera + inference); stream: the image shows the TCP this long before the step's motion "
        "begins; settle: the step lasts this much longer",
        &P::delay_s},
+      {"delay_jitter_s", "s", 0, 0.05, false, "per-step uniform +- on delay_s (frame age, inference time)",
+       &P::delay_jitter_s},
+      {"frame_drop_p", "probability", 0, 0.5, false,
+       "per step: the frame is lost and the image comes one frame period later", &P::frame_drop_p},
+      {"frame_repeat_p", "probability", 0, 0.5, false,
+       "per step: the camera repeats its last frame, the image is one frame period older", &P::frame_repeat_p},
+      {"camera_fps", "1/s", 1, 1000, false, "the camera's frame rate (the period of a lost or repeated frame)",
+       &P::camera_fps},
+      {"camera_scale_error", "fraction", -0.1, 0.1, false,
+       "the camera sees a footprint this much larger than --camera-footprint (height off)", &P::camera_scale_error},
       {"exposure_s", "s", 0, 0.05, false, "exposure time (motion blur), centred on the image time", &P::exposure_s},
       {"blur_samples", "renders", 1, 8, true, "renders averaged over the exposure (skipped below 0.3 px of motion)",
        &P::blur_samples},
@@ -78,6 +88,11 @@ void set_cell(RealismProfile& r, const gateway::CellParameters& c) {
 
 // The camera and its bracket on the KR 6 (both motion modes).
 void set_kr6_camera(RealismProfile& r) {
+  r.delay_jitter_s = 0.005;
+  r.frame_drop_p = 0.01;
+  r.frame_repeat_p = 0.01;
+  r.camera_fps = 60;
+  r.camera_scale_error = 0.01;
   r.exposure_s = 0.008;
   r.blur_samples = 4;
   r.mount_x_m = 0.0015;
@@ -99,21 +114,27 @@ std::vector<RealismSource> kr6_sources() {
     else if (std::string(c->field) != "control_step_s")
       sources.push_back({c->field, c->source});
   }
-  sources.insert(sources.end(),
-                 {
-                     {"motion", "robot_gateway/rsi/kr6_cell.h: the gateway's env.motion of this cell"},
-                     {"exposure_s", "[ours]: a USB camera at a fixed 1/125 s exposure under bench lighting"},
-                     {"blur_samples", "[ours]: one render per 2.7 ms of exposure"},
-                     {"mount_x_m", "[ours]: a hand-made camera bracket is off by ~mm"},
-                     {"mount_y_m", "[ours]: as mount_x_m"},
-                     {"mount_yaw_rad", "[ours]: ~1 deg of bracket rotation"},
-                     {"mount_jitter_m", "[ours]: re-mounting / calibration scatter between sessions"},
-                     {"mount_jitter_rad", "[ours]: 0.2 deg, as mount_jitter_m"},
-                     {"noise_sd", "[ours]: USB sensor noise left after INTER_AREA downscaling to 64x64"},
-                     {"light_drift", "[ours]: slow lighting change (daylight, people passing)"},
-                     {"light_period_s", "[ours]"},
-                     {"light_jitter", "[ours]: auto exposure / white balance settling differently per session"},
-                 });
+  sources.insert(
+      sources.end(),
+      {
+          {"motion", "robot_gateway/rsi/kr6_cell.h: the gateway's env.motion of this cell"},
+          {"delay_jitter_s", "[ours]: frame age at 60 fps varies by up to a frame, inference by ~1 ms"},
+          {"frame_drop_p", "[ours]: a USB camera loses about one frame in a hundred under load"},
+          {"frame_repeat_p", "[ours]: and delivers one twice as often (UVC drivers repeat on a late frame)"},
+          {"camera_fps", "[ours]: a 60 fps USB camera, as delay_s's transfer time assumes"},
+          {"camera_scale_error", "[ours]: the camera's height above the bench measured to 1 % (~1 mm of 96 mm)"},
+          {"exposure_s", "[ours]: a USB camera at a fixed 1/125 s exposure under bench lighting"},
+          {"blur_samples", "[ours]: one render per 2.7 ms of exposure"},
+          {"mount_x_m", "[ours]: a hand-made camera bracket is off by ~mm"},
+          {"mount_y_m", "[ours]: as mount_x_m"},
+          {"mount_yaw_rad", "[ours]: ~1 deg of bracket rotation"},
+          {"mount_jitter_m", "[ours]: re-mounting / calibration scatter between sessions"},
+          {"mount_jitter_rad", "[ours]: 0.2 deg, as mount_jitter_m"},
+          {"noise_sd", "[ours]: USB sensor noise left after INTER_AREA downscaling to 64x64"},
+          {"light_drift", "[ours]: slow lighting change (daylight, people passing)"},
+          {"light_period_s", "[ours]"},
+          {"light_jitter", "[ours]: auto exposure / white balance settling differently per session"},
+      });
   return sources;
 }
 
@@ -145,6 +166,11 @@ RealismPreset harsh() {
   r.max_accel_m_s2 = 2.0;
   r.servo_tau_s = 0.03;
   r.delay_s = 0.052;
+  r.delay_jitter_s = 0.017;
+  r.frame_drop_p = 0.05;
+  r.frame_repeat_p = 0.05;
+  r.camera_fps = 30;
+  r.camera_scale_error = 0.03;
   r.exposure_s = 0.020;
   r.mount_x_m = 0.003;
   r.mount_y_m = 0.002;
@@ -162,6 +188,11 @@ RealismPreset harsh() {
       {"max_accel_m_s2", "[ours]: half of kr6-rsi-stream's (a heavier tool)"},
       {"servo_tau_s", "[ours]: 2.5 x kr6-rsi's (softer gains)"},
       {"delay_s", "[ours]: a 30 fps camera (33 ms) and a busier PC (~19 ms)"},
+      {"delay_jitter_s", "[ours]: a frame at 30 fps plus a busier PC"},
+      {"frame_drop_p", "[ours]: 5 x kr6-rsi's"},
+      {"frame_repeat_p", "[ours]: 5 x kr6-rsi's"},
+      {"camera_fps", "[ours]: a 30 fps camera"},
+      {"camera_scale_error", "[ours]: the height guessed to 3 %"},
       {"exposure_s", "[ours]: auto exposure indoors, 1/50 s"},
       {"mount_x_m", "[ours]: a looser bracket, 2 x kr6-rsi's"},
       {"mount_y_m", "[ours]: as mount_x_m"},

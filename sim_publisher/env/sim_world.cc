@@ -92,7 +92,7 @@ void SimWorld::rebuild_workbench(uint64_t seed) {
     texture_ = std::make_unique<WorkbenchTexture>(draw_workbench(path_file_order_, config_.workbench));
   }
   if (realistic_)
-    blur_camera_ = std::make_unique<BlurCamera>(*texture_, config_.camera);
+    blur_camera_ = std::make_unique<BlurCamera>(*texture_, with_scale_error(config_.camera, config_.realism));
   else
     camera_ = std::make_unique<TcpCamera>(*texture_, config_.camera);
 }

@@ -108,6 +108,7 @@ class SimWorld {
   void observe_realistic(const PlanarPose& shift, uint8_t* rgb_out);
   int servo_cycles() const;
   bool settle_mode() const;
+  int cycles_for(double duration_s) const;  // RSI cycles in a duration, rounded
   double run_cell_cycle();
   double move_bullet_to_cell();
 
@@ -135,6 +136,8 @@ class SimWorld {
   PoseHistory history_;
   CameraMount mount_;
   Lighting lighting_;
+  std::mt19937 frame_rng_;  // this episode's frame timing draws (camera_effects.h)
+  FrameTiming frame_;       // of the next observation
 };
 
 }  // namespace vpf::sim

@@ -15,6 +15,10 @@ int SimWorld::servo_cycles() const {
   return std::max(1, static_cast<int>(std::lround(config_.control_step_s / config_.realism.rsi_cycle_s)));
 }
 
+int SimWorld::cycles_for(double duration_s) const {
+  return static_cast<int>(std::lround(duration_s / config_.realism.rsi_cycle_s));
+}
+
 bool SimWorld::settle_mode() const { return config_.realism.motion == gateway::MotionMode::kSettle; }
 
 void SimWorld::begin_realism(uint64_t seed) {
@@ -24,7 +28,7 @@ void SimWorld::begin_realism(uint64_t seed) {
   cycles_since_bullet_ = 0;
   q_goal_ = q_command_;
   // Long enough for the oldest pose an image can show, with a step to spare.
-  history_ = PoseHistory(r.delay_s + r.exposure_s + 2 * config_.control_step_s);
+  history_ = PoseHistory(r.delay_s + r.delay_jitter_s + r.exposure_s + 1.0 / r.camera_fps + 2 * config_.control_step_s);
   history_.reset(0.0, measured_tcp_);
   // The episode's cell (mount jitter, lighting) comes from its seed alone, apart from the
   // noise stream, so runs repeat per seed and differ across seeds.
@@ -32,6 +36,8 @@ void SimWorld::begin_realism(uint64_t seed) {
   std::mt19937 rng(cell_seed);
   mount_ = draw_mount(r, rng);
   lighting_ = draw_lighting(r, config_.camera.brightness_gain, rng);
+  frame_rng_.seed(rng());
+  frame_ = FrameTiming{r.delay_s, 0, 0};  // the first image: as the profile says
 }
 
 // One RSI cycle of the cell; every control step's worth of cycles Bullet follows. Returns
@@ -61,7 +67,7 @@ task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool 
   double energy_j = 0;
   // settle: the action answers an image taken at rest delay_s ago (camera, inference); the
   // arm holds its goal meanwhile.
-  const int latency_cycles = settle_mode() ? static_cast<int>(std::lround(r.delay_s / cell_->cycle_s())) : 0;
+  const int latency_cycles = settle_mode() ? cycles_for(frame_.delay_s) : 0;
   for (int k = 0; k < latency_cycles; ++k) energy_j += run_cell_cycle();
   // The step is added to the goal, chained from the previous goal as the gateway does while
   // the TCP still moves. An unreachable goal is not taken (the TCP stops short).
@@ -84,6 +90,9 @@ task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool 
   } else {
     for (int k = 1; k <= servo_cycles(); ++k) energy_j += run_cell_cycle();
   }
+  // The camera's next frame: lost, it comes a frame period later (the arm moves on).
+  frame_ = draw_frame_timing(r, frame_rng_);
+  for (int k = 0; k < cycles_for(frame_.wait_s); ++k) energy_j += run_cell_cycle();
   energy_j += move_bullet_to_cell();
   if (goal_ik.converged) commanded_tcp_ = cell_->goal();  // as the limiter resolved it (A range)
   if (next_waypoint_ < path_.waypoints_m.size()) ++next_waypoint_;
@@ -94,8 +103,8 @@ void SimWorld::observe_realistic(const PlanarPose& shift, uint8_t* rgb_out) {
   const RealismProfile& r = config_.realism;
   // stream: the middle of the exposure, delay_s before the next step's motion begins;
   // settle: the exposure ends as the arm has settled (the next action comes delay_s later).
-  const double now_s = cell_->time_s();
-  const double t_mid_s = settle_mode() ? now_s - r.exposure_s / 2 : now_s - r.delay_s;
+  const double now_s = cell_->time_s() - frame_.older_s;  // a repeated frame is one frame older
+  const double t_mid_s = settle_mode() ? now_s - r.exposure_s / 2 : now_s - frame_.delay_s;
   auto camera_at = [&](double t_s) {
     PlanarPose tcp = history_.at(t_s);
     tcp.x_m += shift.x_m;

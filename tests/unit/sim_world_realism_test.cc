@@ -71,7 +71,7 @@ TEST(SimWorldRealism, Kr6RsiChangesOutcomesAndRepeatsPerSeed) {
 }
 
 TEST(SimWorldRealism, StreamingTheTcpLagsTheGoalAndIsStillMovingAtTheEndOfAStep) {
-  SimWorld world(with_realism("kr6-rsi-stream"));
+  SimWorld world(with_realism("kr6-rsi-stream:frame_drop_p=0"));  // a lost frame lengthens a step
   world.begin_episode("test", +1, 1);
   for (int k = 0; k < 20; ++k) world.apply(world.expert_step(true), true, 0.0);
   EXPECT_GT((world.goal().position_m() - world.tcp().position_m()).norm(), 1e-3);
@@ -183,6 +183,63 @@ TEST(SimWorldRealism, TheImageShowsTheTcpADelayEarlier) {
     EXPECT_LT(mean_abs_difference(seen.data(), before.data(), seen.size()), 0.05) << k;
   }
   EXPECT_GT(mean_abs_difference(before.data(), now.data(), now.size()), 1.0);  // the scene moves
+}
+
+// A camera mounted higher than measured sees a larger footprint: the image is the ideal
+// camera's with that footprint.
+TEST(SimWorldRealism, AScaleErrorIsACameraWithALargerFootprint) {
+  SimWorld scaled(with_realism("ideal:camera_scale_error=0.05"));
+  SimConfig wide;
+  wide.camera.footprint_m *= 1.05;
+  SimWorld ideal(wide), plain(SimConfig{});
+  for (SimWorld* w : {&scaled, &ideal, &plain}) w->begin_episode("test", +1, 1);
+  std::vector<uint8_t> seen(12288), expected(12288), nominal(12288);
+  scaled.observe(seen.data());
+  ideal.observe(expected.data());
+  plain.observe(nominal.data());
+  EXPECT_EQ(seen, expected);
+  EXPECT_GT(mean_abs_difference(seen.data(), nominal.data(), seen.size()), 0.1);
+}
+
+// Frames the camera loses make a settle step a frame period (1 / camera_fps) longer; frames it
+// repeats make a streaming image a frame period older; and both happen as often as asked.
+TEST(SimWorldRealism, LostFramesCostAFramePeriodAndRepeatedOnesShowTheArmAFrameEarlier) {
+  const std::string exact = "kr6-rsi:noise_sd=0,delay_jitter_s=0,frame_repeat_p=0,frame_drop_p=";
+  SimWorld steady(with_realism(exact + "0")), dropping(with_realism(exact + "0.5"));
+  steady.begin_episode("test", +1, 1);
+  dropping.begin_episode("test", +1, 1);
+  for (int k = 0; k < 40; ++k) {
+    steady.apply(steady.expert_step(true), true, 0.0);
+    dropping.apply(dropping.expert_step(true), true, 0.0);
+  }
+  const double lost_s = (dropping.sim_time_ns() - steady.sim_time_ns()) * 1e-9;
+  const double frame_s = 0.016;  // 1 / 60 s in whole 4 ms cycles
+  EXPECT_GE(lost_s, 10 * frame_s - 0.01) << "about 20 of 40 frames lost";
+  EXPECT_LE(lost_s, 30 * frame_s + 0.01);
+
+  // Streaming with an unlimited arm, no delay and a frame period of one control step: each
+  // image is the ideal one of this step or, repeated, of the step before.
+  SimWorld repeating(with_realism("ideal:motion=stream,frame_repeat_p=0.5,camera_fps=31.25"));
+  SimWorld ideal(SimConfig{});
+  repeating.begin_episode("test", +1, 1);
+  ideal.begin_episode("test", +1, 1);
+  std::vector<uint8_t> before(12288), now(12288), seen(12288);
+  ideal.observe(now.data());
+  int repeated = 0, fresh = 0;
+  for (int k = 0; k < 40; ++k) {
+    before = now;
+    ideal.apply(ideal.expert_step(true), true, 0.0);
+    repeating.apply(repeating.expert_step(true), true, 0.0);
+    ideal.observe(now.data());
+    repeating.observe(seen.data());
+    const bool is_fresh = mean_abs_difference(seen.data(), now.data(), seen.size()) < 0.05;
+    const bool is_old = mean_abs_difference(seen.data(), before.data(), seen.size()) < 0.05;
+    EXPECT_TRUE(is_fresh || is_old) << k;
+    fresh += is_fresh;
+    repeated += is_old && !is_fresh;
+  }
+  EXPECT_GE(repeated, 8);
+  EXPECT_GE(fresh, 8);
 }
 
 TEST(SimWorldRealism, TheMountShiftsAndTurnsTheView) {
