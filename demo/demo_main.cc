@@ -42,6 +42,9 @@ int main(int argc, char** argv) {
     args.add_switch("skip-ppo", "run the SL half only (collect, SL, eval): no hybrid, no Table IV");
     args.add_option("ppo-args", "\"OPTIONS\"",
                     "extra options for vpf train ppo, e.g. \"--noise-m 0.005 --actor-lr 1e-5\" (vpf train ppo --help)");
+    args.add_option("collect-args", "\"OPTIONS\"",
+                    "extra options for the expert vpf sim that collects SL data, e.g. \"--corrective 1 "
+                    "--randomise-cell 0.3\" (vpf sim --help)");
     args.add_option(
         "recipe", "auto|paper|general|paper-fixed",
         "training data: paper (the training path on the drawn workbench, docs/paper.md §4) or general [ours]: a "
@@ -75,6 +78,7 @@ int main(int argc, char** argv) {
     vpf::demo::override_budgets(options.profile, args.get_int("sl-half-epochs"), args.get_int("ppo-epochs"));
     vpf::demo::override_seeds(options.profile, args.get_int("seeds"), args.get_int("first-seed"));
     vpf::demo::add_ppo_args(options.profile, args.get("ppo-args"));
+    vpf::demo::add_collect_args(options.profile, args.get("collect-args"));
     vpf::demo::set_precision(options.profile, args.get("precision"));
     const int64_t domain = args.get_int("domain");
     if (domain < 0 || domain > 232)

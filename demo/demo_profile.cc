@@ -85,6 +85,17 @@ void add_ppo_args(DemoProfile& p, const std::string& text) {
   }
 }
 
+void add_collect_args(DemoProfile& p, const std::string& text) {
+  std::istringstream in(text);
+  for (std::string arg; in >> arg;) {
+    for (const char* own : {"--mode", "--path", "--episodes", "--direction", "--domain", "--realism", "--seed",
+                            "--wait-subscribers", "--wait-timeout"})
+      if (arg == own || arg.rfind(std::string(own) + "=", 0) == 0)
+        throw UsageError("option '--collect-args': " + arg + " is set by the demo itself");
+    p.collect_extra_args.push_back(arg);
+  }
+}
+
 void override_seeds(DemoProfile& p, int64_t seeds, int64_t first_seed) {
   if (seeds < 0 || seeds > 50) throw UsageError("option '--seeds' must be in [1, 50], got " + std::to_string(seeds));
   if (first_seed < 1 || first_seed > 10000)

@@ -46,7 +46,8 @@ struct DemoProfile {
   int first_seed = 1;
   // Training passes of SL and PPO: fp32, or bf16 by CPU autocast (vpf train --precision) [ours].
   std::string precision = "fp32";
-  std::vector<std::string> ppo_extra_args;  // e.g. a tiny buffer for the smoke run
+  std::vector<std::string> ppo_extra_args;      // e.g. a tiny buffer for the smoke run
+  std::vector<std::string> collect_extra_args;  // --collect-args: for the expert sims, after the recipe's
   // Evaluation (paper §7): the test path, both directions.
   std::string eval_path = "test";  // or "smoke"
   int eval_runs = 10;
@@ -75,6 +76,12 @@ DemoProfile profile_named(const std::string& name);
 // them (a preflight asks it before any stage). Throws UsageError for options that the demo
 // sets itself (--init, --out, --env-ids, --epochs, --domain, --seed, --realism).
 void add_ppo_args(DemoProfile& p, const std::string& text);
+
+// `--collect-args "--corrective 1 --randomise-cell 0.3"`: options for every expert `vpf sim`
+// that collects SL data, after the recipe's own. Throws UsageError for options the demo sets
+// itself (--mode, --path, --episodes, --direction, --domain, --realism, --seed, --wait-*).
+// `vpf sim` checks the rest when the collect stage starts it (a usage error ends the demo).
+void add_collect_args(DemoProfile& p, const std::string& text);
 
 // `--seeds K` on top of a profile (0 keeps the profile's); throws UsageError beyond 1..50.
 // `--first-seed S` (1..10000) sets first_seed.

@@ -37,6 +37,12 @@ std::string budgets_text(const DemoProfile& p) {
         for (const std::string& arg : p.camera_args) args += " " + arg;
         return args.empty() ? std::string() : " `" + args.substr(1) + "`";
       }()
+      <<
+      [&] {
+        std::string args;
+        for (const std::string& arg : p.collect_extra_args) args += " " + arg;
+        return args.empty() ? std::string() : "; collected with `" + args.substr(1) + "`";
+      }()
       << (p.max_samples ? ", capped at " + std::to_string(p.max_samples) + " (image, action) pairs" : "") << "\n"
       << "- SL-only (" << sl_only_label(p) << "): " << 2 * p.sl_half_epochs << " epochs of `vpf train sl`"
       << " (paper §4 defaults otherwise: batch 32, MAE, Adam, ±10 % brightness, 90/10 split)\n"

@@ -151,6 +151,7 @@ void DemoRun::collect_and_train_sl() {
                                           "--seed",
                                           seed};
   expert_args.insert(expert_args.end(), p.collect_sim_args.begin(), p.collect_sim_args.end());
+  expert_args.insert(expert_args.end(), p.collect_extra_args.begin(), p.collect_extra_args.end());
   expert_args.insert(expert_args.end(), p.camera_args.begin(), p.camera_args.end());
   const auto sim = start("sim_expert" + tag, "vpf-sim", expert_args);
   wait_for(sim, "", 600 + 4 * p.collect_s);

@@ -1,5 +1,6 @@
 #include "sim_publisher/env/realism.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -115,6 +116,30 @@ RealismProfile parse_realism(const std::string& text) {
     start = comma + 1;
   }
   return profile;
+}
+
+int dead_time_steps(const RealismProfile& p, double control_step_s) {
+  if (p.is_ideal() || p.motion == gateway::MotionMode::kSettle) return 0;
+  const double dead_s = p.delay_s + p.correction_delay_cycles * p.rsi_cycle_s + p.servo_tau_s;
+  return static_cast<int>(std::ceil(dead_s / control_step_s - 1e-9));
+}
+
+double corrective_gain_for(const RealismProfile& p, double control_step_s) {
+  const int d = dead_time_steps(p, control_step_s);
+  if (d == 0) return 1.0;
+  return 0.5 * 2 * std::sin(M_PI / (2.0 * (2 * d + 1)));
+}
+
+RealismProfile randomised_cell(const RealismProfile& profile, double spread, std::mt19937& rng) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  RealismProfile cell = profile;
+  for (double RealismProfile::*field :
+       {&RealismProfile::servo_tau_s, &RealismProfile::delay_s, &RealismProfile::max_accel_m_s2}) {
+    const double factor = 1 + spread * unit(rng);
+    for (const RealismParameter& p : realism_parameters())
+      if (p.field == field) cell.*field = std::clamp(profile.*field * factor, p.min, p.max);
+  }
+  return cell;
 }
 
 std::string realism_help_text() {

@@ -14,6 +14,7 @@
 // - Every parameter has a unit in its key, a documented range and, per profile, a source
 //   ([ours] where neither the paper nor a manual gives one); realism_help_text() lists them.
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -98,6 +99,22 @@ const std::vector<RealismPreset>& realism_presets();  // ideal first
 
 // "NAME" or "NAME:key=value,key=value". Throws UsageError (see the contract).
 RealismProfile parse_realism(const std::string& text);
+
+// The dead time of a profile in control steps: what passes from the image to the arm being
+// where the action sent it (image delay, RSI's correction delay, servo lag), rounded up; 0
+// in settle mode (the image shows the arm at rest on its last goal) and in the ideal cell.
+int dead_time_steps(const RealismProfile& profile, double control_step_s);
+
+// A corrective label's gain K (the fraction of the offset it takes back in one step) for
+// that dead time d [ours]: the loop x(k+1) = x(k) - K x(k - d) is stable only for
+// K < 2 sin(pi / (2 (2 d + 1))) (1 at d = 1, 0.618 at d = 2); half that, a gain margin of 2,
+// and 1 (straight back, the label of before) without dead time.
+double corrective_gain_for(const RealismProfile& profile, double control_step_s);
+
+// This episode's cell under domain randomisation (SimConfig::randomise_cell = spread): the
+// servo lag, delay_s and the acceleration limit times U[1 - spread, 1 + spread], drawn from
+// rng (three draws, whatever the spread), each kept inside its parameter's range.
+RealismProfile randomised_cell(const RealismProfile& profile, double spread, std::mt19937& rng);
 
 std::string realism_help_text();                      // every profile, value, unit, source
 std::string describe(const RealismProfile& profile);  // one line for the start banner

@@ -125,6 +125,10 @@ void add_sim_options(CliArgs& a, SimOptionScope scope) {
   a.add_option("noise", "SD", "camera noise standard deviation (0-255 units; unset: the --realism profile's)", "0");
   a.add_option("line-width", "M", "drawn line width (m)", "0.008");
   a.add_switch("randomise", "randomise workbench colours, line width, texture, lighting per episode");
+  a.add_option("randomise-cell", "F",
+               "[ours] per episode, the --realism cell's servo lag, image delay and acceleration times U[1-F, 1+F] "
+               "(0: off)",
+               "0");
   a.add_option("workbench-image", "FILE", "use a photo as the workbench texture");
   a.add_option("workbench-scale", "PX/M", "scale of --workbench-image", "1000");
   a.add_option("workbench-origin", "COL,ROW", "pixel of the workbench centre in --workbench-image", "0,0");
@@ -138,6 +142,10 @@ void add_sim_options(CliArgs& a, SimOptionScope scope) {
   a.add_option("corrective", "K", "expert mode: K extra off-path samples per step, labelled back to the path", "0");
   a.add_option("corrective-offset", "M", "lateral offset range of corrective samples (+-M)", "0.015");
   a.add_option("corrective-yaw", "DEG", "camera yaw range of corrective samples (+-DEG)", "20");
+  a.add_option("corrective-gain", "auto|K",
+               "fraction of the offset a corrective label takes back in one step; auto: what the --realism "
+               "profile's dead time keeps stable (1 in settle and ideal cells, 0.31 in kr6-rsi-stream)",
+               "auto");
   a.add_option("rate-hz", "R", "expert mode: steps per second (0: as fast as possible)", "0");
   a.add_switch("batch",
                "expert mode: send observations 8 to a sample on vpf/observation_batch (vpf's readers "
@@ -163,6 +171,11 @@ SimConfig sim_config_from(const CliArgs& a) {
   if (c.corrective_per_step > 64) throw UsageError("option '--corrective' must be at most 64");
   c.corrective_offset_m = non_negative(a, "corrective-offset");
   c.corrective_yaw_rad = non_negative(a, "corrective-yaw") * M_PI / 180.0;
+  if (a.get("corrective-gain") != "auto") {
+    c.corrective_gain = a.get_double("corrective-gain");
+    if (!(c.corrective_gain > 0 && c.corrective_gain <= 1))
+      throw UsageError("option '--corrective-gain' must be auto or in (0, 1], got '" + a.get("corrective-gain") + "'");
+  }
   c.rate_hz = non_negative(a, "rate-hz");
   c.camera_fps = positive(a, "camera-fps");
   if (c.camera_fps > 1000) throw UsageError("option '--camera-fps' must be at most 1000");
@@ -205,6 +218,10 @@ void read_world_options(const CliArgs& a, SimConfig& c) {
   c.camera.noise_sd = c.realism.noise_sd;
   c.workbench.line_width_m = positive(a, "line-width");
   c.randomisation.enabled = a.get_switch("randomise");
+  c.randomise_cell = non_negative(a, "randomise-cell");
+  if (c.randomise_cell > 0.9) throw UsageError("option '--randomise-cell' must be in [0, 0.9]");
+  if (c.randomise_cell > 0 && c.realism.is_ideal())
+    throw UsageError("option '--randomise-cell' needs a realistic --realism profile (the ideal cell has no lag)");
   c.workbench_image = workbench_image_from(a);
   c.quiet = a.get_switch("quiet");
 }

@@ -52,6 +52,9 @@ struct SimConfig {
   uint32_t corrective_per_step = 0;
   double corrective_offset_m = 0.015;
   double corrective_yaw_rad = 0.349;  // 20 degrees
+  // How much of the offset a corrective label takes back in one step; < 0 = auto, the gain
+  // the profile's dead time allows (corrective_gain_for in realism.h).
+  double corrective_gain = -1;
   uint64_t seed = 1;
 
   double control_step_s = 0.032;  // paper §2: basic time step 32 ms
@@ -80,6 +83,10 @@ struct SimConfig {
   // Servo dynamics, image delay, blur, mount error, lighting (realism.h); `ideal` = none.
   // Its noise_sd is already in camera.noise_sd (sim_cli.cc: unless --noise was given).
   RealismProfile realism;
+  // [ours] Domain randomisation of the cell: each episode scales the servo lag, the image delay
+  // and the acceleration limit by a factor drawn uniformly in [1 - F, 1 + F] from its seed
+  // (0 = off; a realistic profile only), so a policy meets a range of robots, not one.
+  double randomise_cell = 0;
 
   double rate_hz = 0;               // expert mode pacing; 0 = as fast as readers take it
   double camera_fps = 60;           // camera mode: frames per second at most

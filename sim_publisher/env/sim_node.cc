@@ -83,7 +83,8 @@ bool close_requested(Reader<msg::EnvCommand>& commands, uint32_t env_id) {
 }
 
 // Corrective supervision: K samples off the path beside the TCP, each labelled with the
-// expert step from there back to the next waypoint (the robot itself does not move).
+// expert step from there back toward the next waypoint, at the gain the cell's dead time
+// allows (the robot itself does not move).
 bool publish_corrective(const SimConfig& config, SimWorld& world, uint32_t episode, uint32_t step, std::mt19937_64& rng,
                         msg::Observation& observation, SimWriters& writers, Writer<msg::Action>& actions) {
   std::uniform_real_distribution<double> lateral(-config.corrective_offset_m, config.corrective_offset_m);
@@ -102,7 +103,7 @@ bool publish_corrective(const SimConfig& config, SimWorld& world, uint32_t episo
     observation.tcp(tcp);
     world.observe_at(pose, observation.pixels().data());
     msg::Action action = expert_action_message(world, key, config.camera_frame_actions);
-    const Eigen::Vector2d step_m = world.expert_step_from(pose, config.camera_frame_actions);
+    const Eigen::Vector2d step_m = world.corrective_step_from(pose, config.camera_frame_actions);
     action.dx_m(step_m.x());
     action.dy_m(step_m.y());
     if (!writers.write_observation(observation) || !actions.write(action)) return false;

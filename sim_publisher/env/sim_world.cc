@@ -206,6 +206,20 @@ Eigen::Vector2d SimWorld::expert_step_from(const PlanarPose& pose, bool camera_f
   return camera_frame ? task::workbench_to_camera(step, pose.yaw_rad) : step;
 }
 
+double SimWorld::corrective_gain() const {
+  return config_.corrective_gain > 0 ? config_.corrective_gain
+                                     : corrective_gain_for(config_.realism, config_.control_step_s);
+}
+
+Eigen::Vector2d SimWorld::corrective_step_from(const PlanarPose& pose, bool camera_frame) const {
+  const double gain = corrective_gain();
+  if (gain == 1.0) return expert_step_from(pose, camera_frame);
+  const size_t target = std::min(next_waypoint_, path_.waypoints_m.size() - 1);
+  const Eigen::Vector2d step = path_.waypoints_m[target] - commanded_tcp_.position_m() +
+                               gain * (commanded_tcp_.position_m() - pose.position_m());
+  return camera_frame ? task::workbench_to_camera(step, pose.yaw_rad) : step;
+}
+
 bool SimWorld::expert_done() const {
   return next_waypoint_ >= path_.waypoints_m.size() && (!realistic_ || tracker_.ended());
 }

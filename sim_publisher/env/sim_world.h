@@ -81,6 +81,11 @@ class SimWorld {
   // With realism, the view observe() would give, shifted by how far `pose` is from the goal.
   void observe_at(const PlanarPose& pose, uint8_t* rgb_out);
   Eigen::Vector2d expert_step_from(const PlanarPose& pose, bool camera_frame) const;
+  // A corrective sample's label: the expert step from the goal plus the gain (config's, or
+  // auto: corrective_gain_for the profile) times the way back from `pose` to the goal; at
+  // gain 1, expert_step_from(pose).
+  Eigen::Vector2d corrective_step_from(const PlanarPose& pose, bool camera_frame) const;
+  double corrective_gain() const;
 
   PlanarPose tcp() const { return measured_tcp_; }    // from Bullet's joints (forward kinematics)
   PlanarPose goal() const { return commanded_tcp_; }  // where the actions so far lead
@@ -136,8 +141,9 @@ class SimWorld {
   PoseHistory history_;
   CameraMount mount_;
   Lighting lighting_;
-  std::mt19937 frame_rng_;  // this episode's frame timing draws (camera_effects.h)
-  FrameTiming frame_;       // of the next observation
+  RealismProfile cell_profile_;  // this episode's cell (config.realism, or randomised from it)
+  std::mt19937 frame_rng_;       // this episode's frame timing draws (camera_effects.h)
+  FrameTiming frame_;            // of the next observation
 };
 
 }  // namespace vpf::sim

@@ -22,21 +22,23 @@ int SimWorld::cycles_for(double duration_s) const {
 bool SimWorld::settle_mode() const { return config_.realism.motion == gateway::MotionMode::kSettle; }
 
 void SimWorld::begin_realism(uint64_t seed) {
-  const RealismProfile& r = config_.realism;
-  if (!cell_) cell_ = std::make_unique<CellMotion>(cell_motion_params(r));
+  // The episode's cell (mount jitter, lighting, frame timing, a randomised cell) comes from
+  // its seed alone, apart from the noise stream, so runs repeat per seed and differ across seeds.
+  std::seed_seq cell_seed{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 0x5EA1C311u};
+  std::mt19937 rng(cell_seed);
+  mount_ = draw_mount(config_.realism, rng);
+  lighting_ = draw_lighting(config_.realism, config_.camera.brightness_gain, rng);
+  frame_rng_.seed(rng());
+  const bool randomised = config_.randomise_cell > 0;
+  cell_profile_ = randomised ? randomised_cell(config_.realism, config_.randomise_cell, rng) : config_.realism;
+  if (!cell_ || randomised) cell_ = std::make_unique<CellMotion>(cell_motion_params(cell_profile_));
+  const RealismProfile& r = cell_profile_;
   cell_->reset(commanded_tcp_);
   cycles_since_bullet_ = 0;
   q_goal_ = q_command_;
   // Long enough for the oldest pose an image can show, with a step to spare.
   history_ = PoseHistory(r.delay_s + r.delay_jitter_s + r.exposure_s + 1.0 / r.camera_fps + 2 * config_.control_step_s);
   history_.reset(0.0, measured_tcp_);
-  // The episode's cell (mount jitter, lighting) comes from its seed alone, apart from the
-  // noise stream, so runs repeat per seed and differ across seeds.
-  std::seed_seq cell_seed{static_cast<uint32_t>(seed), static_cast<uint32_t>(seed >> 32), 0x5EA1C311u};
-  std::mt19937 rng(cell_seed);
-  mount_ = draw_mount(r, rng);
-  lighting_ = draw_lighting(r, config_.camera.brightness_gain, rng);
-  frame_rng_.seed(rng());
   frame_ = FrameTiming{r.delay_s, 0, 0};  // the first image: as the profile says
 }
 
@@ -62,7 +64,7 @@ double SimWorld::move_bullet_to_cell() {
 }
 
 task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool camera_frame, double dyaw_rad) {
-  const RealismProfile& r = config_.realism;
+  const RealismProfile& r = cell_profile_;
   const double start_s = cell_->time_s();
   double energy_j = 0;
   // settle: the action answers an image taken at rest delay_s ago (camera, inference); the
@@ -100,7 +102,7 @@ task::StepOutcome SimWorld::apply_realistic(const Eigen::Vector2d& step_m, bool 
 }
 
 void SimWorld::observe_realistic(const PlanarPose& shift, uint8_t* rgb_out) {
-  const RealismProfile& r = config_.realism;
+  const RealismProfile& r = cell_profile_;
   // stream: the middle of the exposure, delay_s before the next step's motion begins;
   // settle: the exposure ends as the arm has settled (the next action comes delay_s later).
   const double now_s = cell_->time_s() - frame_.older_s;  // a repeated frame is one frame older

@@ -63,6 +63,13 @@ TEST(DemoProfile, StudyHasFiveSeedsAndPpoArgsAddToTheProfile) {
   EXPECT_EQ(tail, (std::vector<std::string>{"--noise-m", "0.005", "--actor-lr", "1e-5"}));  // after the profile's
   EXPECT_THROW(add_ppo_args(smoke, "--epochs 3"), UsageError);                              // the demo sets it
   EXPECT_THROW(add_ppo_args(smoke, "--seed=4"), UsageError);
+  // --collect-args: after the recipe's own, and a recipe set later does not drop them.
+  DemoProfile collecting = profile_named("quick");
+  add_collect_args(collecting, "--corrective 1  --randomise-cell 0.3");
+  set_recipe(collecting, "general");
+  EXPECT_EQ(collecting.collect_extra_args, (std::vector<std::string>{"--corrective", "1", "--randomise-cell", "0.3"}));
+  EXPECT_THROW(add_collect_args(collecting, "--realism kr6-rsi"), UsageError);
+  EXPECT_THROW(add_collect_args(collecting, "--episodes=3"), UsageError);
 }
 
 TEST(DemoProfile, GeneralRecipeRandomisesAndAddsCorrectiveSamples) {

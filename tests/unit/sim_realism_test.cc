@@ -2,6 +2,8 @@
 // kind of bad input; the option itself through vpf sim's flags.
 #include "sim_publisher/env/realism.h"
 
+#include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -162,6 +164,49 @@ TEST(Realism, BuiltInProfilesAreInsideTheirOwnRanges) {
     }
 }
 
+// The loop a corrective label closes: each step takes back K of the offset it saw d steps ago.
+bool loop_settles(double gain, int dead_steps) {
+  std::vector<double> x(dead_steps + 1, 1.0);  // an offset of 1, seen in every older image too
+  for (int k = 0; k < 5000; ++k) x.push_back(x.back() - gain * x[x.size() - 1 - dead_steps]);
+  return std::abs(x.back()) < 1e-3;
+}
+
+TEST(Realism, TheCorrectiveGainIsHalfWhatTheDeadTimeKeepsStable) {
+  EXPECT_EQ(dead_time_steps(parse_realism("ideal"), 0.032), 0);
+  EXPECT_EQ(dead_time_steps(parse_realism("kr6-rsi"), 0.032), 0);  // settle: the image shows the arm at rest
+  EXPECT_DOUBLE_EQ(corrective_gain_for(parse_realism("kr6-rsi"), 0.032), 1.0);
+  const RealismProfile stream = parse_realism("kr6-rsi-stream");
+  EXPECT_EQ(dead_time_steps(stream, 0.032), 2);  // 22 ms + 2 x 4 ms + 12 ms = 42 ms
+  const double gain = corrective_gain_for(stream, 0.032);
+  EXPECT_NEAR(gain, std::sin(M_PI / 10), 1e-12);  // half of 0.618
+  for (int d = 1; d <= 4; ++d) {
+    RealismProfile p = stream;
+    p.delay_s = 0.032 * d - 0.020 - 1e-4;  // 20 ms of RSI delay and lag: d steps in all
+    ASSERT_EQ(dead_time_steps(p, 0.032), d);
+    const double k = corrective_gain_for(p, 0.032);
+    EXPECT_TRUE(loop_settles(k, d)) << d;
+    EXPECT_TRUE(loop_settles(1.6 * k, d)) << d;   // inside the margin
+    EXPECT_FALSE(loop_settles(2.1 * k, d)) << d;  // past the stability limit
+  }
+  EXPECT_FALSE(loop_settles(1.0, 2)) << "the one-step return of before oscillates off the line";
+}
+
+TEST(Realism, ARandomisedCellStaysInItsRangesAndRepeatsPerDraw) {
+  const RealismProfile base = parse_realism("kr6-rsi");
+  std::mt19937 a(7), b(7), c(8);
+  const RealismProfile one = randomised_cell(base, 0.3, a), same = randomised_cell(base, 0.3, b),
+                       other = randomised_cell(base, 0.3, c);
+  EXPECT_DOUBLE_EQ(one.servo_tau_s, same.servo_tau_s);
+  EXPECT_NE(one.servo_tau_s, other.servo_tau_s);
+  for (const RealismProfile& r : {one, other}) {
+    EXPECT_GE(r.servo_tau_s, 0.7 * base.servo_tau_s);
+    EXPECT_LE(r.servo_tau_s, 1.3 * base.servo_tau_s);
+    EXPECT_GE(r.delay_s, 0.7 * base.delay_s);
+    EXPECT_LE(r.max_accel_m_s2, 1.3 * base.max_accel_m_s2);
+    EXPECT_DOUBLE_EQ(r.max_speed_m_s, base.max_speed_m_s);  // only the three
+  }
+}
+
 SimConfig config_from(std::vector<const char*> argv) {
   argv.insert(argv.begin(), "vpf sim");
   CliArgs args("vpf sim", "test");
@@ -182,6 +227,16 @@ TEST(RealismCli, ProfileSetsNoiseUnlessNoiseIsGiven) {
   EXPECT_NE(describe(kr6).find("realism kr6-rsi: motion=settle rsi_cycle_s=0.004"), std::string::npos) << describe(kr6);
   EXPECT_NE(describe(kr6).find("delay_s=0.02 "), std::string::npos);
   EXPECT_NE(describe(config_from({})).find("realism ideal"), std::string::npos);
+}
+
+TEST(RealismCli, CorrectiveGainAndCellRandomisationAreChecked) {
+  EXPECT_LT(config_from({}).corrective_gain, 0) << "auto";
+  EXPECT_DOUBLE_EQ(config_from({"--corrective-gain", "0.5"}).corrective_gain, 0.5);
+  EXPECT_THROW(config_from({"--corrective-gain", "1.5"}), UsageError);
+  EXPECT_THROW(config_from({"--corrective-gain", "0"}), UsageError);
+  EXPECT_DOUBLE_EQ(config_from({"--realism", "kr6-rsi", "--randomise-cell", "0.3"}).randomise_cell, 0.3);
+  EXPECT_THROW(config_from({"--randomise-cell", "0.3"}), UsageError) << "the ideal cell has nothing to randomise";
+  EXPECT_THROW(config_from({"--realism", "kr6-rsi", "--randomise-cell", "2"}), UsageError);
 }
 
 TEST(RealismCli, BadProfileIsOneUsageError) {

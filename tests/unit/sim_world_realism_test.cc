@@ -271,6 +271,35 @@ TEST(SimWorldRealism, CorrectiveSamplesShiftTheRealisticView) {
   EXPECT_NEAR((back - world.expert_step(false)).norm(), 0.01, 1e-9);
 }
 
+// Streaming, a corrective label takes back only the gain's share of the offset (the image is
+// two steps old there); settling, all of it, as before.
+TEST(SimWorldRealism, CorrectiveLabelsTakeBackTheGainsShareOfTheOffset) {
+  for (const char* profile : {"kr6-rsi", "kr6-rsi-stream"}) {
+    SimWorld world(with_realism(profile));
+    world.begin_episode("test", +1, 1);
+    for (int k = 0; k < 5; ++k) world.apply(world.expert_step(true), true, 0.0);
+    const PlanarPose off = world.perturbed_pose(0.01, 0.0);
+    const Eigen::Vector2d back = world.corrective_step_from(off, false) - world.expert_step(false);
+    EXPECT_NEAR(back.norm(), 0.01 * world.corrective_gain(), 1e-12) << profile;
+    EXPECT_NEAR(world.corrective_gain(), std::string(profile) == "kr6-rsi" ? 1.0 : 0.309, 1e-3) << profile;
+  }
+}
+
+// Domain randomisation of the cell: each episode its own lag, delay and acceleration, from
+// its seed, so settle steps last differently per seed and the same per seed.
+TEST(SimWorldRealism, ARandomisedCellDiffersPerEpisodeSeedAndRepeatsPerSeed) {
+  SimConfig config = with_realism("kr6-rsi:frame_drop_p=0,delay_jitter_s=0");
+  config.randomise_cell = 0.3;
+  auto episode_s = [&](uint64_t seed) {
+    SimWorld world(config);
+    world.begin_episode("test", +1, seed);
+    for (int k = 0; k < 10; ++k) world.apply(world.expert_step(true), true, 0.0);
+    return world.sim_time_ns();
+  };
+  EXPECT_EQ(episode_s(3), episode_s(3));
+  EXPECT_NE(episode_s(3), episode_s(4));
+}
+
 // A policy that reads the TCP pose perfectly off the image it is shown (stream: the pose
 // delay_s earlier; settle: the arm at rest) and steps from there to the next waypoint. Its
 // steps chain onto the goal, which streaming runs ahead of the lagging TCP: what the delay
