@@ -58,24 +58,17 @@ inline constexpr CellParameters kKr6RsiSettle{
     .camera_latency_s = 0.022,
 };
 
-// The same arm streaming (gateway_stream.yaml): one action per 32 ms control step, moving
-// all the time. Faster limits: a policy's 15 mm per 32 ms step is 0.47 m/s.
-inline constexpr CellParameters kKr6RsiStream{
-    .motion = MotionMode::kStream,
-    .rsi_cycle_s = 0.004,
-    .max_speed_m_s = 0.5,
-    .max_accel_m_s2 = 4.0,
-    .max_turn_deg_s = 240,
-    .max_turn_accel_deg_s2 = 2400,
-    .settle_speed_m_s = 0.002,
-    .settle_distance_m = 0.0005,
-    .settle_turn_deg = 0.1,
-    .step_timeout_s = 2.0,
-    .control_step_s = 0.032,
-    .servo_tau_s = 0.012,
-    .correction_delay_cycles = 2,
-    .camera_latency_s = 0.022,
-};
+// The same arm and camera streaming (gateway_stream.yaml): one action per 32 ms control step,
+// moving all the time. Faster limits: a policy's 15 mm per 32 ms step is 0.47 m/s.
+inline constexpr CellParameters kKr6RsiStream = [] {
+  CellParameters c = kKr6RsiSettle;
+  c.motion = MotionMode::kStream;
+  c.max_speed_m_s = 0.5;
+  c.max_accel_m_s2 = 4.0;
+  c.max_turn_deg_s = 240;
+  c.max_turn_accel_deg_s2 = 2400;
+  return c;
+}();
 
 // Where each value comes from (the paper, a manual, or [ours]), by field name.
 struct CellSource {

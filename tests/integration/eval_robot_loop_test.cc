@@ -108,31 +108,39 @@ double mean_of(const std::vector<double>& values) {
   return values.empty() ? 0 : sum / values.size();
 }
 
-// Two runs, +x then -x, as `vpf eval --direction both` does: before each the gateway drives
-// the TCP to the run's start (env.move_to_start), as vpf sim starts its episodes there.
-TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
-  const fs::path dir = temp_dir("follow");
-  const std::string path = write_bend_path(dir);
+// The checkpoint's mean error per run (+x, -x) in vpf's own simulation, with `sim_args`.
+std::vector<double> sim_errors_mm(const fs::path& dir, const std::string& path, std::vector<std::string> sim_args) {
   std::string err, out;
   const fs::path sim_json = dir / "sim.json";
-  ASSERT_EQ(run_to_end("vpf-eval",
-                       {"--policy", checkpoint(), "--path", path, "--runs", "2", "--json", sim_json.string(), "--quiet",
-                        "--domain", "180"},
-                       &err, &out, std::chrono::seconds(60)),
-            0)
-      << err;
-  const std::vector<double> sim_mm = numbers_after(read_text(sim_json), "mean_error_mm");
-  ASSERT_EQ(sim_mm.size(), 2u);
+  std::vector<std::string> args = {"--policy", checkpoint(),      "--path",  path,       "--runs", "2",
+                                   "--json",   sim_json.string(), "--quiet", "--domain", "180"};
+  args.insert(args.end(), sim_args.begin(), sim_args.end());
+  EXPECT_EQ(run_to_end("vpf-eval", args, &err, &out, std::chrono::seconds(90)), 0) << err;
+  return numbers_after(read_text(sim_json), "mean_error_mm");
+}
 
-  const int port = 49665;
-  auto gateway =
-      start_gateway(dds_camera_config("loop", port, path, "  heading: follow\n"), 181, (dir / "gateway.json").string());
+struct RobotLoopRun {
+  std::string json;     // vpf eval's --json
+  double end_x_mm = 0;  // where the emulator's TCP ended
+  bool ok = false;
+};
+
+// The same checkpoint on the robot loop: a gateway (heading follow, `env_extra` appended to
+// its env section), the emulator's arm, the camera twin with `camera_args`, two runs.
+RobotLoopRun robot_loop_run(const fs::path& dir, const std::string& path, const std::string& name, int port,
+                            uint32_t domain, const std::string& env_extra, std::vector<std::string> camera_args) {
+  auto gateway = start_gateway(dds_camera_config(name, port, path, "  heading: follow\n" + env_extra), domain,
+                               (dir / "gateway.json").string());
   EmulatorThread emulator(emulator_for(port), 60000);
-  ChildProcess camera("vpf-sim", {"--mode", "camera", "--env-id", "0", "--path", path, "--domain", "181", "--quiet"});
+  std::vector<std::string> twin = {
+      "--mode", "camera", "--env-id", "0", "--path", path, "--domain", std::to_string(domain), "--quiet"};
+  twin.insert(twin.end(), camera_args.begin(), camera_args.end());
+  ChildProcess camera("vpf-sim", twin);
   const fs::path robot_json = dir / "robot.json";
+  std::string err, out;
   const int code = run_to_end("vpf-eval",
-                              {"--policy", checkpoint(), "--drive-env", "0", "--domain", "181", "--path", path,
-                               "--runs", "2", "--direction", "both", "--json", robot_json.string()},
+                              {"--policy", checkpoint(), "--drive-env", "0", "--domain", std::to_string(domain),
+                               "--path", path, "--runs", "2", "--direction", "both", "--json", robot_json.string()},
                               &err, &out, std::chrono::seconds(150));
   camera.signal(SIGTERM);
   EXPECT_EQ(camera.wait(std::chrono::seconds(10)), 0) << camera.stderr_text();
@@ -140,15 +148,27 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
   EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
   emulator.stop();
   emulator.join();
-  ASSERT_EQ(code, 0) << err << gateway->stderr_text();
-  const std::string text = read_text(robot_json);
+  EXPECT_EQ(code, 0) << err << gateway->stderr_text();
+  return {read_text(robot_json), emulator.tcp().x_mm, code == 0};
+}
+
+// Two runs, +x then -x, as `vpf eval --direction both` does: before each the gateway drives
+// the TCP to the run's start (env.move_to_start), as vpf sim starts its episodes there.
+TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
+  const fs::path dir = temp_dir("follow");
+  const std::string path = write_bend_path(dir);
+  const std::vector<double> sim_mm = sim_errors_mm(dir, path, {});
+  ASSERT_EQ(sim_mm.size(), 2u);
+  const RobotLoopRun robot = robot_loop_run(dir, path, "loop", 49665, 181, "", {});
+  ASSERT_TRUE(robot.ok);
+  const std::string& text = robot.json;
   const std::vector<double> robot_mm = numbers_after(text, "mean_error_mm");
   ASSERT_EQ(robot_mm.size(), 2u) << text;
   EXPECT_LE(mean_of(robot_mm), 1.5 * mean_of(sim_mm) + 1.0)
       << "robot " << robot_mm[0] << ", " << robot_mm[1] << " mm vs sim " << sim_mm[0] << ", " << sim_mm[1] << " mm";
   for (double steps : numbers_after(text, "steps")) EXPECT_GT(steps, 10) << text;
   // The -x run ended at the path's start again (workbench (0, 0) is the base's (500, 0) mm).
-  EXPECT_NEAR(emulator.tcp().x_mm, 500.0, 20.0);
+  EXPECT_NEAR(robot.end_x_mm, 500.0, 20.0);
   const std::string summary = read_text(dir / "gateway.json");
   EXPECT_GT(summary_value(summary, "camera_frames"), 10) << summary;
   EXPECT_EQ(summary_value(summary, "camera_stops"), 0) << summary;
@@ -163,46 +183,20 @@ TEST_F(RobotLoop, TheTcpFollowsThePathAsInTheSimulation) {
 // 50 % (the loop's camera frames come at 60 fps, the sim's image is always 22 ms old). The
 // cells' per-episode draws (mount and light jitter) are off in both: the sim's episode seeds
 // are not the camera twin's.
-double mean_error_mm(const std::vector<double>& runs) { return mean_of(runs); }
-
 void expect_cell_predicts_robot_loop(const std::string& profile, const std::string& gateway_env, double tolerance,
                                      int port) {
   const fs::path dir = temp_dir(profile);
   const std::string path = write_bend_path(dir);
   const std::string realism = profile + ":mount_jitter_m=0,mount_jitter_rad=0,light_jitter=0";
-  std::string err, out;
-  const fs::path sim_json = dir / "sim.json";
-  ASSERT_EQ(run_to_end("vpf-eval",
-                       {"--policy", checkpoint(), "--path", path, "--runs", "2", "--realism", realism, "--json",
-                        sim_json.string(), "--quiet", "--domain", "180"},
-                       &err, &out, std::chrono::seconds(90)),
-            0)
-      << err;
-  const std::vector<double> sim_mm = numbers_after(read_text(sim_json), "mean_error_mm");
+  const std::vector<double> sim_mm = sim_errors_mm(dir, path, {"--realism", realism});
   ASSERT_EQ(sim_mm.size(), 2u);
-
-  auto gateway = start_gateway(dds_camera_config(profile, port, path, "  heading: follow\n" + gateway_env), 208,
-                               (dir / "gateway.json").string());
-  EmulatorThread emulator(emulator_for(port), 60000);
-  ChildProcess camera("vpf-sim", {"--mode", "camera", "--env-id", "0", "--path", path, "--realism", realism, "--domain",
-                                  "208", "--quiet"});
-  const fs::path robot_json = dir / "robot.json";
-  const int code = run_to_end("vpf-eval",
-                              {"--policy", checkpoint(), "--drive-env", "0", "--domain", "208", "--path", path,
-                               "--runs", "2", "--direction", "both", "--json", robot_json.string()},
-                              &err, &out, std::chrono::seconds(150));
-  camera.signal(SIGTERM);
-  EXPECT_EQ(camera.wait(std::chrono::seconds(10)), 0) << camera.stderr_text();
-  gateway->signal(SIGTERM);
-  EXPECT_EQ(gateway->wait(std::chrono::seconds(10)), 0) << gateway->stderr_text();
-  emulator.stop();
-  emulator.join();
-  ASSERT_EQ(code, 0) << err << gateway->stderr_text();
-  const std::vector<double> robot_mm = numbers_after(read_text(robot_json), "mean_error_mm");
+  const RobotLoopRun robot = robot_loop_run(dir, path, profile, port, 208, gateway_env, {"--realism", realism});
+  ASSERT_TRUE(robot.ok);
+  const std::vector<double> robot_mm = numbers_after(robot.json, "mean_error_mm");
   ASSERT_EQ(robot_mm.size(), 2u);
   std::printf("%s: sim %.2f, %.2f mm; robot loop %.2f, %.2f mm (mean error, +x, -x)\n", profile.c_str(), sim_mm[0],
               sim_mm[1], robot_mm[0], robot_mm[1]);
-  EXPECT_LE(std::abs(mean_error_mm(robot_mm) - mean_error_mm(sim_mm)), tolerance * mean_error_mm(sim_mm) + 0.3)
+  EXPECT_LE(std::abs(mean_of(robot_mm) - mean_of(sim_mm)), tolerance * mean_of(sim_mm) + 0.3)
       << profile << ": robot " << robot_mm[0] << ", " << robot_mm[1] << " mm vs sim " << sim_mm[0] << ", " << sim_mm[1]
       << " mm";
   fs::remove_all(dir);

@@ -204,7 +204,9 @@ TEST(GatewayMotion, WorkspaceBoxStopsTheTcpAtItsWall) {
   ASSERT_TRUE(driver.next_observation(after, std::chrono::seconds(5)));
   emulator.stop();
   emulator.join();
-  EXPECT_LE(emulator.tcp().x_mm, 540.0 + 1e-4);  // RSI datagrams: mm to 4 decimals
+  // RSI datagrams carry mm to 4 decimals; the bound was 1e-6 while the emulator's TCP moved by
+  // whole corrections, and its lagging arm now stops between decimals (as in the first case).
+  EXPECT_LE(emulator.tcp().x_mm, 540.0 + 1e-4);
   EXPECT_GT(emulator.tcp().x_mm, 539.0);
 }
 
